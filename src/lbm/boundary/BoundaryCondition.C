@@ -1,0 +1,112 @@
+#include "BoundaryCondition.H"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace rbc
+{
+namespace lbm
+{
+
+BoundaryCondition::BoundaryCondition(const std::string& name)
+:
+    name_(name),
+    uniformValue_{0, 0, 0}
+{}
+
+
+void BoundaryCondition::addLink(std::size_t node, int q, std::size_t ghost)
+{
+    auto it = ghostValue_.find(ghost);
+    links_.push_back
+    (
+        BoundaryLink{node, q, it == ghostValue_.end() ? uniformValue_ : it->second}
+    );
+}
+
+
+std::array<double, 3> BoundaryCondition::force(const Block& b) const
+{
+    // Momentum exchange: per link the wall receives e_q (f*_q(x) + f_opp(y))
+    using L = D3Q19;
+    const std::size_t nn = b.nNodes();
+    const double* f = b.f();
+    std::array<double, 3> F{0, 0, 0};
+    for (const BoundaryLink& l : links_)
+    {
+        const int q = l.q;
+        const std::size_t y = l.node + b.offset(q);
+        const double m = f[q*nn + l.node] + f[L::opp[q]*nn + y];
+        F[0] += L::cx[q]*m;
+        F[1] += L::cy[q]*m;
+        F[2] += L::cz[q]*m;
+    }
+    return F;
+}
+
+
+std::map<std::string, BoundaryCondition::Factory>& BoundaryCondition::table()
+{
+    static std::map<std::string, Factory> t;
+    return t;
+}
+
+
+bool BoundaryCondition::add(const std::string& type, Factory f)
+{
+    table()[type] = std::move(f);
+    return true;
+}
+
+
+std::unique_ptr<BoundaryCondition> BoundaryCondition::New
+(
+    const std::string& type,
+    const std::string& name
+)
+{
+    auto it = table().find(type);
+    if (it == table().end())
+    {
+        std::ostringstream os;
+        os  << "unknown lattice boundary kind '" << type << "' for patch '"
+            << name << "', valid kinds:";
+        for (const auto& kv : table()) os << ' ' << kv.first;
+        throw std::invalid_argument(os.str());
+    }
+    return it->second(name);
+}
+
+
+void nodeMoments
+(
+    const Block& b,
+    std::size_t idx,
+    const std::array<double, 3>& g,
+    double& rho,
+    std::array<double, 3>& u
+)
+{
+    using L = D3Q19;
+    const std::size_t nn = b.nNodes();
+    const double* f = b.f();
+    rho = 0;
+    double m[3] = {0, 0, 0};
+    for (int q = 0; q < L::Q; ++q)
+    {
+        const double fq = f[q*nn + idx];
+        rho += fq;
+        m[0] += L::cx[q]*fq;
+        m[1] += L::cy[q]*fq;
+        m[2] += L::cz[q]*fq;
+    }
+    double F[3] = {g[0], g[1], g[2]};
+    if (b.hasForce())
+    {
+        for (int a = 0; a < 3; ++a) F[a] += b.force()[a*nn + idx];
+    }
+    for (int a = 0; a < 3; ++a) u[a] = (m[a] - 0.5*F[a])/rho;
+}
+
+} // End namespace lbm
+} // End namespace rbc

@@ -1,0 +1,150 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: lattice-Boltzmann core (plain C++17, no OpenFOAM types)
+
+Description
+    Base class of the link-wise boundary conditions, selected by name
+    (BoundaryCondition::New("bounceBack", patchName)).
+
+    A boundary link joins a fluid node x to a solid (ghost, wall or
+    obstacle) node y = x + e_q; the wall sits halfway between them. Before
+    each fused pull step the condition writes the population that x will
+    pull from y, i.e. slot (opp(q), y) of the current populations, from the
+    post-collision populations of x. The slot is read by x alone, so the
+    fill is race-free and the bulk kernel needs no branches.
+
+    Contract of a condition:
+      - type(): its name; priority(): which condition owns an edge or
+        corner node reached only by a diagonal link (lower wins: outlets,
+        then inlets and moving walls, then walls at rest). Open boundaries
+        own their edges so that an inlet of velocity U over a face of area
+        A carries exactly U A, as a finite-volume fixedValue does;
+      - fill(block, g): write the ghost slots of its links; g is the body
+        force density (some conditions need the node velocity);
+      - per-link values (wall or inlet velocity, boundary density) given
+        per ghost node, or uniform.
+    Thread safety: fill() runs its links in parallel.
+
+SourceFiles
+    BoundaryCondition.C
+
+\*---------------------------------------------------------------------------*/
+#ifndef rbcLbm_BoundaryCondition_H
+#define rbcLbm_BoundaryCondition_H
+
+#include "Block.H"
+
+#include <array>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace rbc
+{
+namespace lbm
+{
+
+struct BoundaryLink
+{
+    std::size_t node;       //!< fluid node (block-local index)
+    int q;                  //!< direction from the fluid node to the wall
+    std::array<double, 3> value;    //!< velocity (or density in [0])
+};
+
+class BoundaryCondition
+{
+protected:
+
+    std::string name_;
+
+    //- Value used where no per-ghost value is given
+    std::array<double, 3> uniformValue_;
+
+    //- Per ghost node (block-local index) values
+    std::unordered_map<std::size_t, std::array<double, 3>> ghostValue_;
+
+    std::vector<BoundaryLink> links_;
+
+public:
+
+    using Factory =
+        std::function<std::unique_ptr<BoundaryCondition>(const std::string&)>;
+
+    explicit BoundaryCondition(const std::string& name);
+
+    virtual ~BoundaryCondition() = default;
+
+    virtual std::string type() const = 0;
+
+    virtual int priority() const = 0;
+
+    const std::string& name() const { return name_; }
+
+    void setUniformValue(const std::array<double, 3>& v) { uniformValue_ = v; }
+
+    const std::array<double, 3>& uniformValue() const { return uniformValue_; }
+
+    void setGhostValue(std::size_t ghost, const std::array<double, 3>& v)
+    {
+        ghostValue_[ghost] = v;
+    }
+
+    void clearLinks() { links_.clear(); }
+
+    void addLink(std::size_t node, int q, std::size_t ghost);
+
+    const std::vector<BoundaryLink>& links() const { return links_; }
+
+    //- Fill the ghost slots of the links
+    virtual void fill(Block& b, const std::array<double, 3>& g) const = 0;
+
+    //- Force on the patch (lattice units) by momentum exchange over its
+    //  links; valid after fill() and before the stream-collide step
+    std::array<double, 3> force(const Block& b) const;
+
+    // Selection
+
+        static std::map<std::string, Factory>& table();
+
+        static bool add(const std::string& type, Factory f);
+
+        static std::unique_ptr<BoundaryCondition> New
+        (
+            const std::string& type,
+            const std::string& name
+        );
+};
+
+
+//- Density and half-force velocity of a node from its post-collision
+//  populations (rho u = sum f* e - F/2; F = g + node force)
+void nodeMoments
+(
+    const Block& b,
+    std::size_t idx,
+    const std::array<double, 3>& g,
+    double& rho,
+    std::array<double, 3>& u
+);
+
+} // End namespace lbm
+} // End namespace rbc
+
+
+#define RBC_LBM_REGISTER_BOUNDARY(Class, Name)                               \
+    namespace                                                               \
+    {                                                                       \
+        const bool Class##Registered = ::rbc::lbm::BoundaryCondition::add   \
+        (                                                                   \
+            Name,                                                           \
+            [](const std::string& n)                                        \
+            {                                                               \
+                return std::unique_ptr<::rbc::lbm::BoundaryCondition>       \
+                (new ::rbc::lbm::Class(n));                                             \
+            }                                                               \
+        );                                                                  \
+    }
+
+#endif

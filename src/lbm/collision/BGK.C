@@ -1,0 +1,4 @@
+#include "BGK.H"
+#include "streamCollide.H"
+
+RBC_LBM_REGISTER_COLLISION(BGK, "BGK")

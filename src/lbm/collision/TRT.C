@@ -1,0 +1,4 @@
+#include "TRT.H"
+#include "streamCollide.H"
+
+RBC_LBM_REGISTER_COLLISION(TRT, "TRT")

@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: lattice-Boltzmann core (plain C++17, no OpenFOAM types)
+
+Description
+    One rectangular block of lattice nodes with a halo layer of width 1.
+
+    Storage is structure-of-arrays: population i of node n is
+    f[i*nNodes() + n], two copies (source and destination of the fused
+    stream-collide step). Nodes are numbered x fastest, then y, then z,
+    over the block including its halo.
+
+    Halo nodes hold either copies of nodes of another block or of the
+    periodic image (refreshed by Lattice::exchangeHalos), or solid "ghost"
+    nodes outside the domain whose populations are filled by the boundary
+    conditions before each step. The same layout lets a domain be split
+    into blocks (one per MPI rank later) without a rewrite.
+
+\*---------------------------------------------------------------------------*/
+#ifndef rbcLbm_Block_H
+#define rbcLbm_Block_H
+
+#include "D3Q19.H"
+
+#include <array>
+#include <cstdint>
+#include <cstddef>
+#include <vector>
+
+namespace rbc
+{
+namespace lbm
+{
+
+//- Node kinds
+enum NodeType : std::uint8_t
+{
+    SOLID = 0,  //!< wall, obstacle or outside the domain
+    FLUID = 1
+};
+
+class Block
+{
+public:
+
+    static constexpr int halo = 1;
+
+private:
+
+    std::array<int, 3> origin_;   //!< global index of first interior node
+    std::array<int, 3> n_;        //!< interior nodes per direction
+    std::array<int, 3> N_;        //!< nodes per direction with halo
+    std::size_t nNodes_;
+    std::array<std::ptrdiff_t, D3Q19::Q> offset_;
+
+    std::vector<std::uint8_t> flag_;
+    std::vector<std::int16_t> boundaryId_;
+    std::vector<double> f_[2];
+    int cur_;
+
+    //- Per-node force (lattice units), SoA x,y,z; empty when unused
+    std::vector<double> force_;
+
+public:
+
+    Block(const std::array<int, 3>& origin, const std::array<int, 3>& n);
+
+    // Access
+
+        const std::array<int, 3>& origin() const { return origin_; }
+        const std::array<int, 3>& n() const { return n_; }
+        const std::array<int, 3>& N() const { return N_; }
+        std::size_t nNodes() const { return nNodes_; }
+
+        //- Node index from local coordinates, -1 <= i <= n
+        std::size_t index(int i, int j, int k) const
+        {
+            return
+                (std::size_t(k + halo)*N_[1] + std::size_t(j + halo))*N_[0]
+              + std::size_t(i + halo);
+        }
+
+        //- Local coordinates from node index
+        std::array<int, 3> coords(std::size_t idx) const
+        {
+            const int i = int(idx % N_[0]);
+            const int j = int((idx/N_[0]) % N_[1]);
+            const int k = int(idx/(std::size_t(N_[0])*N_[1]));
+            return {i - halo, j - halo, k - halo};
+        }
+
+        //- True for the halo layer
+        bool isHalo(int i, int j, int k) const
+        {
+            return
+                i < 0 || j < 0 || k < 0
+             || i >= n_[0] || j >= n_[1] || k >= n_[2];
+        }
+
+        std::ptrdiff_t offset(int q) const { return offset_[q]; }
+
+        std::vector<std::uint8_t>& flags() { return flag_; }
+        const std::vector<std::uint8_t>& flags() const { return flag_; }
+
+        std::vector<std::int16_t>& boundaryIds() { return boundaryId_; }
+        const std::vector<std::int16_t>& boundaryIds() const
+        {
+            return boundaryId_;
+        }
+
+        //- Current populations (post-collision of the last step)
+        double* f() { return f_[cur_].data(); }
+        const double* f() const { return f_[cur_].data(); }
+
+        //- The other copy (destination of the next step)
+        double* fNext() { return f_[1 - cur_].data(); }
+
+        void swap() { cur_ = 1 - cur_; }
+
+        bool hasForce() const { return !force_.empty(); }
+        std::vector<double>& force() { return force_; }
+        const std::vector<double>& force() const { return force_; }
+
+        //- Allocate (zeroed) per-node force storage
+        void enableForce();
+
+        //- Zero the per-node force
+        void clearForce();
+
+        std::size_t nFluid() const;
+
+        //- Bytes held per node (populations, flags, ids, forces)
+        double bytesPerNode() const;
+};
+
+} // End namespace lbm
+} // End namespace rbc
+
+#endif

@@ -1,0 +1,277 @@
+#include "Lattice.H"
+
+#include <stdexcept>
+#include <string>
+
+namespace rbc
+{
+namespace lbm
+{
+
+Lattice::Lattice
+(
+    const std::array<int, 3>& n,
+    const std::array<bool, 3>& periodic
+)
+:
+    n_(n),
+    periodic_(periodic)
+{
+    for (int a = 0; a < 3; ++a)
+    {
+        if (n[a] < 1)
+        {
+            throw std::invalid_argument
+            (
+                "Lattice: number of nodes along axis " + std::to_string(a)
+              + " is " + std::to_string(n[a]) + ", must be >= 1"
+            );
+        }
+    }
+    blocks_.emplace_back(std::array<int, 3>{0, 0, 0}, n);
+    buildHaloCopies();
+}
+
+
+std::array<int, 3> Lattice::wrap(std::array<int, 3> g) const
+{
+    for (int a = 0; a < 3; ++a)
+    {
+        if (periodic_[a])
+        {
+            g[a] = ((g[a] % n_[a]) + n_[a]) % n_[a];
+        }
+    }
+    return g;
+}
+
+
+bool Lattice::locate
+(
+    const std::array<int, 3>& g,
+    int& b,
+    std::size_t& idx
+) const
+{
+    for (int bi = 0; bi < int(blocks_.size()); ++bi)
+    {
+        const Block& B = blocks_[bi];
+        const auto& o = B.origin();
+        const auto& n = B.n();
+        if
+        (
+            g[0] >= o[0] && g[0] < o[0] + n[0]
+         && g[1] >= o[1] && g[1] < o[1] + n[1]
+         && g[2] >= o[2] && g[2] < o[2] + n[2]
+        )
+        {
+            b = bi;
+            idx = B.index(g[0] - o[0], g[1] - o[1], g[2] - o[2]);
+            return true;
+        }
+    }
+    return false;
+}
+
+
+void Lattice::buildHaloCopies()
+{
+    haloCopies_.clear();
+    for (int bi = 0; bi < int(blocks_.size()); ++bi)
+    {
+        const Block& B = blocks_[bi];
+        const auto& o = B.origin();
+        const auto& n = B.n();
+        for (int k = -1; k <= n[2]; ++k)
+        for (int j = -1; j <= n[1]; ++j)
+        for (int i = -1; i <= n[0]; ++i)
+        {
+            if (!B.isHalo(i, j, k)) continue;
+
+            const auto g = wrap({o[0] + i, o[1] + j, o[2] + k});
+            int sb = -1;
+            std::size_t sidx = 0;
+            if (!locate(g, sb, sidx)) continue;   // ghost outside domain
+
+            HaloCopy* hc = nullptr;
+            for (auto& c : haloCopies_)
+            {
+                if (c.dstBlock == bi && c.srcBlock == sb) hc = &c;
+            }
+            if (!hc)
+            {
+                haloCopies_.push_back(HaloCopy{bi, sb, {}, {}});
+                hc = &haloCopies_.back();
+            }
+            hc->dst.push_back(B.index(i, j, k));
+            hc->src.push_back(sidx);
+        }
+    }
+}
+
+
+void Lattice::setFlag(int i, int j, int k, NodeType t)
+{
+    Block& B = blocks_[0];
+    B.flags()[B.index(i, j, k)] = t;
+}
+
+
+NodeType Lattice::flag(int i, int j, int k) const
+{
+    const Block& B = blocks_[0];
+    return NodeType(B.flags()[B.index(i, j, k)]);
+}
+
+
+void Lattice::setBoundaryId(int i, int j, int k, int id)
+{
+    Block& B = blocks_[0];
+    B.boundaryIds()[B.index(i, j, k)] = std::int16_t(id);
+}
+
+
+int Lattice::boundaryId(int i, int j, int k) const
+{
+    const Block& B = blocks_[0];
+    return B.boundaryIds()[B.index(i, j, k)];
+}
+
+
+void Lattice::setAllFluid()
+{
+    for (Block& B : blocks_)
+    {
+        for (int k = 0; k < B.n()[2]; ++k)
+        for (int j = 0; j < B.n()[1]; ++j)
+        for (int i = 0; i < B.n()[0]; ++i)
+        {
+            B.flags()[B.index(i, j, k)] = FLUID;
+        }
+    }
+}
+
+
+void Lattice::finaliseGeometry()
+{
+    for (const HaloCopy& c : haloCopies_)
+    {
+        Block& D = blocks_[c.dstBlock];
+        const Block& S = blocks_[c.srcBlock];
+        for (std::size_t m = 0; m < c.dst.size(); ++m)
+        {
+            D.flags()[c.dst[m]] = S.flags()[c.src[m]];
+            D.boundaryIds()[c.dst[m]] = S.boundaryIds()[c.src[m]];
+        }
+    }
+}
+
+
+void Lattice::exchangeHalos()
+{
+    for (const HaloCopy& c : haloCopies_)
+    {
+        Block& D = blocks_[c.dstBlock];
+        const Block& S = blocks_[c.srcBlock];
+        double* fd = D.f();
+        const double* fs = S.f();
+        const std::size_t nd = D.nNodes();
+        const std::size_t ns = S.nNodes();
+        const std::size_t m = c.dst.size();
+        for (int q = 0; q < D3Q19::Q; ++q)
+        {
+            double* d = fd + q*nd;
+            const double* s = fs + q*ns;
+            for (std::size_t p = 0; p < m; ++p)
+            {
+                d[c.dst[p]] = s[c.src[p]];
+            }
+        }
+        if (D.hasForce() && S.hasForce())
+        {
+            for (int a = 0; a < 3; ++a)
+            {
+                for (std::size_t p = 0; p < m; ++p)
+                {
+                    D.force()[a*nd + c.dst[p]] = S.force()[a*ns + c.src[p]];
+                }
+            }
+        }
+    }
+}
+
+
+void Lattice::initialise(double rho, const std::array<double, 3>& u)
+{
+    for (Block& B : blocks_)
+    {
+        const std::size_t nn = B.nNodes();
+        for (int s = 0; s < 2; ++s)
+        {
+            double* f = (s == 0 ? B.f() : B.fNext());
+            for (std::size_t idx = 0; idx < nn; ++idx)
+            {
+                for (int q = 0; q < D3Q19::Q; ++q)
+                {
+                    f[q*nn + idx] =
+                        D3Q19::equilibrium(q, rho, u[0], u[1], u[2]);
+                }
+            }
+        }
+    }
+}
+
+
+std::size_t Lattice::nFluid() const
+{
+    std::size_t c = 0;
+    for (const Block& B : blocks_) c += B.nFluid();
+    return c;
+}
+
+
+double Lattice::totalMass() const
+{
+    double m = 0;
+    for (const Block& B : blocks_)
+    {
+        const std::size_t nn = B.nNodes();
+        for (int k = 0; k < B.n()[2]; ++k)
+        for (int j = 0; j < B.n()[1]; ++j)
+        for (int i = 0; i < B.n()[0]; ++i)
+        {
+            const std::size_t idx = B.index(i, j, k);
+            if (B.flags()[idx] != FLUID) continue;
+            for (int q = 0; q < D3Q19::Q; ++q) m += B.f()[q*nn + idx];
+        }
+    }
+    return m;
+}
+
+
+std::array<double, 3> Lattice::totalMomentum() const
+{
+    std::array<double, 3> p{0, 0, 0};
+    for (const Block& B : blocks_)
+    {
+        const std::size_t nn = B.nNodes();
+        for (int k = 0; k < B.n()[2]; ++k)
+        for (int j = 0; j < B.n()[1]; ++j)
+        for (int i = 0; i < B.n()[0]; ++i)
+        {
+            const std::size_t idx = B.index(i, j, k);
+            if (B.flags()[idx] != FLUID) continue;
+            for (int q = 0; q < D3Q19::Q; ++q)
+            {
+                const double fq = B.f()[q*nn + idx];
+                p[0] += D3Q19::cx[q]*fq;
+                p[1] += D3Q19::cy[q]*fq;
+                p[2] += D3Q19::cz[q]*fq;
+            }
+        }
+    }
+    return p;
+}
+
+} // End namespace lbm
+} // End namespace rbc

@@ -1,0 +1,198 @@
+#include "LbmSolver.H"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace rbc
+{
+namespace lbm
+{
+
+LbmSolver::LbmSolver
+(
+    Lattice& lattice,
+    std::unique_ptr<CollisionModel> collision
+)
+:
+    lattice_(lattice),
+    collision_(std::move(collision)),
+    g_{0, 0, 0},
+    step_(0)
+{}
+
+
+int LbmSolver::addBoundary(std::unique_ptr<BoundaryCondition> bc)
+{
+    boundaries_.push_back(std::move(bc));
+    return int(boundaries_.size()) - 1;
+}
+
+
+std::size_t LbmSolver::buildLinks()
+{
+    using L = D3Q19;
+    for (auto& bc : boundaries_) bc->clearLinks();
+
+    std::size_t nLinks = 0;
+    Block& B = lattice_.blocks()[0];
+    const auto& flag = B.flags();
+    const auto& id = B.boundaryIds();
+    const auto& n = B.n();
+
+    for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+    for (int i = 0; i < n[0]; ++i)
+    {
+        const std::size_t x = B.index(i, j, k);
+        if (flag[x] != FLUID) continue;
+
+        for (int q = 1; q < L::Q; ++q)
+        {
+            const std::size_t y = x + B.offset(q);
+            if (flag[y] == FLUID) continue;
+
+            int bid = id[y];
+            if (bid < 0)
+            {
+                // Corner node reached diagonally: take the face neighbours'
+                const int c[3] = {L::cx[q], L::cy[q], L::cz[q]};
+                int best = -1;
+                for (int a = 0; a < 3; ++a)
+                {
+                    if (c[a] == 0) continue;
+                    int d[3] = {0, 0, 0};
+                    d[a] = c[a];
+                    const std::size_t z = B.index(i + d[0], j + d[1], k + d[2]);
+                    if (flag[z] == FLUID || id[z] < 0) continue;
+                    if
+                    (
+                        best < 0
+                     || boundaries_[id[z]]->priority()
+                      < boundaries_[best]->priority()
+                    )
+                    {
+                        best = id[z];
+                    }
+                }
+                bid = best;
+            }
+            if (bid < 0 || bid >= int(boundaries_.size()))
+            {
+                const auto o = B.origin();
+                std::ostringstream os;
+                os  << "lattice node (" << o[0] + i + L::cx[q] << ' '
+                    << o[1] + j + L::cy[q] << ' ' << o[2] + k + L::cz[q]
+                    << ") is solid next to fluid node (" << o[0] + i << ' '
+                    << o[1] + j << ' ' << o[2] + k
+                    << ") but has no boundary condition";
+                throw std::runtime_error(os.str());
+            }
+            boundaries_[bid]->addLink(x, q, y);
+            ++nLinks;
+        }
+    }
+    return nLinks;
+}
+
+
+void LbmSolver::step()
+{
+    lattice_.exchangeHalos();
+    for (Block& B : lattice_.blocks())
+    {
+        for (const auto& bc : boundaries_) bc->fill(B, g_);
+        collision_->streamCollide(B, g_);
+    }
+    ++step_;
+}
+
+
+std::vector<std::array<double, 3>> LbmSolver::stepWithForces()
+{
+    std::vector<std::array<double, 3>> F(boundaries_.size(), {0, 0, 0});
+    lattice_.exchangeHalos();
+    for (Block& B : lattice_.blocks())
+    {
+        for (std::size_t b = 0; b < boundaries_.size(); ++b)
+        {
+            boundaries_[b]->fill(B, g_);
+            const auto Fb = boundaries_[b]->force(B);
+            for (int a = 0; a < 3; ++a) F[b][a] += Fb[a];
+        }
+        collision_->streamCollide(B, g_);
+    }
+    ++step_;
+    return F;
+}
+
+
+void LbmSolver::moments
+(
+    int i, int j, int k,
+    double& rho,
+    std::array<double, 3>& u
+) const
+{
+    const Block& B = lattice_.blocks()[0];
+    nodeMoments(B, B.index(i, j, k), g_, rho, u);
+}
+
+
+LbmSolver::Health LbmSolver::checkHealth
+(
+    double rhoLow,
+    double rhoHigh,
+    double uLimit
+) const
+{
+    Health h{true, std::numeric_limits<double>::max(), 0, 0, {0, 0, 0}, ""};
+    const Block& B = lattice_.blocks()[0];
+    const auto& n = B.n();
+    for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+    for (int i = 0; i < n[0]; ++i)
+    {
+        const std::size_t x = B.index(i, j, k);
+        if (B.flags()[x] != FLUID) continue;
+        double rho;
+        std::array<double, 3> u;
+        nodeMoments(B, x, g_, rho, u);
+        const double um = std::sqrt(u[0]*u[0] + u[1]*u[1] + u[2]*u[2]);
+        const std::array<int, 3> g
+            {B.origin()[0] + i, B.origin()[1] + j, B.origin()[2] + k};
+        if (!std::isfinite(rho) || !std::isfinite(um))
+        {
+            h.ok = false;
+            h.where = g;
+            h.reason = "not-a-number in density or velocity";
+            return h;
+        }
+        if (rho < h.rhoMin) h.rhoMin = rho;
+        if (rho > h.rhoMax) h.rhoMax = rho;
+        if (um > h.uMax) h.uMax = um;
+        if (h.ok && (rho < rhoLow || rho > rhoHigh))
+        {
+            h.ok = false;
+            h.where = g;
+            std::ostringstream os;
+            os  << "lattice density " << rho << " outside ["
+                << rhoLow << ", " << rhoHigh << ']';
+            h.reason = os.str();
+        }
+        if (h.ok && um > uLimit)
+        {
+            h.ok = false;
+            h.where = g;
+            std::ostringstream os;
+            os  << "lattice velocity " << um << " above " << uLimit
+                << " (Mach " << um/std::sqrt(D3Q19::cs2) << ')';
+            h.reason = os.str();
+        }
+    }
+    return h;
+}
+
+} // End namespace lbm
+} // End namespace rbc

@@ -1,0 +1,51 @@
+# rbcLbmFoam test suite (ctest). Configured and run by ./Alltest.
+#
+#   unit/        identities to rounding (lattice, collisions, forcing, walls)
+#   validation/  analytic flows with stated tolerances, convergence order
+#   tutorials    the OpenFOAM cases end to end (need the wmake build)
+cmake_minimum_required(VERSION 3.16)
+project(rbcLbmFoamTests CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native")
+
+find_package(GTest REQUIRED)
+find_package(OpenMP REQUIRED)
+
+set(RBC_SRC ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+
+# The lattice-Boltzmann core, built straight from its sources: it has no
+# OpenFOAM dependency. Shared, so that the self-registering models stay.
+file(GLOB_RECURSE LBM_SOURCES ${RBC_SRC}/lbm/*.C)
+add_library(rbcLbmCore SHARED ${LBM_SOURCES})
+target_include_directories(rbcLbmCore PUBLIC
+    ${RBC_SRC}/lbm/lattice ${RBC_SRC}/lbm/collision
+    ${RBC_SRC}/lbm/boundary ${RBC_SRC}/lbm/solver)
+target_link_libraries(rbcLbmCore PUBLIC OpenMP::OpenMP_CXX)
+
+enable_testing()
+
+function(rbc_gtest name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} rbcLbmCore GTest::gtest GTest::gtest_main)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+endfunction()
+
+rbc_gtest(unitLattice unit/testLattice.C)
+rbc_gtest(unitCollision unit/testCollision.C)
+rbc_gtest(unitBoundary unit/testBoundary.C)
+rbc_gtest(validationPoiseuille validation/testPoiseuille.C)
+rbc_gtest(validationDuct validation/testDuct.C)
+set_tests_properties(validationPoiseuille validationDuct PROPERTIES LABELS validation)
+
+# End-to-end OpenFOAM tutorials (need the environment from etc/bashrc and
+# a built solver); enabled by ./Alltest
+option(RBC_TUTORIAL_TESTS "Run the tutorial cases" OFF)
+if(RBC_TUTORIAL_TESTS)
+    add_subdirectory(tutorials)
+endif()

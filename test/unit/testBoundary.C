@@ -1,0 +1,191 @@
+// Boundary conditions: conservation by bounce-back walls, link building,
+// moving-wall momentum, steady mass balance of inlet and outlet.
+#include "Lattice.H"
+#include "LbmSolver.H"
+
+#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
+
+using namespace rbc::lbm;
+
+namespace
+{
+
+// Box of n^3 fluid nodes enclosed by one wall patch in the ghost layer
+void closedBox(Lattice& lat, int wallId)
+{
+    const auto n = lat.n();
+    for (int k = -1; k <= n[2]; ++k)
+    for (int j = -1; j <= n[1]; ++j)
+    for (int i = -1; i <= n[0]; ++i)
+    {
+        const bool inside =
+            i >= 0 && j >= 0 && k >= 0 && i < n[0] && j < n[1] && k < n[2];
+        lat.setFlag(i, j, k, inside ? FLUID : SOLID);
+        if (!inside) lat.setBoundaryId(i, j, k, wallId);
+    }
+    lat.finaliseGeometry();
+}
+
+}
+
+TEST(Boundary, BounceBackConservesMass)
+{
+    // Closed box, random initial state, with and without a body force:
+    // mass is conserved to rounding for any number of steps
+    for (const char* model : {"BGK", "TRT"})
+    {
+        Lattice lat({7, 6, 5});
+        LbmSolver s(lat, CollisionModel::New(model, {{"tau", 0.6}}));
+        const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
+        closedBox(lat, wall);
+        lat.initialise(1.0, {0, 0, 0});
+        std::mt19937 gen(1);
+        std::uniform_real_distribution<double> d(-1e-3, 1e-3);
+        Block& B = lat.blocks()[0];
+        for (std::size_t m = 0; m < D3Q19::Q*B.nNodes(); ++m) B.f()[m] += 0.02*d(gen);
+        EXPECT_GT(s.buildLinks(), 0u);
+        s.setBodyForce({1e-5, 0, -1e-5});
+        const double m0 = lat.totalMass();
+        for (int n = 0; n < 500; ++n) s.step();
+        EXPECT_NEAR(lat.totalMass()/m0, 1.0, 1e-13) << model;
+        const auto h = s.checkHealth();
+        EXPECT_TRUE(h.ok) << h.reason;
+    }
+}
+
+TEST(Boundary, WallAtRestHoldsFluidAtRest)
+{
+    // A closed box at rest stays at rest exactly (no spurious currents)
+    Lattice lat({5, 5, 5});
+    LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.9}}));
+    closedBox(lat, s.addBoundary(BoundaryCondition::New("bounceBack", "walls")));
+    lat.initialise(1.0, {0, 0, 0});
+    s.buildLinks();
+    for (int n = 0; n < 100; ++n) s.step();
+    double rho;
+    std::array<double, 3> u;
+    for (int k = 0; k < 5; ++k)
+        for (int i = 0; i < 5; ++i)
+        {
+            s.moments(i, 2, k, rho, u);
+            EXPECT_NEAR(rho, 1.0, 1e-14);
+            EXPECT_NEAR(std::abs(u[0]) + std::abs(u[1]) + std::abs(u[2]), 0, 1e-15);
+        }
+}
+
+TEST(Boundary, MovingLidDrivesFlowAndLinksAreComplete)
+{
+    // Lid-driven box: all links assigned (corner nodes resolved by
+    // priority: the wall wins over the lid), the fluid next to the lid
+    // moves with it, and the lid feels a drag opposing its motion.
+    const int n = 8;
+    Lattice lat({n, n, n});
+    LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.8}}));
+    const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
+    const int lid = s.addBoundary(BoundaryCondition::New("velocityBounceBack", "lid"));
+    s.boundary(lid).setUniformValue({0.05, 0, 0});
+    for (int k = -1; k <= n; ++k)
+    for (int j = -1; j <= n; ++j)
+    for (int i = -1; i <= n; ++i)
+    {
+        const bool inside = i >= 0 && j >= 0 && k >= 0 && i < n && j < n && k < n;
+        lat.setFlag(i, j, k, inside ? FLUID : SOLID);
+        // face ghosts only: edges and corners left unassigned on purpose
+        const int nOut = (i < 0 || i >= n) + (j < 0 || j >= n) + (k < 0 || k >= n);
+        if (nOut == 1) lat.setBoundaryId(i, j, k, (j == n) ? lid : wall);
+    }
+    lat.finaliseGeometry();
+    lat.initialise(1.0, {0, 0, 0});
+    const std::size_t nLinks = s.buildLinks();
+    EXPECT_EQ(nLinks, s.boundary(wall).links().size() + s.boundary(lid).links().size());
+    // Every upward link of the top layer belongs to the lid, diagonal
+    // ones into its edges included (n^2 nodes, 5 upward links each)
+    for (const auto& l : s.boundary(lid).links())
+    {
+        EXPECT_EQ(D3Q19::cy[l.q], 1);
+    }
+    EXPECT_EQ(s.boundary(lid).links().size(), std::size_t(5*n*n));
+    std::vector<std::array<double, 3>> F;
+    for (int t = 0; t < 3000; ++t) F = s.stepWithForces();
+    double rho;
+    std::array<double, 3> u;
+    s.moments(n/2, n - 1, n/2, rho, u);
+    EXPECT_GT(u[0], 0.02);     // node half a spacing below the lid
+    EXPECT_LT(u[0], 0.05);
+    EXPECT_LT(F[lid][0], 0);   // drag on the lid opposes its motion
+    // Steady state: the walls take the lid's momentum (force balance, 1%)
+    EXPECT_NEAR(F[lid][0] + F[wall][0], 0, 0.01*std::abs(F[lid][0]));
+}
+
+TEST(Boundary, MissingBoundaryIsAnError)
+{
+    Lattice lat({4, 4, 4});
+    LbmSolver s(lat, CollisionModel::New("BGK", {{"tau", 0.8}}));
+    lat.setAllFluid();
+    lat.finaliseGeometry();
+    EXPECT_THROW(s.buildLinks(), std::runtime_error);
+    EXPECT_THROW(BoundaryCondition::New("slip", "top"), std::invalid_argument);
+}
+
+TEST(Boundary, InletOutletMassBalance)
+{
+    // Duct with velocity inlet (x = 0) and pressure outlet (x = L): in the
+    // steady state the mass flux through every cross section equals the
+    // inlet's, to 1e-6 of it (the tolerance of the steady-state stop).
+    const int nx = 24, ny = 8, nz = 8;
+    Lattice lat({nx, ny, nz});
+    LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.8}}));
+    const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
+    const int in = s.addBoundary(BoundaryCondition::New("velocityBounceBack", "inlet"));
+    const int out = s.addBoundary(BoundaryCondition::New("pressureAntiBounceBack", "outlet"));
+    const double U = 0.01;
+    s.boundary(in).setUniformValue({U, 0, 0});
+    s.boundary(out).setUniformValue({1.0, 0, 0});
+    for (int k = -1; k <= nz; ++k)
+    for (int j = -1; j <= ny; ++j)
+    for (int i = -1; i <= nx; ++i)
+    {
+        const bool inside = i >= 0 && j >= 0 && k >= 0 && i < nx && j < ny && k < nz;
+        lat.setFlag(i, j, k, inside ? FLUID : SOLID);
+        if (inside) continue;
+        // face ghosts carry their patch; edges are resolved by priority
+        const bool endX = i < 0 || i >= nx;
+        const bool side = j < 0 || j >= ny || k < 0 || k >= nz;
+        if (endX && side) continue;
+        lat.setBoundaryId(i, j, k, side ? wall : (i < 0 ? in : out));
+    }
+    lat.finaliseGeometry();
+    lat.initialise(1.0, {0, 0, 0});
+    s.buildLinks();
+
+    auto flux = [&](int i)
+    {
+        double q = 0, rho;
+        std::array<double, 3> u;
+        for (int k = 0; k < nz; ++k)
+            for (int j = 0; j < ny; ++j)
+            {
+                s.moments(i, j, k, rho, u);
+                q += rho*u[0];
+            }
+        return q;
+    };
+    double prev = 0;
+    for (int t = 0; t < 40000; ++t)
+    {
+        s.step();
+        if (t % 500 == 0)
+        {
+            const double q = flux(nx/2);
+            if (std::abs(q - prev) < 1e-9*std::abs(q)) break;
+            prev = q;
+        }
+    }
+    const double qIn = U*ny*nz;
+    for (int i : {0, nx/2, nx - 1})
+    {
+        EXPECT_NEAR(flux(i)/qIn, 1.0, 1e-6) << "section " << i;
+    }
+}

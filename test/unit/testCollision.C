@@ -1,0 +1,179 @@
+// Collision models: exact mass conservation, momentum change equal to the
+// force (Guo), force moments, selection and bad input.
+#include "BGK.H"
+#include "TRT.H"
+#include "Lattice.H"
+#include "LbmSolver.H"
+
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace rbc::lbm;
+
+namespace
+{
+
+template<class Model>
+void checkConservation(const Model& m)
+{
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> d(-0.01, 0.01);
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        double f[19];
+        const double u0[3] = {d(gen), d(gen), d(gen)};
+        for (int q = 0; q < 19; ++q)
+        {
+            f[q] = D3Q19::equilibrium(q, 1.0 + d(gen), u0[0], u0[1], u0[2])
+                 + 0.01*D3Q19::w[q]*d(gen);
+        }
+        const double F[3] = {d(gen)*0.1, d(gen)*0.1, d(gen)*0.1};
+        double rho = 0, mom[3] = {0, 0, 0};
+        for (int q = 0; q < 19; ++q)
+        {
+            rho += f[q];
+            mom[0] += D3Q19::cx[q]*f[q];
+            mom[1] += D3Q19::cy[q]*f[q];
+            mom[2] += D3Q19::cz[q]*f[q];
+        }
+        const double u[3] =
+            {(mom[0] + 0.5*F[0])/rho, (mom[1] + 0.5*F[1])/rho, (mom[2] + 0.5*F[2])/rho};
+        m.collide(f, rho, u, F);
+        double rho2 = 0, mom2[3] = {0, 0, 0};
+        for (int q = 0; q < 19; ++q)
+        {
+            rho2 += f[q];
+            mom2[0] += D3Q19::cx[q]*f[q];
+            mom2[1] += D3Q19::cy[q]*f[q];
+            mom2[2] += D3Q19::cz[q]*f[q];
+        }
+        // Mass: exactly; momentum changes by exactly F (Guo). Rounding of
+        // 19 O(1) terms: 1e-15.
+        EXPECT_NEAR(rho2, rho, 2e-15);
+        for (int a = 0; a < 3; ++a) EXPECT_NEAR(mom2[a] - mom[a], F[a], 2e-15);
+    }
+}
+
+template<class Model>
+void checkEquilibriumFixedPoint(const Model& m)
+{
+    // At F = 0, the equilibrium is a fixed point of the collision
+    const double u[3] = {0.02, 0.01, -0.03};
+    double f[19], f0[19];
+    for (int q = 0; q < 19; ++q)
+        f[q] = f0[q] = D3Q19::equilibrium(q, 1.01, u[0], u[1], u[2]);
+    const double F[3] = {0, 0, 0};
+    m.collide(f, 1.01, u, F);
+    for (int q = 0; q < 19; ++q) EXPECT_NEAR(f[q], f0[q], 1e-16);
+}
+
+}
+
+TEST(Collision, BGKConservesMassAndMomentum)
+{
+    for (double tau : {0.51, 0.8, 1.0, 2.5})
+    {
+        BGK m({{"tau", tau}});
+        checkConservation(m);
+        checkEquilibriumFixedPoint(m);
+    }
+}
+
+TEST(Collision, TRTConservesMassAndMomentum)
+{
+    for (double tau : {0.51, 0.8, 1.0, 2.5})
+    {
+        for (double magic : {3.0/16.0, 0.25, 1.0/12.0})
+        {
+            TRT m({{"tau", tau}, {"magic", magic}});
+            checkConservation(m);
+            checkEquilibriumFixedPoint(m);
+        }
+    }
+}
+
+TEST(Collision, TRTWithSymmetricMagicIsBGK)
+{
+    // Lambda = (tau - 1/2)^2 gives tau- = tau: TRT reduces to BGK
+    const double tau = 0.8;
+    TRT t({{"tau", tau}, {"magic", (tau - 0.5)*(tau - 0.5)}});
+    BGK b({{"tau", tau}});
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> d(0.0, 0.1);
+    double f1[19], f2[19];
+    for (int q = 0; q < 19; ++q) f1[q] = f2[q] = d(gen);
+    const double u[3] = {0.01, 0.02, 0.03}, F[3] = {1e-3, -2e-3, 5e-4};
+    t.collide(f1, 1.0, u, F);
+    b.collide(f2, 1.0, u, F);
+    for (int q = 0; q < 19; ++q) EXPECT_NEAR(f1[q], f2[q], 1e-15);
+}
+
+TEST(Collision, GuoForceMoments)
+{
+    // The Guo source S_i = w_i[3(e-u) + 9(e.u)e].F: zeroth moment 0, first
+    // moment F, second moment u F + F u (Guo et al. 2002, Eq. 20)
+    const double u[3] = {0.05, -0.03, 0.02}, F[3] = {0.01, 0.02, -0.015};
+    double m0 = 0, m1[3] = {0, 0, 0}, m2[3][3] = {};
+    const int* cc[3] = {D3Q19::cx, D3Q19::cy, D3Q19::cz};
+    for (int q = 0; q < 19; ++q)
+    {
+        const double eu = cc[0][q]*u[0] + cc[1][q]*u[1] + cc[2][q]*u[2];
+        const double eF = cc[0][q]*F[0] + cc[1][q]*F[1] + cc[2][q]*F[2];
+        const double uF = u[0]*F[0] + u[1]*F[1] + u[2]*F[2];
+        const double S = D3Q19::w[q]*(3.0*(eF - uF) + 9.0*eu*eF);
+        m0 += S;
+        for (int a = 0; a < 3; ++a)
+        {
+            m1[a] += S*cc[a][q];
+            for (int b = 0; b < 3; ++b) m2[a][b] += S*cc[a][q]*cc[b][q];
+        }
+    }
+    EXPECT_NEAR(m0, 0, 1e-16);
+    for (int a = 0; a < 3; ++a)
+    {
+        EXPECT_NEAR(m1[a], F[a], 1e-16);
+        for (int b = 0; b < 3; ++b)
+            EXPECT_NEAR(m2[a][b], u[a]*F[b] + F[a]*u[b], 1e-16);
+    }
+}
+
+TEST(Collision, SelectionAndBadInput)
+{
+    auto m = CollisionModel::New("TRT", {{"tau", 0.9}});
+    EXPECT_EQ(m->type(), "TRT");
+    EXPECT_NEAR(m->nu(), 0.4/3.0, 1e-15);
+    EXPECT_EQ(CollisionModel::New("BGK", {{"tau", 0.9}})->type(), "BGK");
+    EXPECT_THROW(CollisionModel::New("MRT", {{"tau", 0.9}}), std::invalid_argument);
+    EXPECT_THROW(CollisionModel::New("BGK", {{"tau", 0.5}}), std::invalid_argument);
+    EXPECT_THROW(CollisionModel::New("TRT", {{"tau", 0.49}}), std::invalid_argument);
+    EXPECT_THROW(CollisionModel::New("TRT", {}), std::invalid_argument);
+    EXPECT_THROW(CollisionModel::New("TRT", {{"tau", 0.8}, {"magic", -1.0}}),
+                 std::invalid_argument);
+}
+
+TEST(Collision, PeriodicBoxBodyForceMomentum)
+{
+    // Fully periodic box: each step adds exactly N g of momentum and keeps
+    // the mass; uniform flow stays uniform.
+    Lattice lat({6, 5, 4}, {true, true, true});
+    lat.setAllFluid();
+    lat.finaliseGeometry();
+    lat.initialise(1.0, {0.01, 0.0, -0.005});
+    LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.7}}));
+    const std::array<double, 3> g{1e-5, 2e-6, 0};
+    s.setBodyForce(g);
+    const double N = 6*5*4;
+    const auto p0 = lat.totalMomentum();
+    const double m0 = lat.totalMass();
+    for (int n = 0; n < 100; ++n) s.step();
+    const auto p1 = lat.totalMomentum();
+    EXPECT_NEAR(lat.totalMass(), m0, 1e-12);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(p1[a] - p0[a], 100*N*g[a], 1e-12);
+    double rho;
+    std::array<double, 3> u, u2;
+    s.moments(0, 0, 0, rho, u);
+    s.moments(5, 4, 3, rho, u2);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(u[a], u2[a], 1e-15);
+    // Half-force velocity after 100 steps: u0 + 99.5 g (rho = 1)
+    EXPECT_NEAR(u[0], 0.01 + 99.5*g[0], 1e-13);
+}

@@ -1,0 +1,112 @@
+// Body-force driven plane Poiseuille flow between halfway bounce-back walls
+// (MODEL.md section 2): u(y) = g y (H - y)/(2 nu), y from the wall, node j
+// at y = j + 1/2. With halfway bounce-back the lattice solution is this
+// parabola plus a uniform slip u_s = (16 Lambda - 3) g/(24 nu).
+#include "flowHelpers.H"
+
+#include <gtest/gtest.h>
+#include <cstdio>
+#include <vector>
+
+using namespace rbcTest;
+
+namespace
+{
+
+struct Result
+{
+    double l2;      //!< relative L2 error against the no-slip parabola
+    double l2Slip;  //!< ... against parabola + predicted slip
+    long steps;
+};
+
+Result poiseuille(const std::string& model, double tau, double magic, int H)
+{
+    Lattice lat({1, H, 1}, {true, false, true});
+    Options o{{"tau", tau}};
+    if (model == "TRT") o["magic"] = magic;
+    LbmSolver s(lat, CollisionModel::New(model, o));
+    periodicChannel(lat, s.addBoundary(BoundaryCondition::New("bounceBack", "walls")));
+    lat.initialise(1.0, {0, 0, 0});
+    s.buildLinks();
+
+    const double nu = (tau - 0.5)/3.0;
+    const double uMax = 0.01;
+    const double g = 8.0*nu*uMax/(H*H);
+    s.setBodyForce({g, 0, 0});
+
+    auto sumU = [&]
+    {
+        double su = 0, rho;
+        std::array<double, 3> u;
+        for (int j = 0; j < H; ++j) { s.moments(0, j, 0, rho, u); su += u[0]; }
+        return su;
+    };
+    Result r{0, 0, runToSteady(s, sumU, 1e-12)};
+
+    const double Lam = (model == "TRT") ? magic : (tau - 0.5)*(tau - 0.5);
+    const double us = (16.0*Lam - 3.0)*g/(24.0*nu);
+    double e = 0, eS = 0, n = 0;
+    for (int j = 0; j < H; ++j)
+    {
+        double rho;
+        std::array<double, 3> u;
+        s.moments(0, j, 0, rho, u);
+        const double y = j + 0.5;
+        const double ua = g*y*(H - y)/(2.0*nu);
+        e += (u[0] - ua)*(u[0] - ua);
+        eS += (u[0] - ua - us)*(u[0] - ua - us);
+        n += ua*ua;
+    }
+    r.l2 = std::sqrt(e/n);
+    r.l2Slip = std::sqrt(eS/n);
+    return r;
+}
+
+}
+
+TEST(Poiseuille, TRTMagicIsExact)
+{
+    // Lambda = 3/16: walls exactly midway for any tau; the parabola is
+    // reproduced to the steady-state tolerance. Asserted below 1e-3 (the
+    // issue's bound); measured values are printed (about 1e-10).
+    for (double tau : {0.55, 0.8, 1.2, 2.0})
+    {
+        const Result r = poiseuille("TRT", tau, 3.0/16.0, 16);
+        std::printf("TRT 3/16 tau %.2f H 16: L2 %.3e (%ld steps)\n", tau, r.l2, r.steps);
+        EXPECT_LT(r.l2, 1e-3);
+        EXPECT_LT(r.l2, 1e-8);   // exactness of the magic parameter
+    }
+}
+
+TEST(Poiseuille, BGKSlipAsPredicted)
+{
+    // BGK: a tau-dependent slip; the profile minus the predicted slip
+    // matches the parabola to 1e-8, while the no-slip error is the slip's
+    for (double tau : {0.6, 0.8, 1.5})
+    {
+        const Result r = poiseuille("BGK", tau, 0, 16);
+        std::printf("BGK tau %.2f H 16: L2 no-slip %.3e, with slip %.3e\n",
+                    tau, r.l2, r.l2Slip);
+        EXPECT_LT(r.l2Slip, 1e-8);
+    }
+    // and tau = 1/2 + sqrt(3)/4 is BGK's own magic value
+    EXPECT_LT(poiseuille("BGK", 0.5 + std::sqrt(3.0)/4.0, 0, 16).l2, 1e-8);
+}
+
+TEST(Poiseuille, SecondOrderConvergence)
+{
+    // Diffusive scaling (fixed tau, dt ~ dx^2) at a non-magic TRT
+    // parameter (Lambda = 1/4, BGK's value at tau = 1): the error is the
+    // wall slip, O(dx^2). Order from three resolutions >= 1.9.
+    std::vector<int> Hs{8, 16, 32};
+    std::vector<double> err;
+    for (int H : Hs) err.push_back(poiseuille("TRT", 1.0, 0.25, H).l2);
+    for (std::size_t i = 0; i + 1 < Hs.size(); ++i)
+    {
+        const double order = std::log(err[i]/err[i + 1])/std::log(2.0);
+        std::printf("H %d -> %d: L2 %.3e -> %.3e, order %.3f\n",
+                    Hs[i], Hs[i + 1], err[i], err[i + 1], order);
+        EXPECT_GE(order, 1.9);
+    }
+}
