@@ -20,7 +20,12 @@ set(RBC_SRC ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 
 # The lattice-Boltzmann core, built straight from its sources: it has no
 # OpenFOAM dependency. Shared, so that the self-registering models stay.
-file(GLOB_RECURSE LBM_SOURCES ${RBC_SRC}/lbm/*.C)
+# The source list is wmake's src/lbm/Make/files: one list for both builds.
+file(STRINGS ${RBC_SRC}/lbm/Make/files LBM_FILES REGEX "\\.C$")
+set(LBM_SOURCES)
+foreach(f ${LBM_FILES})
+    list(APPEND LBM_SOURCES ${RBC_SRC}/lbm/${f})
+endforeach()
 add_library(rbcLbmCore SHARED ${LBM_SOURCES})
 target_include_directories(rbcLbmCore PUBLIC
     ${RBC_SRC}/lbm/lattice ${RBC_SRC}/lbm/collision

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <algorithm>
 #include <random>
+#include <string>
 
 using namespace rbc::lbm;
 
@@ -187,5 +189,73 @@ TEST(Boundary, InletOutletMassBalance)
     for (int i : {0, nx/2, nx - 1})
     {
         EXPECT_NEAR(flux(i)/qIn, 1.0, 1e-6) << "section " << i;
+    }
+}
+
+TEST(Boundary, DevelopedOutflowIsUndisturbed)
+{
+    // Plane channel (periodic in z) fed with the developed parabola: with
+    // the non-equilibrium-extrapolation outlet the profile at the last node
+    // equals the one mid-channel (1e-3) and the pressure falls linearly to
+    // p_b = 0 at the outlet face (the last node holds half a gradient step,
+    // 2%). Anti-bounce-back, for comparison, disturbs the last nodes by a
+    // few percent (printed).
+    for (const char* outlet : {"pressureNonEquilibrium", "pressureAntiBounceBack"})
+    {
+        const int nx = 48, ny = 16;
+        Lattice lat({nx, ny, 1}, {false, false, true});
+        LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.95}}));
+        const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
+        const int in = s.addBoundary(BoundaryCondition::New("velocityBounceBack", "inlet"));
+        const int out = s.addBoundary(BoundaryCondition::New(outlet, "outlet"));
+        s.boundary(out).setUniformValue({1.0, 0, 0});
+        const double U = 1e-3;
+        for (int k = -1; k <= 1; ++k)
+        for (int j = -1; j <= ny; ++j)
+        for (int i = -1; i <= nx; ++i)
+        {
+            const bool inside = i >= 0 && j >= 0 && i < nx && j < ny;
+            lat.setFlag(i, j, k, inside && k == 0 ? FLUID : SOLID);
+            if (inside) continue;
+            const bool endX = i < 0 || i >= nx, side = j < 0 || j >= ny;
+            if (endX && side) continue;
+            const int id = side ? wall : (i < 0 ? in : out);
+            lat.setBoundaryId(i, j, k, id);
+            if (id == in)
+            {
+                const double y = j + 0.5;
+                s.boundary(in).setGhostValue
+                (
+                    lat.blocks()[0].index(i, j, k),
+                    {1.5*U*4*y*(ny - y)/(ny*ny), 0, 0}
+                );
+            }
+        }
+        lat.finaliseGeometry();
+        lat.initialise(1.0, {0, 0, 0});
+        s.buildLinks();
+        for (int t = 0; t < 20000; ++t) s.step();
+
+        double maxDev = 0, rho;
+        std::array<double, 3> u, um;
+        for (int j = 0; j < ny; ++j)
+        {
+            s.moments(nx - 1, j, 0, rho, u);
+            s.moments(nx/2, j, 0, rho, um);
+            maxDev = std::max(maxDev, std::abs(u[0] - um[0])/(1.5*U));
+        }
+        double r1, r2, rL;
+        s.moments(nx/2 - 6, ny/2, 0, r1, u);
+        s.moments(nx/2 + 6, ny/2, 0, r2, u);
+        s.moments(nx - 1, ny/2, 0, rL, u);
+        const double grad = (r1 - r2)/3.0/12.0;      // dp/dx per node
+        const double pLast = (rL - 1.0)/3.0;         // expected grad/2
+        std::printf("%s: outlet profile deviation %.3e, last-node p %.4e vs %.4e\n",
+                    outlet, maxDev, pLast, 0.5*grad);
+        if (std::string(outlet) == "pressureNonEquilibrium")
+        {
+            EXPECT_LT(maxDev, 1e-3);
+            EXPECT_NEAR(pLast, 0.5*grad, 0.02*grad);
+        }
     }
 }

@@ -15,12 +15,22 @@ BoundaryCondition::BoundaryCondition(const std::string& name)
 {}
 
 
-void BoundaryCondition::addLink(std::size_t node, int q, std::size_t ghost)
+void BoundaryCondition::addLink
+(
+    std::size_t node,
+    int q,
+    std::size_t valueGhost,
+    std::size_t source
+)
 {
-    auto it = ghostValue_.find(ghost);
+    auto it = ghostValue_.find(valueGhost);
     links_.push_back
     (
-        BoundaryLink{node, q, it == ghostValue_.end() ? uniformValue_ : it->second}
+        BoundaryLink
+        {
+            node, q, it == ghostValue_.end() ? uniformValue_ : it->second,
+            source
+        }
     );
 }
 

@@ -51,6 +51,13 @@ struct BoundaryLink
     std::size_t node;       //!< fluid node (block-local index)
     int q;                  //!< direction from the fluid node to the wall
     std::array<double, 3> value;    //!< velocity (or density in [0])
+
+    //- Fluid node facing the solid node across the boundary (the solid
+    //  node minus its normal step); equals `node` for links normal to the
+    //  boundary. Open boundaries extrapolate its state: for a diagonal
+    //  link `node` is one spacing off sideways, which on a sheared outflow
+    //  is a first-order error of several percent near the walls.
+    std::size_t source;
 };
 
 class BoundaryCondition
@@ -93,7 +100,16 @@ public:
 
     void clearLinks() { links_.clear(); }
 
-    void addLink(std::size_t node, int q, std::size_t ghost);
+    //- Add the link from fluid node `node` along q; its value is that of
+    //  ghost node `valueGhost` (the solid node or, for an edge reached
+    //  diagonally, the face neighbour it was resolved from)
+    void addLink
+    (
+        std::size_t node,
+        int q,
+        std::size_t valueGhost,
+        std::size_t source
+    );
 
     const std::vector<BoundaryLink>& links() const { return links_; }
 

@@ -21,7 +21,7 @@ public:
 
     std::string type() const override { return "bounceBack"; }
 
-    int priority() const override { return 2; }
+    int priority() const override { return 1; }
 
     void fill(Block& b, const std::array<double, 3>&) const override
     {

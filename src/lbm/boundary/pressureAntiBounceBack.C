@@ -25,7 +25,7 @@ public:
 
     std::string type() const override { return "pressureAntiBounceBack"; }
 
-    int priority() const override { return 0; }
+    int priority() const override { return 2; }
 
     void fill(Block& b, const std::array<double, 3>& g) const override
     {
@@ -42,7 +42,7 @@ public:
             const int q = l.q;
             double rho;
             std::array<double, 3> u;
-            nodeMoments(b, l.node, g, rho, u);
+            nodeMoments(b, l.source, g, rho, u);
             const double eu = L::cx[q]*u[0] + L::cy[q]*u[1] + L::cz[q]*u[2];
             const double uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
             const std::size_t y = l.node + b.offset(q);

@@ -24,7 +24,7 @@ public:
 
     std::string type() const override { return "velocityBounceBack"; }
 
-    int priority() const override { return 1; }
+    int priority() const override { return 0; }
 
     void fill(Block& b, const std::array<double, 3>&) const override
     {

@@ -54,11 +54,13 @@ std::size_t LbmSolver::buildLinks()
             if (flag[y] == FLUID) continue;
 
             int bid = id[y];
+            std::size_t valueNode = y;
             if (bid < 0)
             {
                 // Corner node reached diagonally: take the face neighbours'
                 const int c[3] = {L::cx[q], L::cy[q], L::cz[q]};
                 int best = -1;
+                std::size_t bestNode = y;
                 for (int a = 0; a < 3; ++a)
                 {
                     if (c[a] == 0) continue;
@@ -74,9 +76,11 @@ std::size_t LbmSolver::buildLinks()
                     )
                     {
                         best = id[z];
+                        bestNode = z;
                     }
                 }
                 bid = best;
+                valueNode = bestNode;   // wall velocity, density of that face
             }
             if (bid < 0 || bid >= int(boundaries_.size()))
             {
@@ -89,7 +93,25 @@ std::size_t LbmSolver::buildLinks()
                     << ") but has no boundary condition";
                 throw std::runtime_error(os.str());
             }
-            boundaries_[bid]->addLink(x, q, y);
+            // Fluid node facing y across the boundary: y less one axis step
+            std::size_t source = x;
+            {
+                const int c[3] = {L::cx[q], L::cy[q], L::cz[q]};
+                int nNonZero = 0;
+                for (int a = 0; a < 3; ++a) nNonZero += (c[a] != 0);
+                if (nNonZero > 1)
+                {
+                    for (int a = 0; a < 3; ++a)
+                    {
+                        if (c[a] == 0) continue;
+                        int d[3] = {c[0], c[1], c[2]};
+                        d[a] = 0;
+                        const std::size_t z = B.index(i + d[0], j + d[1], k + d[2]);
+                        if (flag[z] == FLUID) { source = z; break; }
+                    }
+                }
+            }
+            boundaries_[bid]->addLink(x, q, valueNode, source);
             ++nLinks;
         }
     }

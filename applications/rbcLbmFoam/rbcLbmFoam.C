@@ -1,0 +1,73 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam
+
+Application
+    rbcLbmFoam
+
+Group
+    grpIncompressibleSolvers
+
+Description
+    Lattice-Boltzmann (D3Q19, BGK/TRT, Guo forcing) solver for microfluidic
+    flows, on an OpenFOAM case: the blockMesh mesh is the lattice, 0/U and
+    0/p give the boundary conditions as for pimpleFoam, controlDict's
+    deltaT is the lattice time step, and U and p (kinematic) are written to
+    the time directories.
+
+    Dictionaries: constant/transportProperties (nu), constant/lbmProperties
+    (collisionModel, magic, rho, bodyForce, checkInterval, reportInterval,
+    maxLatticeVelocity).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "lbmFluid.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Lattice-Boltzmann solver for cell flows in microfluidic devices."
+        " Reads the case as pimpleFoam does (mesh, 0/U, 0/p,"
+        " transportProperties) plus constant/lbmProperties."
+    );
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    lbmFluid fluid(mesh, runTime);
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.loop())
+    {
+        fluid.evolve();
+
+        if (runTime.writeTime())
+        {
+            fluid.updateFields();
+        }
+
+        runTime.write();
+
+        fluid.report();
+    }
+
+    fluid.report(true);
+
+    Info<< "Mean speed " << fluid.MLUPS() << " MLUPS over "
+        << fluid.lattice().lattice().nFluid() << " fluid nodes" << nl
+        << "ExecutionTime = " << runTime.elapsedCpuTime() << " s"
+        << "  ClockTime = " << runTime.elapsedClockTime() << " s"
+        << nl << endl;
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+// ************************************************************************* //

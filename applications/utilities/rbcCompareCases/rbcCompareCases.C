@@ -1,0 +1,190 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam
+
+Application
+    rbcCompareCases
+
+Description
+    Compares U and p of this case with those of a reference case on the
+    same mesh (e.g. rbcLbmFoam against pimpleFoam), at cell centres:
+      - relative L2 difference of U over all cells, ||U - Uref||/||Uref||
+      - pressure drop between two cross sections normal to the flow axis
+        (area-weighted mean p of the cells cut by each), and its relative
+        difference
+    and writes them to postProcessing/rbcCompareCases/<time>/compare.dat.
+    With -tolU / -tolDp it exits with status 1 when a difference is larger.
+
+Usage
+    rbcCompareCases -reference ../pimple [-time 0.0006] [-axis x]
+        [-sections "(12e-6 36e-6)"] [-tolU 0.02] [-tolDp 0.03]
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "IFstream.H"
+#include "OFstream.H"
+
+using namespace Foam;
+
+template<class Type>
+Field<Type> readInternal(const fileName& file, const label n)
+{
+    IFstream is(file);
+    if (!is.good())
+    {
+        FatalErrorInFunction
+            << "Cannot read " << file << exit(FatalError);
+    }
+    const dictionary d(is);
+    return Field<Type>("internalField", d, n);
+}
+
+
+scalar sectionMean
+(
+    const fvMesh& mesh,
+    const scalarField& p,
+    const direction a,
+    const scalar x
+)
+{
+    // Cells whose extent along the axis contains x (cell centre within
+    // half a cell); volume-weighted mean
+    scalar s = 0, w = 0;
+    const scalar h = Foam::cbrt(gAverage(mesh.V().field()));
+    forAll(p, celli)
+    {
+        if (mag(mesh.C()[celli][a] - x) <= 0.5*h*(1 + 1e-9))
+        {
+            s += p[celli]*mesh.V()[celli];
+            w += mesh.V()[celli];
+        }
+    }
+    if (w <= 0)
+    {
+        FatalErrorInFunction
+            << "No cells at section " << x << " along axis " << label(a)
+            << exit(FatalError);
+    }
+    return s/w;
+}
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Compare U and p with a reference case on the same mesh"
+        " (velocity L2 difference, pressure drop)"
+    );
+    argList::noParallel();
+    argList::addOption("reference", "dir", "Reference case directory");
+    argList::addOption("time", "value", "Time to compare (default latest)");
+    argList::addOption("axis", "x|y|z", "Flow axis (default x)");
+    argList::addOption
+    (
+        "sections", "(x1 x2)",
+        "Positions (m) of the two sections of the pressure drop"
+        " (default: 1/4 and 3/4 of the domain)"
+    );
+    argList::addOption("tolU", "value", "Fail above this U L2 difference");
+    argList::addOption("tolDp", "value", "Fail above this pressure-drop difference");
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    if (!args.found("reference"))
+    {
+        FatalErrorInFunction
+            << "Option -reference <case> is required" << exit(FatalError);
+    }
+    const fileName refCase = args.get<fileName>("reference");
+
+    instantList times = runTime.times();
+    word timeName = times.last().name();
+    if (args.found("time"))
+    {
+        timeName = Time::timeName(args.get<scalar>("time"));
+    }
+    runTime.setTime(instant(readScalar(IStringStream(timeName)())), 0);
+
+    #include "createMesh.H"
+
+    const label n = mesh.nCells();
+    const fileName here = runTime.path()/timeName;
+    const fileName there = refCase/timeName;
+
+    const vectorField U(readInternal<vector>(here/"U", n));
+    const vectorField Uref(readInternal<vector>(there/"U", n));
+    const scalarField p(readInternal<scalar>(here/"p", n));
+    const scalarField pref(readInternal<scalar>(there/"p", n));
+
+    const scalar l2U = Foam::sqrt(gSum(magSqr(U - Uref))/gSum(magSqr(Uref)));
+    const scalar maxU = gMax(mag(U - Uref))/gMax(mag(Uref));
+
+    const word axisName = args.getOrDefault<word>("axis", "x");
+    const direction a = (axisName == "y" ? 1 : axisName == "z" ? 2 : 0);
+    const boundBox& bb = mesh.bounds();
+    scalarList sections
+    {
+        bb.min()[a] + 0.25*bb.span()[a],
+        bb.min()[a] + 0.75*bb.span()[a]
+    };
+    if (args.found("sections"))
+    {
+        sections = args.get<scalarList>("sections");
+    }
+    // Snap to the nearest cell centre layer
+    const scalar h = Foam::cbrt(gAverage(mesh.V().field()));
+    for (scalar& x : sections)
+    {
+        x = bb.min()[a] + h*(std::floor((x - bb.min()[a])/h) + 0.5);
+    }
+
+    const scalar dp =
+        sectionMean(mesh, p, a, sections[0]) - sectionMean(mesh, p, a, sections[1]);
+    const scalar dpRef =
+        sectionMean(mesh, pref, a, sections[0])
+      - sectionMean(mesh, pref, a, sections[1]);
+    const scalar dpErr = mag(dp - dpRef)/mag(dpRef);
+
+    Info<< "Comparing " << runTime.path() << " with " << refCase
+        << " at time " << timeName << nl
+        << "    U: relative L2 difference " << l2U
+        << ", max difference " << maxU << " of max |Uref|" << nl
+        << "    pressure drop between " << axisName << " = " << sections[0]
+        << " and " << sections[1] << " m: " << dp << " vs " << dpRef
+        << " m2/s2 (reference), relative difference " << dpErr << nl;
+
+    const fileName outDir =
+        runTime.path()/"postProcessing"/"rbcCompareCases"/timeName;
+    mkDir(outDir);
+    OFstream os(outDir/"compare.dat");
+    os  << "# reference " << refCase << nl
+        << "# L2U maxU dp dpRef dpRelDiff" << nl
+        << l2U << ' ' << maxU << ' ' << dp << ' ' << dpRef << ' ' << dpErr
+        << nl;
+
+    bool ok = true;
+    if (args.found("tolU") && !(l2U <= args.get<scalar>("tolU")))
+    {
+        Info<< "FAILED: U L2 difference " << l2U << " > tolerance "
+            << args.get<scalar>("tolU") << nl;
+        ok = false;
+    }
+    if (args.found("tolDp") && !(dpErr <= args.get<scalar>("tolDp")))
+    {
+        Info<< "FAILED: pressure drop difference " << dpErr << " > tolerance "
+            << args.get<scalar>("tolDp") << nl;
+        ok = false;
+    }
+    if (ok && (args.found("tolU") || args.found("tolDp")))
+    {
+        Info<< "PASSED: within tolerances" << nl;
+    }
+
+    Info<< "End\n" << endl;
+    return ok ? 0 : 1;
+}
+
+// ************************************************************************* //

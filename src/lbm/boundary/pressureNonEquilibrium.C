@@ -1,0 +1,61 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: lattice-Boltzmann core
+
+Description
+    Pressure (density) boundary by non-equilibrium extrapolation (Guo,
+    Zheng and Shi 2002) at the ghost node y = x + e_q, one spacing beyond
+    the fluid node x, with the boundary halfway between them:
+        rho_y = 2 rho_b - rho_x          (rho_b at the face)
+        f_opp(q)(y) = f^eq_opp(q)(rho_y, u_x) + [f*_opp(q)(x) - f^eq_opp(q)(rho_x, u_x)]
+    Velocity and the non-equilibrium part (the shear stress) are carried
+    over from x (zero gradient), so a developed outflow leaves undisturbed;
+    anti-bounce-back (pressureAntiBounceBack) instead forces the symmetric
+    non-equilibrium part to zero on diagonal links, which disturbs a sheared
+    outflow by a few percent near the outlet. rho_b = 1 + p_b/c_s^2 is held
+    in value[0].
+
+\*---------------------------------------------------------------------------*/
+#include "BoundaryCondition.H"
+
+namespace rbc
+{
+namespace lbm
+{
+
+class pressureNonEquilibrium : public BoundaryCondition
+{
+public:
+
+    using BoundaryCondition::BoundaryCondition;
+
+    std::string type() const override { return "pressureNonEquilibrium"; }
+
+    int priority() const override { return 2; }
+
+    void fill(Block& b, const std::array<double, 3>& g) const override
+    {
+        using L = D3Q19;
+        const std::size_t nn = b.nNodes();
+        double* f = b.f();
+        const long n = long(links_.size());
+        #pragma omp parallel for schedule(static)
+        for (long m = 0; m < n; ++m)
+        {
+            const BoundaryLink& l = links_[m];
+            const int o = L::opp[l.q];
+            double rho;
+            std::array<double, 3> u;
+            nodeMoments(b, l.source, g, rho, u);
+            const double rhoY = 2.0*l.value[0] - rho;
+            const std::size_t y = l.node + b.offset(l.q);
+            f[o*nn + y] =
+                L::equilibrium(o, rhoY, u[0], u[1], u[2])
+              + f[o*nn + l.source] - L::equilibrium(o, rho, u[0], u[1], u[2]);
+        }
+    }
+};
+
+} // End namespace lbm
+} // End namespace rbc
+
+RBC_LBM_REGISTER_BOUNDARY(pressureNonEquilibrium, "pressureNonEquilibrium")

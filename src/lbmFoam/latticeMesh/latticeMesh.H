@@ -1,0 +1,95 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: OpenFOAM adapter
+
+Class
+    Foam::latticeMesh
+
+Description
+    The lattice of an fvMesh. A uniform, axis-aligned hex mesh (blockMesh)
+    is the lattice itself: cell centres are nodes, boundary faces lie
+    halfway between a node and a ghost node, so halfway bounce-back puts
+    walls exactly on the mesh faces. Nodes of the bounding box that no cell
+    covers (holes, posts cut out by blocks) are solid.
+
+    Cyclic patch pairs on opposite faces of the bounding box make that
+    direction periodic.
+
+    For every other boundary face the ghost node across it is tagged with
+    the patch index; lbmFluid turns patches into lattice conditions.
+
+SourceFiles
+    latticeMesh.C
+
+\*---------------------------------------------------------------------------*/
+#ifndef latticeMesh_H
+#define latticeMesh_H
+
+#include "fvMesh.H"
+#include "boundBox.H"
+#include "volFields.H"
+#include "Lattice.H"
+
+#include <memory>
+
+namespace Foam
+{
+
+class latticeMesh
+{
+    const fvMesh& mesh_;
+
+    //- Lattice spacing (m)
+    scalar dx_;
+
+    //- Position of node (0 0 0) (m)
+    point origin_;
+
+    Vector<label> n_;
+
+    //- Global node coordinates of each cell
+    List<Vector<label>> cellNode_;
+
+    std::unique_ptr<rbc::lbm::Lattice> lattice_;
+
+    //- Ghost node and axis/sign of each boundary face (by patch)
+    List<List<Vector<label>>> faceGhost_;
+
+    //- Is the mesh a uniform hex mesh of spacing dx; sets dx_
+    bool checkUniform(word& why);
+
+public:
+
+    //- Build from a mesh; dict is constant/lbmProperties for messages
+    latticeMesh(const fvMesh& mesh, const dictionary& dict);
+
+    scalar dx() const { return dx_; }
+    const point& origin() const { return origin_; }
+    const Vector<label>& n() const { return n_; }
+
+    rbc::lbm::Lattice& lattice() { return *lattice_; }
+    const rbc::lbm::Lattice& lattice() const { return *lattice_; }
+
+    const List<Vector<label>>& cellNode() const { return cellNode_; }
+
+    //- Ghost nodes across the faces of patch i
+    const List<Vector<label>>& faceGhost(label patchi) const
+    {
+        return faceGhost_[patchi];
+    }
+
+    //- Position of a node (m)
+    point nodePosition(const Vector<label>& g) const
+    {
+        return origin_ + dx_*vector(g.x(), g.y(), g.z());
+    }
+
+    //- Block-local index of a node
+    std::size_t nodeIndex(const Vector<label>& g) const
+    {
+        return lattice_->blocks()[0].index(g.x(), g.y(), g.z());
+    }
+};
+
+} // End namespace Foam
+
+#endif

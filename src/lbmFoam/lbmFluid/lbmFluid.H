@@ -1,0 +1,134 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: OpenFOAM adapter
+
+Class
+    Foam::lbmFluid
+
+Description
+    The lattice-Boltzmann fluid of an OpenFOAM case: builds the lattice from
+    the mesh (latticeMesh), the conditions from 0/U and 0/p (lbmPatches),
+    steps the core solver and writes U (m/s) and p (m2/s2, kinematic, as
+    pimpleFoam) at the write times.
+
+    The lattice time step is controlDict's deltaT; the spacing is the mesh
+    cell size. tau = 3 nu deltaT/dx^2 + 1/2.
+
+Usage
+    constant/lbmProperties:
+    \verbatim
+    collisionModel  TRT;            // TRT or BGK
+    magic           0.1875;         // TRT magic parameter (default 3/16)
+    rho             [1 -3 0 0 0 0 0] 1025;   // fluid density (forces)
+    bodyForce       [0 1 -2 0 0 0 0] (0 0 0); // force per mass, e.g. -grad p
+    checkInterval   100;            // steps between divergence checks
+    reportInterval  5;              // seconds (wall) between progress lines
+    maxLatticeVelocity 0.1;         // lattice Mach guard |u| dt/dx
+    \endverbatim
+
+    | key            | required | default | unit   |
+    |----------------|----------|---------|--------|
+    | collisionModel | no       | TRT     |        |
+    | magic          | no       | 0.1875  |        |
+    | rho            | no       | 1000    | kg/m3  |
+    | bodyForce      | no       | (0 0 0) | m/s2   |
+    | checkInterval  | no       | 100     | steps  |
+    | reportInterval | no       | 5       | s      |
+    | maxLatticeVelocity | no   | 0.1     |        |
+
+    constant/transportProperties: nu [0 2 -1 0 0 0 0] (m2/s).
+
+SourceFiles
+    lbmFluid.C
+
+\*---------------------------------------------------------------------------*/
+#ifndef lbmFluid_H
+#define lbmFluid_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "IOdictionary.H"
+#include "latticeMesh.H"
+#include "lbmUnits.H"
+#include "lbmPatches.H"
+#include "LbmSolver.H"
+
+#include <chrono>
+#include <memory>
+
+namespace Foam
+{
+
+class lbmFluid
+{
+    const fvMesh& mesh_;
+    const Time& runTime_;
+
+    IOdictionary lbmProperties_;
+    IOdictionary transportProperties_;
+
+    //- Kinematic viscosity (m2/s)
+    dimensionedScalar nu_;
+
+    //- Density (kg/m3)
+    dimensionedScalar rho_;
+
+    //- Body force per unit mass (m/s2)
+    dimensionedVector bodyForce_;
+
+    volVectorField U_;
+    volScalarField p_;
+
+    latticeMesh lmesh_;
+    lbmUnits units_;
+
+    std::unique_ptr<rbc::lbm::LbmSolver> solver_;
+
+    List<lbmPatchKind> patchKinds_;
+
+    label checkInterval_;
+    scalar reportInterval_;
+    scalar maxLatticeVelocity_;
+
+    // Progress
+    std::chrono::steady_clock::time_point start_;
+    std::chrono::steady_clock::time_point lastReport_;
+    label stepsAtLastReport_;
+    label steps_;
+    scalar lastWritten_;
+
+    void checkRelaxation() const;
+    void setBoundaries();
+    void initialise();
+    void checkVelocity() const;
+
+public:
+
+    lbmFluid(const fvMesh& mesh, const Time& runTime);
+
+    const lbmUnits& units() const { return units_; }
+    const rbc::lbm::LbmSolver& solver() const { return *solver_; }
+    rbc::lbm::LbmSolver& solver() { return *solver_; }
+    const latticeMesh& lattice() const { return lmesh_; }
+
+    const volVectorField& U() const { return U_; }
+    const volScalarField& p() const { return p_; }
+
+    //- One lattice step (= deltaT), with the periodic health check
+    void evolve();
+
+    //- Stop with a FatalError if the state is not finite or out of range
+    void checkHealth() const;
+
+    //- Copy the lattice state into U and p (checks health first)
+    void updateFields();
+
+    //- Progress line every reportInterval seconds (force: now)
+    void report(bool force = false);
+
+    //- Lattice updates per second (millions) since the start
+    scalar MLUPS() const;
+};
+
+} // End namespace Foam
+
+#endif

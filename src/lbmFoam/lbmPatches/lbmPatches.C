@@ -1,0 +1,86 @@
+#include "lbmPatches.H"
+
+Foam::lbmPatchKind Foam::classifyPatch
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const label patchi
+)
+{
+    const fvPatchVectorField& Up = U.boundaryField()[patchi];
+    const fvPatchScalarField& pp = p.boundaryField()[patchi];
+    const word& name = Up.patch().name();
+    const word Ut = Up.type();
+    const word pt = pp.type();
+
+    const wordList UwallTypes{"noSlip", "fixedValue", "movingWallVelocity"};
+    const wordList UopenTypes
+        {"zeroGradient", "inletOutlet", "pressureInletOutletVelocity"};
+    const wordList pFixedTypes{"fixedValue", "totalPressure"};
+    const wordList pFreeTypes
+        {"zeroGradient", "fixedFluxPressure", "calculated"};
+
+    if (Up.patch().coupled() || Ut == "cyclic")
+    {
+        if (pt != "cyclic")
+        {
+            FatalIOErrorInField(p)
+                << "boundaryField/" << name << ": patch '" << name << "' is cyclic for U but '" << pt
+                << "' for p" << exit(FatalIOError);
+        }
+        return {"periodic", "periodic"};
+    }
+
+    if (UwallTypes.found(Ut))
+    {
+        if (!pFreeTypes.found(pt))
+        {
+            FatalIOErrorInField(p)
+                << "boundaryField/" << name << ": patch '" << name << "': U is '" << Ut << "', so p must"
+                << " be one of " << pFreeTypes << ", not '" << pt << "'."
+                << nl << "    (A pressure-driven inlet is not supported;"
+                << " give the inlet velocity, or the outlet pressure.)"
+                << exit(FatalIOError);
+        }
+        if (Ut == "noSlip")
+        {
+            return {"wall", "bounceBack"};
+        }
+        const vectorField& Uf = Up;
+        const vectorField nf(Up.patch().nf());
+        const scalar Umax = Uf.size() ? gMax(mag(Uf)) : 0;
+        if (Umax <= VSMALL)
+        {
+            return {"wall", "bounceBack"};
+        }
+        const scalar Un = gMax(mag(Uf & nf));
+        if (Ut == "movingWallVelocity" || Un <= 1e-12*Umax)
+        {
+            return {"movingWall", "velocityBounceBack"};
+        }
+        return {"velocityInlet", "velocityBounceBack"};
+    }
+
+    if (UopenTypes.found(Ut))
+    {
+        if (!pFixedTypes.found(pt))
+        {
+            FatalIOErrorInField(p)
+                << "boundaryField/" << name << ": patch '" << name << "': U is '" << Ut << "', so p must"
+                << " fix the pressure (one of " << pFixedTypes << "), not '"
+                << pt << "'." << exit(FatalIOError);
+        }
+        return {"pressureOutlet", "pressureNonEquilibrium"};
+    }
+
+    FatalIOErrorInField(U)
+        << "boundaryField/" << name << ": patch '" << name << "' has U condition '" << Ut
+        << "', which rbcLbmFoam does not support." << nl
+        << "    Supported for U: " << UwallTypes << " (walls and inlets), "
+        << UopenTypes << " (outlets, with fixedValue p), cyclic."
+        << exit(FatalIOError);
+
+    return {"", ""};
+}
+
+// ************************************************************************* //
