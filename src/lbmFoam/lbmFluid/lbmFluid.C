@@ -15,15 +15,19 @@ void Foam::lbmFluid::checkRelaxation() const
     const scalar dx = units_.dx();
     const dictionary& controlDict = runTime_.controlDict();
 
-    if (!(tau > 0.5) || !std::isfinite(tau))
+    const scalar minTau =
+        lbmProperties_.getOrDefault<scalar>("minTau", 0.501);
+    if (!(tau >= minTau) || !std::isfinite(tau))
     {
         FatalIOErrorInFunction(controlDict)
             << "Relaxation time tau = 3 nu deltaT/dx^2 + 1/2 = " << tau
-            << " must be > 0.5" << nl
+            << " is too close to 0.5: it must be >= minTau = " << minTau
+            << " (lbmProperties; the scheme is unstable as tau -> 0.5)" << nl
             << "    (deltaT = " << dt << " s in system/controlDict, nu = "
             << nu_.value() << " m2/s in constant/transportProperties,"
             << " dx = " << dx << " m from the mesh)." << nl
-            << "    Allowed: deltaT > 0; tau = 0.55 needs deltaT = "
+            << "    Allowed: deltaT >= " << units_.dtForTau(minTau, nu_.value())
+            << " s; tau = 0.55 needs deltaT = "
             << units_.dtForTau(0.55, nu_.value()) << " s."
             << exit(FatalIOError);
     }
@@ -221,7 +225,7 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
     ),
     stepsAtLastReport_(0),
     steps_(0),
-    lastWritten_(runTime.value())
+    lastWritten_(runTime.timeName())
 {
     if (nu_.value() <= 0)
     {
@@ -310,7 +314,7 @@ void Foam::lbmFluid::checkHealth() const
         FatalErrorInFunction
             << "The lattice-Boltzmann run diverged at time "
             << runTime_.timeName() << " s (step " << steps_ << "): "
-            << h.reason << nl
+            << h.reason.c_str() << nl
             << "    at lattice node " << g << ", position "
             << lmesh_.nodePosition(g) << " m." << nl
             << "    The last written time, " << lastWritten_
@@ -336,7 +340,7 @@ void Foam::lbmFluid::updateFields()
     }
     U_.correctBoundaryConditions();
     p_.correctBoundaryConditions();
-    lastWritten_ = runTime_.value();
+    lastWritten_ = runTime_.timeName();
 }
 
 

@@ -23,6 +23,7 @@ Usage
     checkInterval   100;            // steps between divergence checks
     reportInterval  5;              // seconds (wall) between progress lines
     maxLatticeVelocity 0.1;         // lattice Mach guard |u| dt/dx
+    minTau          0.501;          // smallest accepted relaxation time
     \endverbatim
 
     | key            | required | default | unit   |
@@ -34,6 +35,7 @@ Usage
     | checkInterval  | no       | 100     | steps  |
     | reportInterval | no       | 5       | s      |
     | maxLatticeVelocity | no   | 0.1     |        |
+    | minTau         | no       | 0.501   |        |
 
     constant/transportProperties: nu [0 2 -1 0 0 0 0] (m2/s).
 
@@ -94,7 +96,7 @@ class lbmFluid
     std::chrono::steady_clock::time_point lastReport_;
     label stepsAtLastReport_;
     label steps_;
-    scalar lastWritten_;
+    word lastWritten_;
 
     void checkRelaxation() const;
     void setBoundaries();

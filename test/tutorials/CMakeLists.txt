@@ -1,0 +1,20 @@
+# End-to-end tests on the OpenFOAM cases; need etc/bashrc's environment
+# (./Alltest sources it) and the wmake-built applications.
+set(T ${CMAKE_CURRENT_SOURCE_DIR})
+set(TUT ${CMAKE_CURRENT_SOURCE_DIR}/../../tutorials)
+set(W ${CMAKE_CURRENT_BINARY_DIR})
+
+# The channel tutorial: rbcLbmFoam against pimpleFoam on the same case
+# (velocity L2 difference <= 2%, pressure drop within 3%), and the output
+# readable by foamToVTK
+add_test(NAME tutorialChannel
+    COMMAND bash ${T}/runTutorial.sh ${TUT}/channel ${W}/channel)
+set_tests_properties(tutorialChannel PROPERTIES LABELS tutorial TIMEOUT 900)
+
+# Bad input: each must stop with a clear fatal error (message checked)
+foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
+        missingEntry unknownCollision diverging)
+    add_test(NAME badInput_${kind}
+        COMMAND bash ${T}/badInput.sh ${kind} ${TUT}/channel ${W}/bad_${kind})
+    set_tests_properties(badInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300)
+endforeach()

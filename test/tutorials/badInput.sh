@@ -1,0 +1,77 @@
+#!/bin/bash
+# badInput.sh <kind> <case> <work dir>: break a copy of a case in one way
+# and check that rbcLbmFoam stops with a non-zero status and a clear
+# message (never a crash, a hang or a silent NaN)
+# the project environment (OpenFOAM tools, rbcLbmFoam), also outside ./Alltest
+[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+kind=$1; src=$2; work=$3
+rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
+cd "$work" || exit 1
+rm -rf [0-9]*.[0-9]* pimpleFoam log.*
+set_entry() { foamDictionary -entry "$2" -set "$3" "$1" > /dev/null || exit 1; }
+
+case "$kind" in
+tauTooSmall)      # tau = 3 nu dt/dx^2 + 1/2 = 0.50045
+    set_entry system/controlDict deltaT 1e-10
+    expect="tau .* is too close to 0.5"
+    ;;
+machTooHigh)      # 50 m/s at the inlet: lattice velocity 5
+    set_entry 0/U boundaryField/inlet/value "uniform (50 0 0)"
+    expect="exceeds maxLatticeVelocity"
+    ;;
+unsupportedPatch)
+    set_entry 0/U boundaryField/walls/type slip
+    expect="patch 'walls' has U condition 'slip'"
+    ;;
+nonUniformMesh)
+    sed -i 's/simpleGrading (1 1 1)/simpleGrading (2 1 1)/' system/blockMeshDict
+    expect="not a uniform hex mesh"
+    ;;
+missingEntry)
+    foamDictionary -entry nu -remove constant/transportProperties > /dev/null
+    expect="nu.*(undefined|not found)"
+    ;;
+unknownCollision)
+    set_entry constant/lbmProperties collisionModel MRT
+    expect="unknown collision model 'MRT', valid models: BGK TRT"
+    ;;
+diverging)        # tau = 0.5015 at lattice velocity 0.09 (Re about 2900 on
+                  # 16 nodes): stable start, blows up within 100 steps
+    set_entry constant/lbmProperties checkInterval 10
+    set_entry 0/U boundaryField/inlet/value "uniform (270 0 0)"
+    set_entry system/controlDict deltaT 3.333333e-10
+    set_entry system/controlDict writeControl timeStep
+    set_entry system/controlDict writeInterval 50
+    set_entry system/controlDict endTime 1e-6
+    expect="diverged at time"
+    ;;
+*)
+    echo "unknown kind $kind"; exit 2
+    ;;
+esac
+
+blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
+timeout 120 rbcLbmFoam > log.rbcLbmFoam 2>&1
+status=$?
+tail -25 log.rbcLbmFoam
+if [ $status -eq 0 ] || [ $status -eq 124 ] || [ $status -gt 128 ]
+then
+    echo "badInput $kind: expected a fatal error, got exit status $status"
+    exit 1
+fi
+if ! grep -Eq "$expect" log.rbcLbmFoam
+then
+    echo "badInput $kind: message /$expect/ not found"
+    exit 1
+fi
+if [ "$kind" = diverging ]
+then
+    # the last written time is kept and holds finite values
+    last=$(foamListTimes -latestTime 2>/dev/null | tail -1)
+    [ -n "$last" ] && [ -f "$last/U" ] || { echo "no written time kept"; exit 1; }
+    grep -q "last written time, $last, is kept" log.rbcLbmFoam \
+        || { echo "message does not name the last written time $last"; exit 1; }
+    if grep -qi nan "$last/U"; then echo "NaN written in $last/U"; exit 1; fi
+    echo "last written time $last kept, finite"
+fi
+echo "badInput $kind: fatal error as expected (status $status)"

@@ -1,0 +1,17 @@
+#!/bin/bash
+# runTutorial.sh <tutorial dir> <work dir>: run a tutorial's Allrun on a
+# copy and check that its results open with foamToVTK
+# the project environment (OpenFOAM tools, rbcLbmFoam), also outside ./Alltest
+[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+set -e
+src=$1; work=$2
+rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
+cd "$work"
+./Allrun
+last=$(foamListTimes -latestTime 2>/dev/null | tail -1)
+[ -n "$last" ] && [ -f "$last/U" ] && [ -f "$last/p" ] \
+    || { echo "no U and p in the latest time '$last'"; exit 1; }
+foamToVTK -latestTime > log.foamToVTK 2>&1 \
+    || { tail -20 log.foamToVTK; exit 1; }
+ls VTK/*.vtk VTK/*/*.vtk > /dev/null 2>&1 || ls -R VTK | head
+echo "runTutorial: $src passed; latest time $last converted by foamToVTK"
