@@ -18,3 +18,8 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         COMMAND bash ${T}/badInput.sh ${kind} ${TUT}/channel ${W}/bad_${kind})
     set_tests_properties(badInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300)
 endforeach()
+
+# A graded mesh voxelised on latticeSpacing gives the uniform mesh's lattice
+add_test(NAME tutorialChannelVoxelised
+    COMMAND bash ${T}/voxelised.sh ${TUT}/channel ${W}/voxelised)
+set_tests_properties(tutorialChannelVoxelised PROPERTIES LABELS tutorial TIMEOUT 300)

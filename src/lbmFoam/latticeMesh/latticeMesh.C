@@ -1,6 +1,7 @@
 #include "latticeMesh.H"
 #include "cyclicPolyPatch.H"
 #include "emptyPolyPatch.H"
+#include "meshSearch.H"
 
 // * * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * //
 
@@ -40,46 +41,13 @@ bool Foam::latticeMesh::checkUniform(word& why)
 }
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::latticeMesh::latticeMesh(const fvMesh& mesh, const dictionary& dict)
-:
-    mesh_(mesh),
-    dx_(-1),
-    origin_(Zero),
-    n_(Zero),
-    cellNode_(mesh.nCells()),
-    faceGhost_(mesh.boundaryMesh().size())
+std::array<bool, 3> Foam::latticeMesh::periodicDirections
+(
+    const dictionary& dict
+) const
 {
-    word why;
-    if (!checkUniform(why))
-    {
-        if (dict.found("latticeSpacing"))
-        {
-            FatalIOErrorInFunction(dict)
-                << "The mesh is not a uniform hex mesh (" << why << ")."
-                << nl << "    Voxelising a general mesh on the given"
-                << " latticeSpacing is not supported yet: use a uniform"
-                << " blockMesh hex mesh whose cells are the lattice."
-                << exit(FatalIOError);
-        }
-        FatalIOErrorInFunction(dict)
-            << "The mesh is not a uniform hex mesh: " << why << nl
-            << "    A uniform, axis-aligned blockMesh hex mesh is the lattice;"
-            << " other meshes need the entry 'latticeSpacing' (m)."
-            << exit(FatalIOError);
-    }
-
-    const boundBox bb(mesh.points(), false);
-    origin_ = bb.min() + 0.5*dx_*vector::one;
-    for (direction a = 0; a < 3; ++a)
-    {
-        n_[a] = label(std::round(bb.span()[a]/dx_));
-    }
-
-    // Periodic directions from cyclic patches
     std::array<bool, 3> periodic{false, false, false};
-    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     forAll(pbm, patchi)
     {
         const polyPatch& pp = pbm[patchi];
@@ -105,14 +73,26 @@ Foam::latticeMesh::latticeMesh(const fvMesh& mesh, const dictionary& dict)
             periodic[a] = true;
         }
     }
+    return periodic;
+}
 
+
+void Foam::latticeMesh::buildFromCells(const dictionary& dict)
+{
+    const boundBox bb(mesh_.points(), false);
+    origin_ = bb.min() + 0.5*dx_*vector::one;
+    for (direction a = 0; a < 3; ++a)
+    {
+        n_[a] = label(std::round(bb.span()[a]/dx_));
+    }
+    const std::array<bool, 3> periodic = periodicDirections(dict);
     lattice_.reset
     (
         new rbc::lbm::Lattice({int(n_.x()), int(n_.y()), int(n_.z())}, periodic)
     );
 
     // Fluid nodes: the cells
-    const vectorField& C = mesh.C().primitiveField();
+    const vectorField& C = mesh_.C().primitiveField();
     forAll(C, celli)
     {
         const vector r = (C[celli] - origin_)/dx_;
@@ -126,6 +106,7 @@ Foam::latticeMesh::latticeMesh(const fvMesh& mesh, const dictionary& dict)
     }
 
     // Ghost node across each boundary face
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     forAll(pbm, patchi)
     {
         const polyPatch& pp = pbm[patchi];
@@ -133,6 +114,7 @@ Foam::latticeMesh::latticeMesh(const fvMesh& mesh, const dictionary& dict)
 
         List<Vector<label>>& ghosts = faceGhost_[patchi];
         ghosts.setSize(pp.size());
+        ghostFace_[patchi] = identity(pp.size());
         const labelUList& owner = pp.faceCells();
         const vectorField& Sf = pp.faceAreas();
         forAll(pp, facei)
@@ -155,7 +137,155 @@ Foam::latticeMesh::latticeMesh(const fvMesh& mesh, const dictionary& dict)
             ghosts[facei] = g;
         }
     }
+}
 
+
+void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
+{
+    using namespace rbc::lbm;
+    const boundBox bb(mesh_.points(), false);
+    for (direction a = 0; a < 3; ++a)
+    {
+        n_[a] = max(label(1), label(std::round(bb.span()[a]/dx_)));
+    }
+    // Centred: a span that is a multiple of dx puts faces halfway
+    origin_ = bb.min() + 0.5*(bb.span() - dx_*vector(n_.x() - 1, n_.y() - 1, n_.z() - 1));
+
+    const std::array<bool, 3> periodic = periodicDirections(dict);
+    lattice_.reset
+    (
+        new Lattice({int(n_.x()), int(n_.y()), int(n_.z())}, periodic)
+    );
+
+    meshSearch ms(mesh_);
+    label nFluid = 0;
+    for (label k = 0; k < n_.z(); ++k)
+    for (label j = 0; j < n_.y(); ++j)
+    for (label i = 0; i < n_.x(); ++i)
+    {
+        if (ms.findCell(nodePosition(Vector<label>(i, j, k))) >= 0)
+        {
+            lattice_->setFlag(i, j, k, FLUID);
+            ++nFluid;
+        }
+    }
+    if (nFluid == 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "latticeSpacing " << dx_ << " m leaves no lattice node inside"
+            << " the mesh (bounding box " << bb << ")" << exit(FatalIOError);
+    }
+
+    // Each cell from its nearest fluid node
+    const vectorField& C = mesh_.C().primitiveField();
+    forAll(C, celli)
+    {
+        const vector r = (C[celli] - origin_)/dx_;
+        Vector<label> g;
+        for (direction a = 0; a < 3; ++a)
+        {
+            g[a] = min(max(label(std::round(r[a])), label(0)), n_[a] - 1);
+        }
+        if (lattice_->flag(g.x(), g.y(), g.z()) != FLUID)
+        {
+            scalar best = GREAT;
+            Vector<label> gb = g;
+            for (int q = 1; q < D3Q19::Q; ++q)
+            {
+                const Vector<label> h
+                    (g.x() + D3Q19::cx[q], g.y() + D3Q19::cy[q], g.z() + D3Q19::cz[q]);
+                if (lattice_->flag(h.x(), h.y(), h.z()) != FLUID) continue;
+                const scalar d = magSqr(nodePosition(h) - C[celli]);
+                if (d < best) { best = d; gb = h; }
+            }
+            g = gb;
+        }
+        cellNode_[celli] = g;
+    }
+
+    // Solid nodes next to fluid: patch of the nearest boundary face
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    List<DynamicList<Vector<label>>> ghosts(pbm.size());
+    List<DynamicList<label>> faces(pbm.size());
+    std::vector<bool> done(lattice_->blocks()[0].nNodes(), false);
+    for (label k = 0; k < n_.z(); ++k)
+    for (label j = 0; j < n_.y(); ++j)
+    for (label i = 0; i < n_.x(); ++i)
+    {
+        if (lattice_->flag(i, j, k) != FLUID) continue;
+        for (int q = 1; q < D3Q19::Q; ++q)
+        {
+            const Vector<label> y
+                (i + D3Q19::cx[q], j + D3Q19::cy[q], k + D3Q19::cz[q]);
+            bool periodicImage = false;
+            for (direction a = 0; a < 3; ++a)
+            {
+                periodicImage =
+                    periodicImage
+                 || (periodic[a] && (y[a] < 0 || y[a] >= n_[a]));
+            }
+            if (periodicImage) continue;
+            if (lattice_->flag(y.x(), y.y(), y.z()) == FLUID) continue;
+            const std::size_t idx = nodeIndex(y);
+            if (done[idx]) continue;
+            done[idx] = true;
+            const label f = ms.findNearestBoundaryFace(nodePosition(y));
+            const label patchi = pbm.whichPatch(f);
+            if (patchi < 0 || isA<cyclicPolyPatch>(pbm[patchi])) continue;
+            ghosts[patchi].append(y);
+            faces[patchi].append(f - pbm[patchi].start());
+        }
+    }
+    forAll(pbm, patchi)
+    {
+        faceGhost_[patchi].transfer(ghosts[patchi]);
+        ghostFace_[patchi].transfer(faces[patchi]);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::latticeMesh::latticeMesh(const fvMesh& mesh, const dictionary& dict)
+:
+    mesh_(mesh),
+    dx_(-1),
+    origin_(Zero),
+    n_(Zero),
+    cellNode_(mesh.nCells()),
+    faceGhost_(mesh.boundaryMesh().size()),
+    ghostFace_(mesh.boundaryMesh().size())
+{
+    word why;
+    const bool uniform = checkUniform(why);
+    if (dict.found("latticeSpacing"))
+    {
+        dx_ = dimensionedScalar("latticeSpacing", dimLength, dict).value();
+        if (!(dx_ > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "latticeSpacing " << dx_ << " m must be > 0"
+                << exit(FatalIOError);
+        }
+        Info<< "Voxelising the mesh on latticeSpacing " << dx_ << " m"
+            << (uniform ? " (the mesh is uniform: cells are not nodes)" : "")
+            << nl;
+        buildByVoxelising(dict);
+    }
+    else if (uniform)
+    {
+        buildFromCells(dict);
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "The mesh is not a uniform hex mesh: " << why << nl
+            << "    A uniform, axis-aligned blockMesh hex mesh is the lattice;"
+            << " other meshes need the entry 'latticeSpacing' (m) in"
+            << " constant/lbmProperties." << exit(FatalIOError);
+    }
+
+    const auto& periodic = lattice_->periodic();
     Info<< "Lattice: " << n_.x() << " x " << n_.y() << " x " << n_.z()
         << " nodes, spacing " << dx_ << " m, "
         << lattice_->nFluid() << " fluid";

@@ -11,6 +11,14 @@ Description
     walls exactly on the mesh faces. Nodes of the bounding box that no cell
     covers (holes, posts cut out by blocks) are solid.
 
+    Any other mesh (graded, unstructured, snappyHexMesh) is voxelised on
+    the spacing given as latticeSpacing in constant/lbmProperties: nodes
+    of a lattice centred in the bounding box are fluid where inside a mesh
+    cell (meshSearch::findCell), each solid node next to fluid takes the
+    patch of its nearest boundary face (walls are then staircases at the
+    lattice resolution), and each cell is written from its nearest fluid
+    node.
+
     Cyclic patch pairs on opposite faces of the bounding box make that
     direction periodic.
 
@@ -51,11 +59,22 @@ class latticeMesh
 
     std::unique_ptr<rbc::lbm::Lattice> lattice_;
 
-    //- Ghost node and axis/sign of each boundary face (by patch)
+    //- Ghost nodes of each patch, and the patch face each belongs to
     List<List<Vector<label>>> faceGhost_;
+    List<labelList> ghostFace_;
 
     //- Is the mesh a uniform hex mesh of spacing dx; sets dx_
     bool checkUniform(word& why);
+
+    //- Periodic directions from cyclic patches
+    std::array<bool, 3> periodicDirections(const dictionary& dict) const;
+
+    //- Uniform hex mesh: cells are nodes, faces lie halfway
+    void buildFromCells(const dictionary& dict);
+
+    //- Any mesh: nodes on the spacing dx_, fluid inside a cell, each solid
+    //  node next to fluid tagged with the patch of its nearest boundary face
+    void buildByVoxelising(const dictionary& dict);
 
 public:
 
@@ -71,10 +90,16 @@ public:
 
     const List<Vector<label>>& cellNode() const { return cellNode_; }
 
-    //- Ghost nodes across the faces of patch i
+    //- Ghost nodes of patch i
     const List<Vector<label>>& faceGhost(label patchi) const
     {
         return faceGhost_[patchi];
+    }
+
+    //- Patch face (local index) of each ghost node of patch i
+    const labelList& ghostFace(label patchi) const
+    {
+        return ghostFace_[patchi];
     }
 
     //- Position of a node (m)

@@ -60,12 +60,14 @@ void Foam::lbmFluid::setBoundaries()
         );
         BoundaryCondition& bc = solver_->boundary(id);
         const List<Vector<label>>& ghosts = lmesh_.faceGhost(patchi);
+        const labelList& ghostFace = lmesh_.ghostFace(patchi);
         const fvPatchVectorField& Up = U_.boundaryField()[patchi];
         const fvPatchScalarField& pp = p_.boundaryField()[patchi];
 
-        forAll(ghosts, facei)
+        forAll(ghosts, m)
         {
-            const Vector<label>& g = ghosts[facei];
+            const Vector<label>& g = ghosts[m];
+            const label facei = ghostFace[m];
             lat.setBoundaryId(g.x(), g.y(), g.z(), id);
             if (pk.latticeType == "velocityBounceBack")
             {
@@ -108,6 +110,9 @@ void Foam::lbmFluid::setBoundaries()
 void Foam::lbmFluid::initialise()
 {
     using namespace rbc::lbm;
+    // Fluid at rest everywhere, then each cell's node from U and p (a
+    // voxelised mesh has nodes that are no cell's nearest node)
+    lmesh_.lattice().initialise(1.0, {0, 0, 0});
     Block& B = lmesh_.lattice().blocks()[0];
     const std::size_t nn = B.nNodes();
     const List<Vector<label>>& cn = lmesh_.cellNode();
