@@ -80,7 +80,7 @@ TEST(Boundary, WallAtRestHoldsFluidAtRest)
 TEST(Boundary, MovingLidDrivesFlowAndLinksAreComplete)
 {
     // Lid-driven box: all links assigned (corner nodes resolved by
-    // priority: the wall wins over the lid), the fluid next to the lid
+    // priority: the moving lid owns its edges), the fluid next to the lid
     // moves with it, and the lid feels a drag opposing its motion.
     const int n = 8;
     Lattice lat({n, n, n});

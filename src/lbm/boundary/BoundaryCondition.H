@@ -14,10 +14,11 @@ Description
 
     Contract of a condition:
       - type(): its name; priority(): which condition owns an edge or
-        corner node reached only by a diagonal link (lower wins: outlets,
-        then inlets and moving walls, then walls at rest). Open boundaries
-        own their edges so that an inlet of velocity U over a face of area
-        A carries exactly U A, as a finite-volume fixedValue does;
+        corner node reached only by a diagonal link (lower wins: inlets and
+        moving walls 0, walls at rest 1, outlets 2). An inlet owns its edges
+        so that a velocity U over a face of area A carries exactly U A, as a
+        finite-volume fixedValue does; a wall owns its edges with an outlet,
+        which is exact for a developed outflow;
       - fill(block, g): write the ghost slots of its links; g is the body
         force density (some conditions need the node velocity);
       - per-link values (wall or inlet velocity, boundary density) given

@@ -72,8 +72,8 @@ public:
 
     //- Build the boundary links from the geometry. A solid node without a
     //  boundary id reached by a link takes the id of its face neighbours
-    //  along the link's axes (lowest priority value wins:
-    //  open boundaries own their edges); throws if none.
+    //  along the link's axes (lowest priority value wins: inlets,
+    //  then walls, then outlets); throws if none.
     //  Returns the number of links.
     std::size_t buildLinks();
 
