@@ -32,6 +32,25 @@ target_include_directories(rbcLbmCore PUBLIC
     ${RBC_SRC}/lbm/boundary ${RBC_SRC}/lbm/solver)
 target_link_libraries(rbcLbmCore PUBLIC OpenMP::OpenMP_CXX)
 
+# The membrane mechanics (plain C++17 with Eigen) and the coupling that
+# joins it to the lattice, from their wmake source lists as well
+find_path(EIGEN3_INCLUDE_DIR Eigen/Core PATH_SUFFIXES eigen3 REQUIRED)
+function(rbc_core_library target dir)
+    file(STRINGS ${RBC_SRC}/${dir}/Make/files FILES REGEX "\\.C$")
+    set(SOURCES)
+    foreach(f ${FILES})
+        list(APPEND SOURCES ${RBC_SRC}/${dir}/${f})
+    endforeach()
+    add_library(${target} SHARED ${SOURCES})
+    target_include_directories(${target} PUBLIC ${EIGEN3_INCLUDE_DIR} ${ARGN})
+endfunction()
+rbc_core_library(rbcMembraneCore membrane
+    ${RBC_SRC}/membrane/mesh ${RBC_SRC}/membrane/forces
+    ${RBC_SRC}/membrane/cell)
+target_link_libraries(rbcMembraneCore PUBLIC OpenMP::OpenMP_CXX)
+rbc_core_library(rbcCouplingCore coupling ${RBC_SRC}/coupling)
+target_link_libraries(rbcCouplingCore PUBLIC rbcLbmCore rbcMembraneCore)
+
 enable_testing()
 
 function(rbc_gtest name)
@@ -47,6 +66,15 @@ rbc_gtest(unitBoundary unit/testBoundary.C)
 rbc_gtest(validationPoiseuille validation/testPoiseuille.C)
 rbc_gtest(validationDuct validation/testDuct.C)
 set_tests_properties(validationPoiseuille validationDuct PROPERTIES LABELS validation)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/testMeshes.C)
+rbc_gtest(unitMeshes unit/testMeshes.C)
+target_link_libraries(unitMeshes rbcMembraneCore)
+endif()
+rbc_gtest(unitMembraneForces unit/testMembraneForces.C)
+target_link_libraries(unitMembraneForces rbcMembraneCore)
+rbc_gtest(unitCoupling unit/testCoupling.C)
+target_link_libraries(unitCoupling rbcCouplingCore)
 
 # End-to-end OpenFOAM tutorials (need the environment from etc/bashrc and
 # a built solver); enabled by ./Alltest

@@ -16,12 +16,20 @@ Description
 
     Dictionaries: constant/transportProperties (nu), constant/lbmProperties
     (collisionModel, magic, rho, bodyForce, checkInterval, reportInterval,
-    maxLatticeVelocity).
+    maxLatticeVelocity), and for immersed cells constant/cellProperties with
+    the types in constant/cellTypes/<type>.
+
+    One step: the cells' drag reaction is spread to the lattice, the fluid
+    streams and collides, the cells move and take their new forces
+    (src/coupling/ImmersedSystem.H). Membranes are written at write times
+    as membranes/*.vtp with the series membranes.pvd; cell statistics go to
+    postProcessing/cells/<startTime>/cellStatistics.dat.
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "lbmFluid.H"
+#include "lbmCells.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -31,7 +39,8 @@ int main(int argc, char *argv[])
     (
         "Lattice-Boltzmann solver for cell flows in microfluidic devices."
         " Reads the case as pimpleFoam does (mesh, 0/U, 0/p,"
-        " transportProperties) plus constant/lbmProperties."
+        " transportProperties) plus constant/lbmProperties, and immersed"
+        " cells from constant/cellProperties and constant/cellTypes/."
     );
     argList::noParallel();
 
@@ -40,16 +49,22 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
 
     lbmFluid fluid(mesh, runTime);
+    lbmCells cells(fluid, runTime);
+
+    cells.write();
 
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.loop())
     {
+        cells.spreadForces();
         fluid.evolve();
+        cells.advance();
 
         if (runTime.writeTime())
         {
             fluid.updateFields();
+            cells.write();
         }
 
         runTime.write();

@@ -19,7 +19,8 @@ LbmSolver::LbmSolver
     lattice_(lattice),
     collision_(std::move(collision)),
     g_{0, 0, 0},
-    step_(0)
+    step_(0),
+    prepared_(false)
 {}
 
 
@@ -119,32 +120,68 @@ std::size_t LbmSolver::buildLinks()
 }
 
 
-void LbmSolver::step()
+void LbmSolver::prepareStep()
 {
+    if (prepared_) return;
     lattice_.exchangeHalos();
     for (Block& B : lattice_.blocks())
     {
         for (const auto& bc : boundaries_) bc->fill(B, g_);
+    }
+    prepared_ = true;
+}
+
+
+void LbmSolver::step()
+{
+    prepareStep();
+    for (Block& B : lattice_.blocks())
+    {
         collision_->streamCollide(B, g_);
     }
+    prepared_ = false;
     ++step_;
+}
+
+
+void LbmSolver::streamedMoments
+(
+    std::size_t idx,
+    double& rho,
+    std::array<double, 3>& m
+) const
+{
+    using L = D3Q19;
+    const Block& B = lattice_.blocks()[0];
+    const std::size_t nn = B.nNodes();
+    const double* f = B.f();
+    rho = 0;
+    m = {0, 0, 0};
+    for (int q = 0; q < L::Q; ++q)
+    {
+        const double fq = f[q*nn + idx - B.offset(q)];
+        rho += fq;
+        m[0] += L::cx[q]*fq;
+        m[1] += L::cy[q]*fq;
+        m[2] += L::cz[q]*fq;
+    }
 }
 
 
 std::vector<std::array<double, 3>> LbmSolver::stepWithForces()
 {
     std::vector<std::array<double, 3>> F(boundaries_.size(), {0, 0, 0});
-    lattice_.exchangeHalos();
+    prepareStep();
     for (Block& B : lattice_.blocks())
     {
         for (std::size_t b = 0; b < boundaries_.size(); ++b)
         {
-            boundaries_[b]->fill(B, g_);
             const auto Fb = boundaries_[b]->force(B);
             for (int a = 0; a < 3; ++a) F[b][a] += Fb[a];
         }
         collision_->streamCollide(B, g_);
     }
+    prepared_ = false;
     ++step_;
     return F;
 }

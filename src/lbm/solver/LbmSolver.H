@@ -7,6 +7,7 @@ Description
     density. One step:
         1. exchange halos (periodic images, other blocks)
         2. boundary conditions fill the ghost populations of their links
+           (1 and 2 may be done ahead by prepareStep)
         3. fused pull stream + collide with Guo forcing (body force plus the
            per-node force of the coupling, if any)
     All quantities in lattice units (dx = dt = rho0 = 1).
@@ -38,6 +39,9 @@ class LbmSolver
     std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;
     std::array<double, 3> g_;
     long step_;
+
+    //- Halos exchanged and ghosts filled for the next step already
+    bool prepared_;
 
 public:
 
@@ -77,7 +81,15 @@ public:
     //  Returns the number of links.
     std::size_t buildLinks();
 
-    //- One time step
+    //- Steps 1 and 2 of the next time step (halos and ghost populations
+    //  from the current state), once: the immersed-boundary coupling calls
+    //  it to read the streamed populations before they collide
+    void prepareStep();
+
+    //- Forget a preparation (after populations were set by hand)
+    void discardPreparation() { prepared_ = false; }
+
+    //- One time step (steps 1 and 2 unless prepared already, then 3)
     void step();
 
     //- Force on each boundary (lattice units) by momentum exchange in the
@@ -85,6 +97,16 @@ public:
     std::vector<std::array<double, 3>> stepWithForces();
 
     long timeIndex() const { return step_; }
+
+    //- Density and momentum sum_i e_i f_i of the populations node idx
+    //  of block 0 will collide next (pulled from its neighbours; needs
+    //  prepareStep for nodes next to halos and walls)
+    void streamedMoments
+    (
+        std::size_t idx,
+        double& rho,
+        std::array<double, 3>& m
+    ) const;
 
     //- Density and velocity of a node (global coordinates)
     void moments

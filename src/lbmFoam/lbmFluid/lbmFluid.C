@@ -133,6 +133,18 @@ void Foam::lbmFluid::initialise()
 }
 
 
+void Foam::lbmFluid::reset()
+{
+    initialise();
+    solver_->discardPreparation();
+    for (rbc::lbm::Block& B : lmesh_.lattice().blocks())
+    {
+        if (B.hasForce()) B.clearForce();
+    }
+    steps_ = 0;
+}
+
+
 void Foam::lbmFluid::checkVelocity() const
 {
     scalar uMax = gMax(mag(U_.primitiveField()));

@@ -108,6 +108,15 @@ public:
     lbmFluid(const fvMesh& mesh, const Time& runTime);
 
     const lbmUnits& units() const { return units_; }
+
+    //- Fluid density (kg/m3)
+    scalar rho() const { return rho_.value(); }
+
+    //- Kinematic viscosity (m2/s)
+    scalar nu() const { return nu_.value(); }
+
+    //- Back to the initial state (fluid at the initial conditions)
+    void reset();
     const rbc::lbm::LbmSolver& solver() const { return *solver_; }
     rbc::lbm::LbmSolver& solver() { return *solver_; }
     const latticeMesh& lattice() const { return lmesh_; }

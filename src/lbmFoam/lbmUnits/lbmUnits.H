@@ -57,6 +57,34 @@ public:
         return F*rho*dx_*dx_*dx_*dx_/(dt_*dt_);
     }
 
+    // Immersed objects, with fluid density rho (kg/m3): SI to lattice
+    // (length dx, time dt, mass rho dx^3)
+
+        scalar lengthToLattice(const scalar L) const { return L/dx_; }
+
+        scalar massToLattice(const scalar m, const scalar rho) const
+        {
+            return m/(rho*dx_*dx_*dx_);
+        }
+
+        //- Force (N)
+        scalar forceToLattice(const scalar F, const scalar rho) const
+        {
+            return F*dt_*dt_/(rho*dx_*dx_*dx_*dx_);
+        }
+
+        //- Pressure, force per area (N/m2)
+        scalar pressureToLattice(const scalar p, const scalar rho) const
+        {
+            return p*dt_*dt_/(rho*dx_*dx_);
+        }
+
+        //- Friction coefficient (N s/m = kg/s)
+        scalar frictionToLattice(const scalar xi, const scalar rho) const
+        {
+            return xi*dt_/(rho*dx_*dx_*dx_);
+        }
+
     //- deltaT for a given tau (s)
     scalar dtForTau(const scalar tau, const scalar nu) const
     {

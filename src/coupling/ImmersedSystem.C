@@ -1,0 +1,239 @@
+#include "ImmersedSystem.H"
+
+#include <sstream>
+#include <cstdlib>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace rbc
+{
+namespace coupling
+{
+
+ImmersedSystem::ImmersedSystem(lbm::LbmSolver& fluid)
+:
+    fluid_(fluid),
+    nextId_(0)
+{
+    for (lbm::Block& B : fluid_.lattice().blocks())
+    {
+        if (!B.hasForce()) B.enableForce();
+    }
+}
+
+
+void ImmersedSystem::updateStencils(std::size_t c)
+{
+    const membrane::Cell& cell = cells_[c];
+    std::vector<Stencil>& st = stencils_[c];
+    st.resize(cell.size());
+    for (std::size_t j = 0; j < cell.size(); ++j)
+    {
+        if (!ibStencil(fluid_.lattice(), cell.x[j], st[j]))
+        {
+            std::ostringstream os;
+            os  << "point " << j << " of cell " << cell.id << " ("
+                << cell.type->name() << ") at lattice position ("
+                << cell.x[j].transpose() << ") is outside the lattice "
+                << fluid_.lattice().n()[0] << " x " << fluid_.lattice().n()[1]
+                << " x " << fluid_.lattice().n()[2];
+            throw CouplingError(os.str());
+        }
+    }
+}
+
+
+void ImmersedSystem::explicitForces(std::size_t c)
+{
+    membrane::Cell& cell = cells_[c];
+    const double xi = cell.type->friction();
+    const double nInv = 1.0/double(cell.size());
+
+    for (Vec3& f : cell.F) f.setZero();
+    cell.type->addElasticForces(cell.x, cell.F);
+    for (std::size_t j = 0; j < cell.size(); ++j)
+    {
+        const Vec3 u = interpolate(fluid_, stencils_[c][j]);
+        cell.drag[j] = -xi*(cell.v[j] - u);
+        cell.F[j] += cell.drag[j] + cell.cellForce*nInv;
+        if (!cell.pointForce.empty()) cell.F[j] += cell.pointForce[j];
+    }
+}
+
+
+membrane::Cell& ImmersedSystem::addCell
+(
+    const membrane::CellType& type,
+    const membrane::Points& x0,
+    const Vec3& v0
+)
+{
+    fluid_.prepareStep();
+    cells_.emplace_back(nextId_++, type, x0, v0);
+    stencils_.emplace_back();
+    const std::size_t c = cells_.size() - 1;
+    try
+    {
+        updateStencils(c);
+    }
+    catch (...)
+    {
+        cells_.pop_back();
+        stencils_.pop_back();
+        throw;
+    }
+    explicitForces(c);
+    return cells_.back();
+}
+
+
+void ImmersedSystem::removeCell(std::size_t i)
+{
+    cells_.erase(cells_.begin() + long(i));
+    stencils_.erase(stencils_.begin() + long(i));
+}
+
+
+void ImmersedSystem::refreshForces()
+{
+    fluid_.prepareStep();
+    for (std::size_t c = 0; c < cells_.size(); ++c) explicitForces(c);
+}
+
+
+void ImmersedSystem::spreadForces()
+{
+    lbm::Block& B = fluid_.lattice().blocks()[0];
+    B.clearForce();
+    const int nz = fluid_.lattice().n()[2];
+
+    #pragma omp parallel
+    {
+        int nth = 1, tid = 0;
+        #ifdef _OPENMP
+        nth = omp_get_num_threads();
+        tid = omp_get_thread_num();
+        #endif
+        const int k0 = int((long(nz)*tid)/nth);
+        const int k1 = int((long(nz)*(tid + 1))/nth);
+        const std::size_t nn = B.nNodes();
+        double* f = B.force().data();
+
+        for (std::size_t c = 0; c < cells_.size(); ++c)
+        {
+            const membrane::Cell& cell = cells_[c];
+            const std::vector<Stencil>& st = stencils_[c];
+            for (std::size_t j = 0; j < cell.size(); ++j)
+            {
+                const Vec3 F = -cell.drag[j];
+                const Stencil& s = st[j];
+                for (int q = 0; q < 8; ++q)
+                {
+                    if (s.w[q] == 0 || s.k[q] < k0 || s.k[q] >= k1) continue;
+                    for (int a = 0; a < 3; ++a)
+                    {
+                        f[a*nn + s.node[q]] += s.w[q]*F[a];
+                    }
+                }
+            }
+        }
+    }
+}
+
+
+void ImmersedSystem::advance()
+{
+    // Streamed populations of the coming collision, read by interpolate
+    fluid_.prepareStep();
+    std::string error;
+
+    #pragma omp parallel for schedule(dynamic)
+    for (std::size_t c = 0; c < cells_.size(); ++c)
+    {
+        membrane::Cell& cell = cells_[c];
+        const double m = cell.type->mass();
+        const double xi = cell.type->friction();
+        const double h = 0.5/m;
+        const double nInv = 1.0/double(cell.size());
+
+        for (std::size_t j = 0; j < cell.size(); ++j)
+        {
+            cell.v[j] += h*cell.F[j];
+            cell.x[j] += cell.v[j];
+        }
+        try
+        {
+            updateStencils(c);
+        }
+        catch (const CouplingError& e)
+        {
+            #pragma omp critical
+            error = e.what();
+            continue;
+        }
+
+        for (Vec3& f : cell.F) f.setZero();
+        cell.type->addElasticForces(cell.x, cell.F);
+
+        const double denom = 1.0/(1 + xi*h);
+        for (std::size_t j = 0; j < cell.size(); ++j)
+        {
+            const Vec3 u = interpolate(fluid_, stencils_[c][j]);
+            Vec3 Fo = cell.F[j] + cell.cellForce*nInv;
+            if (!cell.pointForce.empty()) Fo += cell.pointForce[j];
+            cell.v[j] = (cell.v[j] + h*(Fo + xi*u))*denom;
+            cell.drag[j] = -xi*(cell.v[j] - u);
+            cell.F[j] = Fo + cell.drag[j];
+        }
+    }
+    if (!error.empty()) throw CouplingError(error);
+}
+
+
+void ImmersedSystem::step()
+{
+    spreadForces();
+    fluid_.step();
+    advance();
+}
+
+
+Vec3 ImmersedSystem::velocity(const Vec3& X)
+{
+    Stencil s;
+    if (!ibStencil(fluid_.lattice(), X, s))
+    {
+        throw CouplingError("velocity requested outside the lattice");
+    }
+    fluid_.prepareStep();
+    return interpolate(fluid_, s);
+}
+
+
+Vec3 ImmersedSystem::totalMomentum() const
+{
+    const auto pf = fluid_.lattice().totalMomentum();
+    Vec3 P(pf[0], pf[1], pf[2]);
+    for (const membrane::Cell& cell : cells_)
+    {
+        const double m = cell.type->mass();
+        for (std::size_t j = 0; j < cell.size(); ++j)
+        {
+            P += m*cell.v[j] - 0.5*cell.drag[j];
+        }
+    }
+    return P;
+}
+
+
+std::size_t ImmersedSystem::nPoints() const
+{
+    std::size_t n = 0;
+    for (const auto& c : cells_) n += c.size();
+    return n;
+}
+
+} // End namespace coupling
+} // End namespace rbc

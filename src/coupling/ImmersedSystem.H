@@ -1,0 +1,135 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: fluid-object coupling
+
+Description
+    The lattice-Boltzmann fluid and the immersed cells, advanced together
+    (Cimrak et al. 2012, Eqs. 1-3). Each point j of a cell feels
+        m_ib dv_j/dt = F_el,j + F_ext,j + F_d,j,   F_d,j = -xi (v_j - u(X_j))
+    and the fluid receives -F_d,j at the same 8 nodes with the same
+    weights (ibStencil.H). Lattice units, dt = 1.
+
+    One step, from the state (fluid after collision n-1, X^n, v^n, F^n):
+        1. spreadForces  lattice force = -F_d^n spread from X^n
+        2. fluid step    stream + collide with Guo forcing (step n)
+        3. advance       v^{n+1/2} = v^n + F^n/(2m)
+                         X^{n+1}   = X^n + v^{n+1/2}
+                         u         = fluid velocity at X^{n+1}: of the
+                                     populations streamed for step n+1
+                                     (LbmSolver::prepareStep), with half
+                                     the force of step n
+                         F_el, F_ext at X^{n+1}
+                         v^{n+1}   = v^{n+1/2} + F^{n+1}/(2m), with the
+                                     drag in F^{n+1} taken implicitly:
+                         v^{n+1} = (v^{n+1/2} + (F_el + F_ext + xi u)/(2m))
+                                   /(1 + xi/(2m))
+                         F_d^{n+1} = -xi (v^{n+1} - u)
+    Velocity Verlet for the points (second order) with an implicit drag
+    half-kick (stable for any xi/m). The fluid velocity must be the
+    streamed one: the velocity of the last collision is a step older, and
+    that delay in the drag feedback makes a slow instability grow
+    (measured: e-folding in about 1000 steps for 400 points of an RBC
+    with xi = 0.05, in 100 steps at 1600 points; decaying with the
+    streamed velocity).
+
+    Momentum: the fluid gains exactly -sum F_d^n in step n, the points
+    sum (F_d^n + F_d^{n+1})/2, so
+        P = sum_nodes sum_i e_i f_i + sum_points (m v - F_d/2)
+    is conserved to rounding in a periodic box without body force
+    (elastic forces sum to zero).
+
+    Threads: forces and updates in parallel over cells; spreading in
+    parallel over slabs of z-planes, each thread adding all contributions
+    to its own planes in point order: race-free and the same result for
+    any number of threads.
+
+SourceFiles
+    ImmersedSystem.C
+
+\*---------------------------------------------------------------------------*/
+#ifndef rbcCoupling_ImmersedSystem_H
+#define rbcCoupling_ImmersedSystem_H
+
+#include "LbmSolver.H"
+#include "Cell.H"
+#include "ibStencil.H"
+
+#include <deque>
+#include <stdexcept>
+
+namespace rbc
+{
+namespace coupling
+{
+
+//- A point left the lattice
+class CouplingError : public std::runtime_error
+{
+public:
+    explicit CouplingError(const std::string& m) : std::runtime_error(m) {}
+};
+
+class ImmersedSystem
+{
+    lbm::LbmSolver& fluid_;
+
+    //- Cells (a deque: references stay valid when cells are added)
+    std::deque<membrane::Cell> cells_;
+
+    //- Stencil of every point of every cell at its current position
+    std::deque<std::vector<Stencil>> stencils_;
+
+    int nextId_;
+
+    void updateStencils(std::size_t c);
+
+    //- Forces on cell c at its positions with fluid velocity of its
+    //  stencils; drag explicit with the current v (initial state)
+    void explicitForces(std::size_t c);
+
+public:
+
+    explicit ImmersedSystem(lbm::LbmSolver& fluid);
+
+    lbm::LbmSolver& fluid() { return fluid_; }
+
+    //- Add a cell at positions x0 (lattice units) with velocity v0;
+    //  forces are computed from the fluid as it is now
+    membrane::Cell& addCell
+    (
+        const membrane::CellType& type,
+        const membrane::Points& x0,
+        const Vec3& v0
+    );
+
+    //- Remove cell i (for outlets)
+    void removeCell(std::size_t i);
+
+    std::deque<membrane::Cell>& cells() { return cells_; }
+    const std::deque<membrane::Cell>& cells() const { return cells_; }
+
+    //- Recompute all forces for the current state (after changing
+    //  external forces or velocities by hand)
+    void refreshForces();
+
+    //- Step 1: the drag reaction into the lattice's per-node force
+    void spreadForces();
+
+    //- Step 3: move the points and compute their new forces
+    void advance();
+
+    //- One complete step (1, fluid step, 3)
+    void step();
+
+    //- Fluid velocity at a position (lattice units)
+    Vec3 velocity(const Vec3& X);
+
+    //- The conserved momentum P (see Description)
+    Vec3 totalMomentum() const;
+
+    std::size_t nPoints() const;
+};
+
+} // End namespace coupling
+} // End namespace rbc
+
+#endif

@@ -1,0 +1,265 @@
+#include "cellTypeReader.H"
+#include "meshGenerators.H"
+#include "surfaceReaders.H"
+#include "membraneVtk.H"
+
+#include <cmath>
+
+Foam::cellUnits Foam::cellUnits::New(const dictionary& dict)
+{
+    const word u = dict.getOrDefault<word>("units", "SI");
+    if (u == "SI") return cellUnits{u, 1, 1, 1};
+    if (u == "micro") return cellUnits{u, 1e-6, 1e-15, 1e-6};
+    FatalIOErrorInFunction(dict)
+        << "units " << u << " unknown; valid: SI (m, s, kg) or micro"
+        << " (um, us, pg, as the paper prints its values)"
+        << exit(FatalIOError);
+    return cellUnits{u, 1, 1, 1};
+}
+
+
+Foam::IOdictionary Foam::readCellTypeDict(const Time& runTime, const word& name)
+{
+    IOobject io
+    (
+        name,
+        runTime.constant(),
+        "cellTypes",
+        runTime,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    );
+    if (!io.typeHeaderOk<IOdictionary>(false))
+    {
+        FatalErrorInFunction
+            << "cell type " << name << " not found: expected the dictionary "
+            << io.objectPath() << exit(FatalError);
+    }
+    return IOdictionary(io);
+}
+
+
+namespace
+{
+
+using namespace Foam;
+
+rbc::membrane::TriMesh makeMesh
+(
+    const dictionary& md,
+    const cellUnits& cu,
+    const Time& runTime
+)
+{
+    namespace mb = rbc::membrane;
+    const word shape = md.get<word>("shape");
+    const scalar ratio =
+        md.getOrDefault<scalar>("surfacePerNode", 0.322e-12/cu.area());
+
+    auto nodes = [&](const scalar surface)
+    {
+        if (md.found("nodes")) return md.get<label>("nodes");
+        if (ratio <= 0)
+        {
+            FatalIOErrorInFunction(md)
+                << "surfacePerNode " << ratio << " must be positive"
+                << exit(FatalIOError);
+        }
+        return label(mb::nodesForRatio(surface, ratio));
+    };
+    auto positive = [&](const word& key)
+    {
+        const scalar v = md.get<scalar>(key);
+        if (!(v > 0))
+        {
+            FatalIOErrorInFunction(md)
+                << key << ' ' << v << " must be positive"
+                << exit(FatalIOError);
+        }
+        return v;
+    };
+
+    try
+    {
+        if (shape == "sphere")
+        {
+            const scalar r = positive("radius");
+            return mb::sphere(r, nodes(4*M_PI*r*r));
+        }
+        if (shape == "spheroid")
+        {
+            const scalar a = positive("axialRadius");
+            const scalar b = positive("transverseRadius");
+            return mb::spheroid(a, b, nodes(mb::spheroidSurface(a, b)));
+        }
+        if (shape == "evansFung")
+        {
+            const scalar R = positive("radius");
+            return mb::evansFung(R, nodes(mb::evansFungSurface(R)));
+        }
+        if (shape == "file")
+        {
+            fileName f = md.get<fileName>("file");
+            f.expand();
+            if (!f.isAbsolute()) f = runTime.path()/f;
+            const scalar s = md.getOrDefault<scalar>("scale", 1);
+            if (f.hasExt("vtp")) return readVtpSurface(f, s);
+            return mb::readSurface(f, s);
+        }
+    }
+    catch (const mb::MeshError& e)
+    {
+        FatalIOErrorInFunction(md)
+            << "mesh of shape " << shape << " is not a usable membrane: "
+            << e.what() << exit(FatalIOError);
+    }
+    FatalIOErrorInFunction(md)
+        << "shape " << shape << " unknown; valid: sphere spheroid"
+        << " evansFung file" << exit(FatalIOError);
+    return mb::TriMesh();
+}
+
+} // namespace
+
+
+std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
+(
+    const word& name,
+    const dictionary& dict,
+    const Time& runTime,
+    const lbmUnits& units,
+    const scalar rho,
+    const bool verbose
+)
+{
+    namespace mb = rbc::membrane;
+    const cellUnits cu = cellUnits::New(dict);
+    const dictionary& md = dict.subDict("mesh");
+
+    mb::TriMesh mesh = makeMesh(md, cu, runTime);
+    if (md.found("scaleToVolume"))
+    {
+        const scalar V = md.get<scalar>("scaleToVolume");
+        const scalar V0 = mesh.volume();
+        const scalar s = mb::scaleToVolume(mesh, V);
+        if (verbose)
+        {
+            Info<< "    rest shape scaled by " << s << " from volume " << V0
+                << " to " << V << ' ' << cu.lengthName() << '3' << nl;
+        }
+    }
+    const mb::MeshQuality q = mesh.quality();
+    const scalar S = mesh.surface();
+    const scalar V = mesh.volume();
+
+    // Centred on the origin, in lattice units
+    const scalar toLattice = units.lengthToLattice(cu.length);
+    mesh.transform(1, Eigen::Matrix3d::Identity(), -mesh.centroid(mesh.points()));
+    mesh.transform(toLattice, Eigen::Matrix3d::Identity(), mb::Vec3::Zero());
+
+    auto positive = [&](const word& key)
+    {
+        const scalar v = dict.get<scalar>(key);
+        if (!(v > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << key << ' ' << v << " must be positive" << exit(FatalIOError);
+        }
+        return v;
+    };
+    const scalar mass = positive("mass");
+    const scalar friction = positive("friction");
+    const scalar massLat = units.massToLattice(mass*cu.mass, rho);
+    const scalar frictionLat = units.frictionToLattice(friction*cu.friction(), rho);
+
+    auto type = std::make_unique<mb::CellType>(name, mesh, massLat, frictionLat);
+
+    if (verbose)
+    {
+        Info<< "Cell type " << name << " (" << dict.name() << ", units "
+            << cu.name << ")" << nl
+            << "    mesh " << md.get<word>("shape") << ": " << mesh.nPoints()
+            << " points, " << mesh.triangles().size() << " triangles, surface "
+            << S << ' ' << cu.lengthName() << "2, volume " << V << ' '
+            << cu.lengthName() << "3, surface/points "
+            << S/mesh.nPoints() << nl
+            << "    quality: angles " << q.minAngle << " to " << q.maxAngle
+            << " deg, edges " << q.edgeMin << " to " << q.edgeMax
+            << " (mean " << q.edgeMean << ", spread " << q.edgeSpread << ")"
+            << ' ' << cu.lengthName() << nl
+            << "    mass     " << mass << ' ' << cu.massName() << " = "
+            << mass*cu.mass << " kg = " << massLat << " (lattice)" << nl
+            << "    friction " << friction << ' ' << cu.frictionName() << " = "
+            << friction*cu.friction() << " kg/s = " << frictionLat
+            << " (lattice)" << nl;
+    }
+
+    const dictionary& fd = dict.subDict("forces");
+    for (const entry& e : fd)
+    {
+        const word term = e.keyword();
+        if (!e.isDict() || !mb::MembraneForce::found(term))
+        {
+            std::string valid;
+            for (const auto& n : mb::MembraneForce::names()) valid += ' ' + n;
+            FatalIOErrorInFunction(fd)
+                << "force term " << term << " unknown (or not a dictionary);"
+                << " valid:" << valid.c_str() << exit(FatalIOError);
+        }
+        const dictionary& td = e.dict();
+        mb::Moduli k;
+        for (const mb::ModulusInfo& info : mb::MembraneForce::moduli(term))
+        {
+            const scalar v = td.get<scalar>(info.name);
+            if (v < 0)
+            {
+                FatalIOErrorInFunction(td)
+                    << info.name << ' ' << v << " must not be negative"
+                    << exit(FatalIOError);
+            }
+            const bool isForce =
+                info.dimension == mb::ModulusDimension::force;
+            const scalar si = v*(isForce ? cu.force() : cu.pressure());
+            const scalar lat = isForce
+                ? units.forceToLattice(si, rho)
+                : units.pressureToLattice(si, rho);
+            k[info.name] = lat;
+            if (verbose)
+            {
+                Info<< "    " << term << ' ' << info.name << ' ' << v << ' '
+                    << (isForce ? cu.forceName() : cu.pressureName()) << " = "
+                    << si << (isForce ? " N" : " N/m2") << " = " << lat
+                    << " (lattice)" << nl;
+            }
+        }
+        type->addForce(term, k);
+    }
+
+    // Explicit point update: stable while dt sqrt(kMax/m_ib) < 2
+    const scalar omegaDt = std::sqrt(type->maxStiffness()/massLat);
+    if (verbose)
+    {
+        Info<< "    elastic stability: deltaT sqrt(kMax/m_ib) = " << omegaDt
+            << " (must stay below 2)" << nl;
+    }
+    if (!(omegaDt < 2))
+    {
+        FatalIOErrorInFunction(dict)
+            << "cell type " << name << ": its elastic forces are unstable at"
+            << " deltaT = " << units.dt() << " s: deltaT sqrt(kMax/m_ib) = "
+            << omegaDt << " (stiffest mode kMax from the moduli, m_ib = mass)"
+            << " must be below 2." << nl
+            << "    Lower deltaT below " << 1.8/omegaDt*units.dt()
+            << " s, lower the moduli or raise the mass."
+            << exit(FatalIOError);
+    }
+    if (frictionLat > 1)
+    {
+        WarningInFunction
+            << "cell type " << name << ": friction " << friction << ' '
+            << cu.frictionName() << " is " << frictionLat << " in lattice"
+            << " units (above 1): the drag reaction may overshoot the fluid"
+            << " velocity in one step" << endl;
+    }
+    return type;
+}

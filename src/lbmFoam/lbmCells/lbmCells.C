@@ -1,0 +1,287 @@
+#include "lbmCells.H"
+#include "OSspecific.H"
+
+#include <cmath>
+
+namespace mb = rbc::membrane;
+
+Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
+:
+    fluid_(fluid),
+    runTime_(runTime),
+    system_(new rbc::coupling::ImmersedSystem(fluid.solver())),
+    flowDirection_(1, 0, 0),
+    statisticsInterval_(10),
+    steps_(0)
+{
+    IOobject io
+    (
+        "cellProperties",
+        runTime.constant(),
+        runTime,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    );
+    if (readCase && io.typeHeaderOk<IOdictionary>(false))
+    {
+        readCells(IOdictionary(io));
+    }
+}
+
+
+void Foam::lbmCells::readCells(const IOdictionary& dict)
+{
+    flowDirection_ = dict.getOrDefault<vector>("flowDirection", vector(1, 0, 0));
+    if (mag(flowDirection_) < SMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "flowDirection must not be zero" << exit(FatalIOError);
+    }
+    flowDirection_ /= mag(flowDirection_);
+    statisticsInterval_ = dict.getOrDefault<label>("statisticsInterval", 10);
+    if (statisticsInterval_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "statisticsInterval " << statisticsInterval_ << " must be >= 1"
+            << exit(FatalIOError);
+    }
+
+    const dictionary& cd = dict.subDict("cells");
+    for (const entry& e : cd)
+    {
+        if (!e.isDict()) continue;
+        const dictionary& c = e.dict();
+        mb::Cell& cell = addCell
+        (
+            c.get<word>("type"),
+            c.get<point>("position"),
+            c.getOrDefault<vector>("rotation", Zero),
+            c.getOrDefault<vector>("velocity", Zero),
+            c.name()
+        );
+        const vector F = c.getOrDefault<vector>("force", Zero);
+        cell.cellForce = mb::Vec3(F.x(), F.y(), F.z())/forceToSI();
+    }
+    system_->refreshForces();
+    Info<< system_->cells().size() << " cell(s), " << system_->nPoints()
+        << " immersed-boundary points" << nl << endl;
+
+    writer_.reset(new membraneVtkWriter(runTime_.path(), runTime_.value()));
+    if (!empty())
+    {
+        const fileName dir =
+            runTime_.globalPath()/"postProcessing"/"cells"/runTime_.timeName();
+        mkDir(dir);
+        statistics_.reset(new OFstream(dir/"cellStatistics.dat"));
+        statistics_()
+            << "# time cell type cx cy cz vx vy vz volume surface"
+            << " dAlong dAcross1 dAcross2   (SI: s, m, m/s, m3, m2)" << nl;
+        writeStatistics();
+    }
+}
+
+
+const rbc::membrane::CellType& Foam::lbmCells::type(const word& name)
+{
+    const auto it = types_.find(name);
+    if (it != types_.end()) return *it->second;
+    const IOdictionary dict = readCellTypeDict(runTime_, name);
+    return addType(name, dict);
+}
+
+
+rbc::membrane::CellType& Foam::lbmCells::addType
+(
+    const word& name,
+    const dictionary& dict,
+    bool verbose
+)
+{
+    auto t = buildCellType
+    (
+        name, dict, runTime_, fluid_.units(), fluid_.rho(), verbose
+    );
+    mb::CellType& ref = *t;
+    types_[name] = std::move(t);
+    if (std::find(typeNames_.begin(), typeNames_.end(), name) == typeNames_.end())
+    {
+        typeNames_.push_back(name);
+    }
+    return ref;
+}
+
+
+Foam::label Foam::lbmCells::pointsOutsideFluid
+(
+    const mb::Points& x,
+    mb::Vec3& first
+) const
+{
+    const rbc::lbm::Lattice& L = fluid_.lattice().lattice();
+    label n = 0;
+    for (const mb::Vec3& p : x)
+    {
+        std::array<int, 3> g;
+        bool inside = true;
+        for (int a = 0; a < 3; ++a)
+        {
+            if (!std::isfinite(p[a])) { inside = false; break; }
+            g[a] = int(std::lround(p[a]));
+        }
+        if (inside)
+        {
+            g = L.wrap(g);
+            for (int a = 0; a < 3; ++a)
+            {
+                inside = inside && g[a] >= 0 && g[a] < L.n()[a];
+            }
+        }
+        if (!inside || L.flag(g[0], g[1], g[2]) != rbc::lbm::FLUID)
+        {
+            if (n == 0) first = p;
+            ++n;
+        }
+    }
+    return n;
+}
+
+
+rbc::membrane::Cell& Foam::lbmCells::addCell
+(
+    const word& typeName,
+    const point& position,
+    const vector& rotationDeg,
+    const vector& velocity,
+    const string& where
+)
+{
+    const mb::CellType& t = type(typeName);
+    const vector r = rotationDeg*M_PI/180;
+    const Eigen::Matrix3d R =
+        (
+            Eigen::AngleAxisd(r.z(), mb::Vec3::UnitZ())
+           *Eigen::AngleAxisd(r.y(), mb::Vec3::UnitY())
+           *Eigen::AngleAxisd(r.x(), mb::Vec3::UnitX())
+        ).toRotationMatrix();
+    const mb::Vec3 c = toLattice(position);
+    mb::Points x = t.mesh().points();
+    for (mb::Vec3& p : x) p = R*p + c;
+
+    mb::Vec3 first;
+    const label out = pointsOutsideFluid(x, first);
+    if (out)
+    {
+        FatalErrorInFunction
+            << where << ": the cell of type " << typeName << " at " << position
+            << " m has " << out << " of its " << label(x.size())
+            << " points outside the fluid (in a wall or outside the domain),"
+            << " the first at " << toSI(first) << " m." << nl
+            << "    Move it (entry position) so that the whole membrane lies"
+            << " in the fluid." << exit(FatalError);
+    }
+    const vector vl = velocity/velocityToSI();
+    return system_->addCell(t, x, mb::Vec3(vl.x(), vl.y(), vl.z()));
+}
+
+
+void Foam::lbmCells::clearCells()
+{
+    while (!system_->cells().empty()) system_->removeCell(0);
+}
+
+
+void Foam::lbmCells::spreadForces()
+{
+    if (!empty()) system_->spreadForces();
+}
+
+
+void Foam::lbmCells::advance()
+{
+    if (empty()) return;
+    try
+    {
+        system_->advance();
+    }
+    catch (const rbc::coupling::CouplingError& e)
+    {
+        FatalErrorInFunction
+            << "at time " << runTime_.timeName() << ": " << e.what() << nl
+            << "    A point with a non-finite position means the cell"
+            << " diverged (moduli too stiff for deltaT?)."
+            << exit(FatalError);
+    }
+    ++steps_;
+    if (statistics_.valid() && steps_ % statisticsInterval_ == 0)
+    {
+        writeStatistics();
+    }
+}
+
+
+void Foam::lbmCells::write()
+{
+    if (empty() || !writer_) return;
+    const fileName f = writer_->write
+    (
+        runTime_.value(), system_->cells(), typeNames_,
+        fluid_.lattice().origin(), fluid_.lattice().dx(),
+        velocityToSI(), forceToSI()
+    );
+    Info<< "Writing membranes to " << f << endl;
+}
+
+
+void Foam::lbmCells::writeStatistics()
+{
+    if (!statistics_.valid()) return;
+    const vector e1 = flowDirection_;
+    vector e2 = (mag(e1 ^ vector(0, 0, 1)) > 0.1)
+        ? vector(0, 0, 1) ^ e1 : vector(0, 1, 0) ^ e1;
+    e2 /= mag(e2);
+    const vector e3 = e1 ^ e2;
+    const scalar dx = fluid_.lattice().dx();
+    OFstream& os = statistics_();
+    for (const mb::Cell& c : system_->cells())
+    {
+        scalar lo[3] = {GREAT, GREAT, GREAT}, hi[3] = {-GREAT, -GREAT, -GREAT};
+        for (const mb::Vec3& p : c.x)
+        {
+            const vector v(p[0], p[1], p[2]);
+            const scalar s[3] = {v & e1, v & e2, v & e3};
+            for (int a = 0; a < 3; ++a)
+            {
+                lo[a] = min(lo[a], s[a]);
+                hi[a] = max(hi[a], s[a]);
+            }
+        }
+        const point cen = toSI(c.centroid());
+        const mb::Vec3 v = velocityToSI()*c.meanVelocity();
+        os  << runTime_.value() << ' ' << c.id << ' ' << c.type->name() << ' '
+            << cen.x() << ' ' << cen.y() << ' ' << cen.z() << ' '
+            << v[0] << ' ' << v[1] << ' ' << v[2] << ' '
+            << c.volume()*dx*dx*dx << ' ' << c.surface()*dx*dx << ' '
+            << (hi[0] - lo[0])*dx << ' ' << (hi[1] - lo[1])*dx << ' '
+            << (hi[2] - lo[2])*dx << nl;
+    }
+    os.flush();
+}
+
+
+Foam::point Foam::lbmCells::toSI(const mb::Vec3& x) const
+{
+    return fluid_.lattice().origin() + fluid_.lattice().dx()*vector(x[0], x[1], x[2]);
+}
+
+
+rbc::membrane::Vec3 Foam::lbmCells::toLattice(const point& p) const
+{
+    const vector d = (p - fluid_.lattice().origin())/fluid_.lattice().dx();
+    return mb::Vec3(d.x(), d.y(), d.z());
+}
+
+
+Foam::scalar Foam::lbmCells::forceToSI() const
+{
+    return fluid_.units().forceToSI(vector(1, 0, 0), fluid_.rho()).x();
+}

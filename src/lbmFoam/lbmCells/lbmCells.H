@@ -1,0 +1,147 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: OpenFOAM adapter
+
+Class
+    Foam::lbmCells
+
+Description
+    The immersed cells of a case: reads constant/cellProperties and the
+    cell types it uses (constant/cellTypes/<type>, cellTypeReader.H),
+    places the cells, advances them with the fluid (coupling's
+    ImmersedSystem), writes their membranes (membraneVtk.H) at write
+    times and their statistics to
+    postProcessing/cells/<startTime>/cellStatistics.dat.
+
+    Without constant/cellProperties the case has no cells and this class
+    does nothing.
+
+Usage
+    constant/cellProperties:
+    \verbatim
+    cells
+    {
+        rbc0
+        {
+            type        RBC;                  // constant/cellTypes/RBC
+            position    (20e-6 12e-6 12e-6);  // centroid (m)
+            rotation    (0 90 0);             // degrees about x, then y, then z
+            velocity    (0 0 0);              // initial (m/s)
+            force       (0 0 0);              // optional total external force (N)
+        }
+    }
+    flowDirection       (1 0 0);    // for the extents along and across
+    statisticsInterval  10;         // steps between statistics lines
+    \endverbatim
+
+    | key                | required | default | unit  |
+    |--------------------|----------|---------|-------|
+    | cells/NAME/type    | yes      |         |       |
+    | cells/NAME/position| yes      |         | m     |
+    | cells/NAME/rotation| no       | (0 0 0) | deg   |
+    | cells/NAME/velocity| no       | (0 0 0) | m/s   |
+    | cells/NAME/force   | no       | (0 0 0) | N     |
+    | flowDirection      | no       | (1 0 0) |       |
+    | statisticsInterval | no       | 10      | steps |
+
+SourceFiles
+    lbmCells.C
+
+\*---------------------------------------------------------------------------*/
+#ifndef lbmCells_H
+#define lbmCells_H
+
+#include "lbmFluid.H"
+#include "cellTypeReader.H"
+#include "membraneVtk.H"
+#include "ImmersedSystem.H"
+#include "OFstream.H"
+
+#include <map>
+#include <memory>
+
+namespace Foam
+{
+
+class lbmCells
+{
+    lbmFluid& fluid_;
+    const Time& runTime_;
+
+    std::map<word, std::unique_ptr<rbc::membrane::CellType>> types_;
+    std::vector<std::string> typeNames_;
+
+    std::unique_ptr<rbc::coupling::ImmersedSystem> system_;
+
+    //- Unit vector of the mean flow (extents along and across)
+    vector flowDirection_;
+
+    label statisticsInterval_;
+    label steps_;
+
+    std::unique_ptr<membraneVtkWriter> writer_;
+    autoPtr<OFstream> statistics_;
+
+    void readCells(const IOdictionary& dict);
+
+    //- Number of points of x (lattice units) not in a fluid node's cell
+    label pointsOutsideFluid
+    (
+        const rbc::membrane::Points& x,
+        rbc::membrane::Vec3& first
+    ) const;
+
+public:
+
+    //- Read constant/cellProperties if present (readCase = false: start
+    //  empty, types and cells are added by the caller)
+    lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase = true);
+
+    bool empty() const { return !system_ || system_->cells().empty(); }
+
+    rbc::coupling::ImmersedSystem& system() { return *system_; }
+
+    //- Type by name, read from constant/cellTypes on first use
+    const rbc::membrane::CellType& type(const word& name);
+
+    //- Add (or replace) a type from an edited dictionary
+    rbc::membrane::CellType& addType
+    (
+        const word& name,
+        const dictionary& dict,
+        bool verbose = true
+    );
+
+    //- Place a cell: centroid (m), rotation (deg), velocity (m/s); fatal
+    //  (naming where) if any point is outside the fluid
+    rbc::membrane::Cell& addCell
+    (
+        const word& typeName,
+        const point& position,
+        const vector& rotationDeg,
+        const vector& velocity,
+        const string& where
+    );
+
+    void clearCells();
+
+    //- Steps of the time loop around the fluid step
+    void spreadForces();
+    void advance();
+
+    //- Membranes at this write time
+    void write();
+
+    //- One line per cell in the statistics table
+    void writeStatistics();
+
+    // Units
+
+        point toSI(const rbc::membrane::Vec3& x) const;
+        rbc::membrane::Vec3 toLattice(const point& p) const;
+        scalar velocityToSI() const { return fluid_.units().dx()/fluid_.units().dt(); }
+        scalar forceToSI() const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,191 @@
+#include "membraneVtk.H"
+#include "Cell.H"
+#include "OSspecific.H"
+#include "IFstream.H"
+#include "OFstream.H"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkCellData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+rbc::membrane::TriMesh Foam::readVtpSurface(const fileName& file, const scalar scale)
+{
+    namespace mb = rbc::membrane;
+    if (!isFile(file))
+    {
+        throw mb::MeshError(file + ": no such file");
+    }
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkPolyData* pd = reader->GetOutput();
+    if (!pd || pd->GetNumberOfPoints() == 0)
+    {
+        throw mb::MeshError(file + ": no points read");
+    }
+    mb::Points x(pd->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    {
+        double p[3];
+        pd->GetPoint(i, p);
+        x[i] = scale*mb::Vec3(p[0], p[1], p[2]);
+    }
+    std::vector<mb::Triangle> tri;
+    vtkCellArray* polys = pd->GetPolys();
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    polys->InitTraversal();
+    while (polys->GetNextCell(ids))
+    {
+        // fan triangulation of polygons
+        for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+        {
+            tri.push_back
+            ({
+                int(ids->GetId(0)), int(ids->GetId(k)), int(ids->GetId(k + 1))
+            });
+        }
+    }
+    try
+    {
+        return mb::TriMesh(std::move(x), std::move(tri));
+    }
+    catch (const mb::MeshError& e)
+    {
+        throw mb::MeshError(file + ": " + e.what());
+    }
+}
+
+
+Foam::membraneVtkWriter::membraneVtkWriter
+(
+    const fileName& casePath,
+    const scalar startTime
+)
+:
+    pvd_(casePath/"membranes.pvd"),
+    dir_(casePath/"membranes")
+{
+    mkDir(dir_);
+    // Keep the entries of an earlier run up to the start time
+    std::ifstream in(pvd_.c_str());
+    const std::regex re("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
+    std::string line;
+    while (std::getline(in, line))
+    {
+        std::smatch m;
+        if (std::regex_search(line, m, re))
+        {
+            const scalar t = std::stod(m[1]);
+            if (t < startTime - 1e-12*std::abs(startTime))
+            {
+                entries_.push_back({t, fileName(m[2].str())});
+            }
+        }
+    }
+}
+
+
+void Foam::membraneVtkWriter::writeSeries() const
+{
+    std::ofstream os(pvd_.c_str());
+    os  << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+    for (const auto& e : entries_)
+    {
+        os  << "  <DataSet timestep=\"" << e.first
+            << "\" group=\"\" part=\"0\" file=\"" << e.second << "\"/>\n";
+    }
+    os  << "</Collection>\n</VTKFile>\n";
+}
+
+
+Foam::fileName Foam::membraneVtkWriter::write
+(
+    const scalar time,
+    const std::deque<rbc::membrane::Cell>& cells,
+    const std::vector<std::string>& typeNames,
+    const point& origin,
+    const scalar dx,
+    const scalar velocityToSI,
+    const scalar forceToSI
+)
+{
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    auto vel = vtkSmartPointer<vtkDoubleArray>::New();
+    vel->SetName("velocity");
+    vel->SetNumberOfComponents(3);
+    auto force = vtkSmartPointer<vtkDoubleArray>::New();
+    force->SetName("force");
+    force->SetNumberOfComponents(3);
+    auto pointCell = vtkSmartPointer<vtkIntArray>::New();
+    pointCell->SetName("cellId");
+    auto triCell = vtkSmartPointer<vtkIntArray>::New();
+    triCell->SetName("cellId");
+    auto triType = vtkSmartPointer<vtkIntArray>::New();
+    triType->SetName("typeId");
+
+    vtkIdType base = 0;
+    for (const rbc::membrane::Cell& c : cells)
+    {
+        const auto it =
+            std::find(typeNames.begin(), typeNames.end(), c.type->name());
+        const int typeId = int(it - typeNames.begin());
+        for (std::size_t j = 0; j < c.size(); ++j)
+        {
+            points->InsertNextPoint
+            (
+                origin.x() + dx*c.x[j][0],
+                origin.y() + dx*c.x[j][1],
+                origin.z() + dx*c.x[j][2]
+            );
+            const auto v = velocityToSI*c.v[j];
+            const auto f = forceToSI*c.F[j];
+            vel->InsertNextTuple3(v[0], v[1], v[2]);
+            force->InsertNextTuple3(f[0], f[1], f[2]);
+            pointCell->InsertNextValue(c.id);
+        }
+        for (const auto& T : c.type->mesh().triangles())
+        {
+            const vtkIdType ids[3] = {base + T[0], base + T[1], base + T[2]};
+            polys->InsertNextCell(3, ids);
+            triCell->InsertNextValue(c.id);
+            triType->InsertNextValue(typeId);
+        }
+        base += vtkIdType(c.size());
+    }
+
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->SetPoints(points);
+    pd->SetPolys(polys);
+    pd->GetPointData()->AddArray(vel);
+    pd->GetPointData()->AddArray(force);
+    pd->GetPointData()->AddArray(pointCell);
+    pd->GetCellData()->AddArray(triCell);
+    pd->GetCellData()->AddArray(triType);
+
+    std::ostringstream name;
+    name << "membranes_" << time << ".vtp";
+    const fileName file = dir_/name.str();
+    auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    writer->SetFileName(file.c_str());
+    writer->SetInputData(pd);
+    writer->SetDataModeToBinary();
+    writer->Write();
+
+    entries_.push_back({time, fileName("membranes")/name.str()});
+    writeSeries();
+    return file;
+}

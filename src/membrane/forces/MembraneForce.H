@@ -1,0 +1,147 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: membrane mechanics (plain C++17 with Eigen, no OpenFOAM)
+
+Description
+    Base class of the elastic force terms of the object-in-fluid model
+    (Cimrak, Gusenbauer, Schrefl 2012, Sect. 3; forces of Dupin et al.
+    2007), one term per file, selected by name:
+
+        stretching   neo-Hookean edge springs          modulus ks (force)
+        bending      dihedral angles of edge pairs     modulus kb (force)
+        localArea    area of each triangle             modulus kal (force)
+        globalArea   total surface                     modulus kag (force)
+        volume       enclosed volume                   modulus kv (pressure)
+
+    Contract of a term:
+      - constructed from the rest mesh (its rest lengths, angles, areas,
+        volume are taken from TriMesh::points()) and its moduli, in the
+        caller's consistent units (the solver passes lattice units);
+      - addForces(x, F) adds the term's force on every point of a
+        configuration x to F (same numbering); global quantities (total
+        surface, volume) are reduced over x first, then the forces;
+      - const and without mutable state: one object serves all cells of
+        a type, and different cells may call it from different threads;
+      - zero force on the rest shape, zero net force and zero net torque
+        on any shape (tested).
+
+    A new term: derive, implement type() and addForces(), and register
+    with RBC_MEMBRANE_REGISTER_FORCE(Class, "name", {parameters}).
+
+SourceFiles
+    MembraneForce.C
+
+\*---------------------------------------------------------------------------*/
+#ifndef rbcMembrane_MembraneForce_H
+#define rbcMembrane_MembraneForce_H
+
+#include "TriMesh.H"
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rbc
+{
+namespace membrane
+{
+
+//- Named moduli of one term
+using Moduli = std::map<std::string, double>;
+
+//- Physical dimension of a modulus (for unit conversion by the caller)
+enum class ModulusDimension { force, pressure };
+
+struct ModulusInfo
+{
+    std::string name;
+    ModulusDimension dimension;
+    std::string description;
+};
+
+class MembraneForce
+{
+public:
+
+    using Factory =
+        std::function<std::unique_ptr<MembraneForce>
+        (const TriMesh&, const Moduli&)>;
+
+    struct Entry
+    {
+        Factory factory;
+        std::vector<ModulusInfo> moduli;
+    };
+
+private:
+
+    static std::map<std::string, Entry>& table();
+
+protected:
+
+    const TriMesh& mesh_;
+
+    //- A required modulus (throws std::invalid_argument if absent)
+    static double modulus(const Moduli& m, const std::string& name);
+
+public:
+
+    MembraneForce(const TriMesh& mesh) : mesh_(mesh) {}
+
+    virtual ~MembraneForce() = default;
+
+    virtual std::string type() const = 0;
+
+    //- Add the force of configuration x to F
+    virtual void addForces(const Points& x, Points& F) const = 0;
+
+    //- Elastic energy is not needed by the dynamics; terms may offer it
+    //  for diagnostics (0 when not offered)
+    virtual double energy(const Points&) const { return 0; }
+
+    // Selection
+
+        static bool add
+        (
+            const std::string& name,
+            Factory f,
+            std::vector<ModulusInfo> moduli
+        );
+
+        //- Select by name; throws std::invalid_argument listing the names
+        static std::unique_ptr<MembraneForce> New
+        (
+            const std::string& name,
+            const TriMesh& rest,
+            const Moduli& moduli
+        );
+
+        static bool found(const std::string& name);
+
+        //- The moduli a term reads, with their dimensions
+        static const std::vector<ModulusInfo>& moduli(const std::string& name);
+
+        static std::vector<std::string> names();
+};
+
+} // End namespace membrane
+} // End namespace rbc
+
+#define RBC_MEMBRANE_REGISTER_FORCE(Class, Name, ...)                        \
+    namespace                                                               \
+    {                                                                       \
+        const bool Class##Registered = ::rbc::membrane::MembraneForce::add  \
+        (                                                                   \
+            Name,                                                           \
+            [](const ::rbc::membrane::TriMesh& m,                           \
+               const ::rbc::membrane::Moduli& k)                            \
+            {                                                               \
+                return std::unique_ptr<::rbc::membrane::MembraneForce>      \
+                    (new ::rbc::membrane::Class(m, k));                     \
+            },                                                              \
+            __VA_ARGS__                                                     \
+        );                                                                  \
+    }
+
+#endif

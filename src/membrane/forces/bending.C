@@ -1,0 +1,97 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: membrane force term "bending"
+
+Description
+    Bending of each pair of triangles sharing an edge (Cimrak et al. 2012,
+    Sect. 3; Dupin et al. 2007). theta is the dihedral angle measured inside
+    the body (pi when flat), theta0 its rest value. The seed's form puts
+        F_c = -kb (theta - theta0)/theta0 n1
+    on the vertex c off the common edge (n1 the outward unit normal of its
+    triangle), the same on the other off-edge vertex d with n2, and half
+    the opposite on each edge vertex. Here the same magnitude is kept but
+    the direction is the exact gradient of theta:
+        F_i = -kb (theta - theta0)/theta0 hbar grad_i theta
+    with grad_c theta = n1/h1 (h1 the distance of c from the edge line),
+    grad_d theta = n2/h2 and hbar = (h1 + h2)/2. Where c and d project to
+    the middle of the edge and h1 = h2 this is exactly the seed's force;
+    elsewhere the edge vertices share the reaction by the projections of c
+    and d on the edge, which makes net force and net torque vanish on any
+    shape (the seed's half-and-half split leaves a torque).
+
+Usage
+    bending { kb 0.0016; }       // force (N, or nN in micro units)
+
+\*---------------------------------------------------------------------------*/
+#include "MembraneForce.H"
+
+#include <cmath>
+
+namespace rbc
+{
+namespace membrane
+{
+
+class bending : public MembraneForce
+{
+    //- Modulus (force)
+    double kb_;
+
+    //- Rest dihedral angle of each hinge (rad)
+    std::vector<double> theta0_;
+
+public:
+
+    bending(const TriMesh& m, const Moduli& k)
+    :
+        MembraneForce(m),
+        kb_(modulus(k, "kb"))
+    {
+        for (const Hinge& h : m.hinges())
+        {
+            theta0_.push_back(dihedralAngle(m.points(), h));
+        }
+    }
+
+    std::string type() const override { return "bending"; }
+
+    void addForces(const Points& x, Points& F) const override
+    {
+        const auto& hinges = mesh_.hinges();
+        for (std::size_t i = 0; i < hinges.size(); ++i)
+        {
+            const Hinge& h = hinges[i];
+            const Vec3 e = x[h.b] - x[h.a];
+            const double le2 = e.squaredNorm();
+            const double le = std::sqrt(le2);
+            const Vec3 m1 = e.cross(x[h.c] - x[h.a]);     // 2 A1 n1
+            const Vec3 m2 = (-e).cross(x[h.d] - x[h.b]);  // 2 A2 n2
+            const double a1 = m1.norm();
+            const double a2 = m2.norm();
+            const double h1 = a1/le;
+            const double h2 = a2/le;
+
+            const double theta = dihedralAngle(x, h);
+            const double s =
+                -kb_*(theta - theta0_[i])/theta0_[i]*0.5*(h1 + h2);
+
+            const Vec3 gc = m1/(a1*h1);     // n1/h1
+            const Vec3 gd = m2/(a2*h2);     // n2/h2
+            const double al1 = (x[h.c] - x[h.a]).dot(e)/le2;
+            const double al2 = (x[h.d] - x[h.a]).dot(e)/le2;
+
+            F[h.c] += s*gc;
+            F[h.d] += s*gd;
+            F[h.a] -= s*((1 - al1)*gc + (1 - al2)*gd);
+            F[h.b] -= s*(al1*gc + al2*gd);
+        }
+    }
+};
+
+} // End namespace membrane
+} // End namespace rbc
+
+RBC_MEMBRANE_REGISTER_FORCE
+(
+    bending, "bending",
+    {{"kb", rbc::membrane::ModulusDimension::force, "bending modulus"}}
+)

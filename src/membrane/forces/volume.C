@@ -1,0 +1,64 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: membrane force term "volume"
+
+Description
+    Volume conservation (Cimrak et al. 2012, Sect. 3): with the enclosed
+    volume V of the whole cell (reduced first) and its rest value V0, each
+    triangle of area S and outward unit normal n gets
+        F = -kv (V - V0)/V0 S n,  a third on each of its vertices.
+    Sum of S n over a closed surface vanishes, and so does the torque
+    (sum of centroid x S n), exactly for a polyhedron.
+
+Usage
+    volume { kv 10.0; }          // pressure (N/m2, or nN/um2 in micro units)
+
+\*---------------------------------------------------------------------------*/
+#include "MembraneForce.H"
+
+namespace rbc
+{
+namespace membrane
+{
+
+class volume : public MembraneForce
+{
+    //- Modulus (pressure)
+    double kv_;
+
+    //- Rest volume of the cell
+    double V0_;
+
+public:
+
+    volume(const TriMesh& m, const Moduli& k)
+    :
+        MembraneForce(m),
+        kv_(modulus(k, "kv")),
+        V0_(m.volume())
+    {}
+
+    std::string type() const override { return "volume"; }
+
+    void addForces(const Points& x, Points& F) const override
+    {
+        const double V = mesh_.volume(x);
+        const double c = -kv_*(V - V0_)/V0_/6;  // S n = m/2, a third each
+        for (const Triangle& T : mesh_.triangles())
+        {
+            const Vec3 m = (x[T[1]] - x[T[0]]).cross(x[T[2]] - x[T[0]]);
+            const Vec3 f = c*m;
+            F[T[0]] += f;
+            F[T[1]] += f;
+            F[T[2]] += f;
+        }
+    }
+};
+
+} // End namespace membrane
+} // End namespace rbc
+
+RBC_MEMBRANE_REGISTER_FORCE
+(
+    volume, "volume",
+    {{"kv", rbc::membrane::ModulusDimension::pressure, "volume modulus"}}
+)

@@ -1,0 +1,202 @@
+// Fluid-object coupling (MODEL.md section 5): trilinear interpolation and
+// spreading, momentum conservation, a cell carried by a uniform flow.
+#include "ImmersedSystem.H"
+#include "meshGenerators.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+using namespace rbc;
+using membrane::Vec3;
+using membrane::Points;
+
+namespace
+{
+
+std::unique_ptr<lbm::LbmSolver> periodicBox(lbm::Lattice& lat, double tau)
+{
+    lat.setAllFluid();
+    lat.finaliseGeometry();
+    lat.initialise(1.0, {0, 0, 0});
+    return std::make_unique<lbm::LbmSolver>
+    (
+        lat, lbm::CollisionModel::New("TRT", {{"tau", tau}})
+    );
+}
+
+//- Set the populations so that, streamed, node x holds the equilibrium
+//  of u(x): f*_q(y) = feq_q(u(y + e_q)) (no force)
+void setVelocityField
+(
+    lbm::Lattice& lat,
+    const std::function<Vec3(int, int, int)>& u
+)
+{
+    using L = lbm::D3Q19;
+    lbm::Block& B = lat.blocks()[0];
+    const auto n = lat.n();
+    for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+    for (int i = 0; i < n[0]; ++i)
+    {
+        for (int q = 0; q < L::Q; ++q)
+        {
+            const Vec3 v = u(i + L::cx[q], j + L::cy[q], k + L::cz[q]);
+            const double uu = v.squaredNorm();
+            const double eu = L::cx[q]*v[0] + L::cy[q]*v[1] + L::cz[q]*v[2];
+            B.f()[q*B.nNodes() + B.index(i, j, k)] =
+                L::w[q]*(1 + 3*eu + 4.5*eu*eu - 1.5*uu);
+        }
+    }
+}
+
+Points placed(const membrane::TriMesh& m, const Vec3& c)
+{
+    Points x = m.points();
+    for (Vec3& p : x) p += c;
+    return x;
+}
+
+} // namespace
+
+
+TEST(Coupling, interpolationExactForLinearField)
+{
+    lbm::Lattice lat({12, 10, 14}, {true, true, true});
+    auto solver = periodicBox(lat, 0.8);
+    const Vec3 u0(0.01, -0.02, 0.005);
+    Eigen::Matrix3d A;
+    A << 1e-3, 2e-4, -3e-4,
+         -5e-4, 4e-4, 1e-4,
+         2e-4, -1e-4, 6e-4;
+    setVelocityField(lat, [&](int i, int j, int k)
+    {
+        return Vec3(u0 + A*Vec3(i, j, k));
+    });
+    coupling::ImmersedSystem sys(*solver);
+
+    std::mt19937 gen(3);
+    // stencils on nodes 1..n-2: their streamed populations come from
+    // nodes 0..n-1, away from the periodic seam where the field jumps
+    std::uniform_real_distribution<double> X(1, 9), Y(1, 7), Z(1, 11);
+    double maxErr = 0;
+    for (int s = 0; s < 200; ++s)
+    {
+        const Vec3 p(X(gen), Y(gen), Z(gen));
+        const Vec3 u = sys.velocity(p);
+        maxErr = std::max(maxErr, (u - (u0 + A*p)).norm());
+    }
+    std::cout << "max interpolation error, linear field: " << maxErr << '\n';
+    // rounding of the moments of equilibrium populations: 1e-17 absolute
+    EXPECT_LT(maxErr, 1e-15);
+}
+
+
+TEST(Coupling, spreadPlusInterpolationConserveMomentum)
+{
+    for (int threads : {1, 2})
+    {
+        #ifdef _OPENMP
+        omp_set_num_threads(threads);
+        #endif
+        lbm::Lattice lat({20, 20, 20}, {true, true, true});
+        auto solver = periodicBox(lat, 0.9);
+
+        const membrane::TriMesh mesh = membrane::sphere(4, 300);
+        membrane::CellType type("sphere", mesh, 0.05, 0.2);
+        type.addForce("stretching", {{"ks", 0.01}});
+        type.addForce("bending", {{"kb", 0.002}});
+        type.addForce("localArea", {{"kal", 0.01}});
+        type.addForce("globalArea", {{"kag", 0.1}});
+        type.addForce("volume", {{"kv", 0.02}});
+
+        coupling::ImmersedSystem sys(*solver);
+        auto& cell = sys.addCell(type, placed(mesh, Vec3(9.3, 10.1, 8.7)),
+                                 Vec3(0.02, -0.01, 0.015));
+        // deform it and give the points different velocities
+        std::mt19937 gen(5);
+        std::uniform_real_distribution<double> U(-0.2, 0.2);
+        for (std::size_t j = 0; j < cell.size(); ++j)
+        {
+            cell.x[j] += Vec3(U(gen), U(gen), U(gen));
+            cell.v[j] += 0.05*Vec3(U(gen), U(gen), U(gen));
+        }
+        sys.refreshForces();
+
+        const Vec3 P0 = sys.totalMomentum();
+        const auto pf0 = lat.totalMomentum();
+        double scale = 0;
+        for (const Vec3& v : cell.v) scale += type.mass()*v.norm();
+        double maxDev = 0;
+        for (int t = 0; t < 300; ++t)
+        {
+            sys.step();
+            maxDev = std::max(maxDev, (sys.totalMomentum() - P0).norm());
+        }
+        std::cout << threads << " thread(s): momentum drift "
+                  << maxDev/scale << " of the points' sum |m v|; centroid "
+                  << cell.centroid().transpose() << '\n';
+        // 300 steps of sums over 8000 nodes: rounding 1e-13 relative
+        EXPECT_LT(maxDev, 1e-11*scale);
+        // the exchange happened: the fluid took most of the points'
+        // momentum (sum m v - F_d/2 = P - P_fluid)
+        const auto pf = lat.totalMomentum();
+        const Vec3 dPf(pf[0] - pf0[0], pf[1] - pf0[1], pf[2] - pf0[2]);
+        const Vec3 Ppts0 = P0 - Vec3(pf0[0], pf0[1], pf0[2]);
+        EXPECT_GT(dPf.norm(), 0.5*Ppts0.norm());
+
+        static Vec3 c1;
+        if (threads == 1) c1 = cell.centroid();
+        else EXPECT_EQ((cell.centroid() - c1).norm(), 0.0)
+            << "result depends on the number of threads";
+    }
+}
+
+
+TEST(Coupling, cellInUniformFlowMovesWithIt)
+{
+    lbm::Lattice lat({20, 20, 20}, {true, true, true});
+    auto solver = periodicBox(lat, 1.5);
+    const Vec3 U(0.02, 0.005, -0.01);
+    lat.initialise(1.0, {U[0], U[1], U[2]});
+
+    const membrane::TriMesh mesh = membrane::evansFung(3.91, 400);
+    membrane::CellType type("rbc", mesh, 1.0, 0.05);
+    type.addForce("stretching", {{"ks", 0.02}});
+    type.addForce("bending", {{"kb", 0.004}});
+    type.addForce("localArea", {{"kal", 0.02}});
+    type.addForce("globalArea", {{"kag", 0.2}});
+    type.addForce("volume", {{"kv", 0.05}});
+
+    // explicit point update stable: dt sqrt(kMax/m) < 2
+    ASSERT_LT(std::sqrt(type.maxStiffness()/type.mass()), 1.0);
+
+    coupling::ImmersedSystem sys(*solver);
+    auto& cell = sys.addCell(type, placed(mesh, Vec3(10, 10, 10)), Vec3::Zero());
+
+    // Momentum is shared: the final common velocity is P / (M_fluid + M_pts)
+    // with P the conserved momentum (ImmersedSystem.H)
+    const double Mf = lat.totalMass();
+    const double Mp = type.mass()*double(cell.size());
+    const Vec3 Ufinal = sys.totalMomentum()/(Mf + Mp);
+    const double V0 = cell.volume();
+    for (int t = 0; t < 6000; ++t) sys.step();
+
+    const Vec3 v = cell.meanVelocity();
+    const Vec3 uc = sys.velocity(cell.centroid());
+    std::cout << "cell velocity " << v.transpose() << ", expected "
+              << Ufinal.transpose() << ", volume change "
+              << cell.volume()/V0 - 1 << '\n';
+    // slowest relaxation: viscous decay of the box's longest mode,
+    // nu k^2 t = (1/3)(2 pi/20)^2 6000 = 197 e-folds; the slip relaxes in
+    // m/xi = 20 steps: what is left is rounding
+    EXPECT_LT((v - Ufinal).norm(), 1e-6*U.norm());
+    EXPECT_LT((uc - Ufinal).norm(), 1e-6*U.norm());
+    EXPECT_LT(std::abs(cell.volume()/V0 - 1), 1e-6);
+}

@@ -1,0 +1,277 @@
+// Membrane force terms (MODEL.md section 4): identities to rounding.
+//  - zero force on the rest shape
+//  - zero net force and zero net torque on any deformed shape
+//  - stretching against kappa(lambda) by hand
+//  - bending along the exact gradient of the dihedral angle
+//  - the volume term (and all terms together) restore a compressed cell
+#include "CellType.H"
+#include "meshGenerators.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace rbc::membrane;
+
+namespace
+{
+
+const char* terms[] = {"stretching", "bending", "localArea", "globalArea", "volume"};
+
+Moduli modulusFor(const std::string& t)
+{
+    const auto& info = MembraneForce::moduli(t);
+    return {{info.at(0).name, 1.0}};
+}
+
+//- A strongly deformed, randomly perturbed copy of the rest shape
+Points deform(const Points& x0, unsigned seed, double amplitude)
+{
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> U(-amplitude, amplitude);
+    Eigen::Matrix3d A;
+    A << 1.3, 0.2, -0.1,
+         0.05, 0.8, 0.3,
+         -0.2, 0.1, 1.1;
+    Points x(x0.size());
+    for (std::size_t i = 0; i < x0.size(); ++i)
+    {
+        x[i] = A*x0[i] + Vec3(U(gen), U(gen), U(gen)) + Vec3(3, -2, 1);
+    }
+    return x;
+}
+
+std::vector<TriMesh> testMeshes()
+{
+    return {evansFung(3.91, 400), spheroid(8, 4, 1068), sphere(4, 624)};
+}
+
+} // namespace
+
+
+TEST(MembraneForces, zeroOnRestShape)
+{
+    for (const TriMesh& m : testMeshes())
+    {
+        for (const char* t : terms)
+        {
+            auto f = MembraneForce::New(t, m, modulusFor(t));
+            Points F(m.nPoints(), Vec3::Zero());
+            f->addForces(m.points(), F);
+            double maxF = 0;
+            for (const Vec3& p : F) maxF = std::max(maxF, p.norm());
+            // Rest quantities are recomputed from the same floating-point
+            // expressions: only rounding of O(1e-16) relative remains
+            EXPECT_LT(maxF, 1e-12) << t;
+        }
+    }
+}
+
+
+TEST(MembraneForces, noNetForceOrTorque)
+{
+    for (const TriMesh& m : testMeshes())
+    {
+        const Points x = deform(m.points(), 7, 0.15);
+        for (const char* t : terms)
+        {
+            auto f = MembraneForce::New(t, m, modulusFor(t));
+            Points F(m.nPoints(), Vec3::Zero());
+            f->addForces(x, F);
+            Vec3 net = Vec3::Zero(), torque = Vec3::Zero();
+            double scale = 0, tscale = 0;
+            for (std::size_t i = 0; i < x.size(); ++i)
+            {
+                net += F[i];
+                torque += x[i].cross(F[i]);
+                scale += F[i].norm();
+                tscale += x[i].norm()*F[i].norm();
+            }
+            ASSERT_GT(scale, 1e-3) << t << ": the deformation must load it";
+            // Sums of O(N) terms of size |F|: rounding 1e-16 * N relative
+            EXPECT_LT(net.norm(), 1e-12*scale) << t;
+            EXPECT_LT(torque.norm(), 1e-12*tscale) << t;
+            std::cout << t << ": |sum F|/sum|F| = " << net.norm()/scale
+                      << ", |sum x x F|/sum|x||F| = "
+                      << torque.norm()/tscale << '\n';
+        }
+    }
+}
+
+
+TEST(MembraneForces, stretchingAgainstKappaByHand)
+{
+    // kappa(lambda) = (lambda^0.5 + lambda^-2.5)/(lambda + lambda^-3)
+    auto kappa = [](double l)
+    {
+        return (std::sqrt(l) + 1/(l*l*std::sqrt(l)))/(l + 1/(l*l*l));
+    };
+    EXPECT_DOUBLE_EQ(kappa(1), 1);
+
+    const TriMesh m = sphere(4, 200);
+    const double ks = 0.37;
+    auto f = MembraneForce::New("stretching", m, {{"ks", ks}});
+    for (double lambda : {0.7, 1.0 + 1e-3, 1.5, 2.5})
+    {
+        Points x = m.points();
+        for (Vec3& p : x) p *= lambda;
+        Points F(x.size(), Vec3::Zero());
+        f->addForces(x, F);
+
+        // Point 0 by hand: every edge from it has L = lambda L0
+        Vec3 expect = Vec3::Zero();
+        for (const auto& e : m.edges())
+        {
+            if (e[0] != 0 && e[1] != 0) continue;
+            const int o = e[0] == 0 ? e[1] : e[0];
+            const Vec3 d = x[o] - x[0];
+            expect += ks*kappa(lambda)*(lambda - 1)*d.normalized();
+        }
+        EXPECT_LT((F[0] - expect).norm(), 1e-12*std::max(1.0, expect.norm()))
+            << "lambda " << lambda;
+    }
+}
+
+
+TEST(MembraneForces, bendingIsTheAngleGradient)
+{
+    // One hinge of a tetrahedron, deformed: the force of each hinge is
+    // -kb (theta - theta0)/theta0 hbar grad theta; check grad by central
+    // differences of dihedralAngle over all hinges summed.
+    Points p0 =
+    {
+        Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.3, 1, 0), Vec3(0.4, 0.3, 1)
+    };
+    std::vector<Triangle> tri = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+    const TriMesh m(p0, tri);
+    const double kb = 0.9;
+    auto f = MembraneForce::New("bending", m, {{"kb", kb}});
+
+    Points x = {Vec3(0.05, -0.1, 0), Vec3(1.2, 0.1, -0.05),
+                Vec3(0.2, 0.9, 0.1), Vec3(0.5, 0.4, 1.3)};
+    Points F(4, Vec3::Zero());
+    f->addForces(x, F);
+
+    Points expect(4, Vec3::Zero());
+    const double eps = 1e-6;
+    for (const Hinge& h : m.hinges())
+    {
+        const double th0 = dihedralAngle(p0, h);
+        const double th = dihedralAngle(x, h);
+        const Vec3 e = x[h.b] - x[h.a];
+        const double h1 = e.cross(x[h.c] - x[h.a]).norm()/e.norm();
+        const double h2 = e.cross(x[h.d] - x[h.a]).norm()/e.norm();
+        const double s = -kb*(th - th0)/th0*0.5*(h1 + h2);
+        for (int i = 0; i < 4; ++i)
+        for (int a = 0; a < 3; ++a)
+        {
+            Points xp = x, xm = x;
+            xp[i][a] += eps;
+            xm[i][a] -= eps;
+            expect[i][a] +=
+                s*(dihedralAngle(xp, h) - dihedralAngle(xm, h))/(2*eps);
+        }
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+        // central differences: error O(eps^2) ~ 1e-12, rounding 1e-10
+        EXPECT_LT((F[i] - expect[i]).norm(), 1e-7) << "point " << i;
+    }
+}
+
+
+TEST(MembraneForces, volumeRestoresCompressedCell)
+{
+    // Membrane-only damped dynamics from a cell compressed to 0.9 of its
+    // size (volume -27%): the volume term alone brings the volume back
+    const TriMesh m = sphere(4, 400);
+    const double V0 = m.volume();
+    for (bool allTerms : {false, true})
+    {
+        CellType type("test", m, 1.0, 0.0);
+        type.addForce("volume", {{"kv", 0.5}});
+        if (allTerms)
+        {
+            type.addForce("stretching", {{"ks", 0.05}});
+            type.addForce("bending", {{"kb", 0.01}});
+            type.addForce("localArea", {{"kal", 0.05}});
+            type.addForce("globalArea", {{"kag", 0.5}});
+        }
+        Points x = m.points();
+        for (Vec3& p : x) p *= 0.9;
+        Points v(x.size(), Vec3::Zero()), F(x.size());
+        const double dt = 0.2, gamma = 0.5;
+        for (int it = 0; it < 20000; ++it)
+        {
+            for (Vec3& f : F) f.setZero();
+            type.addElasticForces(x, F);
+            for (std::size_t i = 0; i < x.size(); ++i)
+            {
+                v[i] = (v[i] + dt*F[i])/(1 + gamma*dt);
+                x[i] += dt*v[i];
+            }
+        }
+        const double V = m.volume(x);
+        std::cout << (allTerms ? "all terms" : "volume only")
+                  << ": V/V0 = " << V/V0 << '\n';
+        // Damped to rest: the volume error left is the residual motion
+        EXPECT_NEAR(V/V0, 1.0, 1e-4);
+        if (allTerms)
+        {
+            double maxDev = 0;
+            const Vec3 c = m.centroid(x);
+            for (std::size_t i = 0; i < x.size(); ++i)
+            {
+                maxDev = std::max(maxDev, std::abs((x[i] - c).norm() - 4));
+            }
+            // with all terms the rest shape itself comes back (r = 4),
+            // up to a rigid rotation
+            EXPECT_LT(maxDev, 1e-3);
+        }
+    }
+}
+
+
+TEST(MembraneForces, stiffnessEstimate)
+{
+    // A single term: stretching on a sphere, small strains: the largest
+    // eigenvalue of the edge-spring Laplacian is between the largest
+    // vertex stiffness sum (ks/L0 per edge) and twice it
+    const TriMesh m = sphere(4, 300);
+    CellType type("s", m, 1.0, 0.0);
+    const double ks = 2.0;
+    type.addForce("stretching", {{"ks", ks}});
+    double maxRow = 0;
+    std::vector<double> row(m.nPoints(), 0);
+    for (const auto& e : m.edges())
+    {
+        const double k = ks/(m.points()[e[1]] - m.points()[e[0]]).norm();
+        row[e[0]] += k;
+        row[e[1]] += k;
+    }
+    for (double r : row) maxRow = std::max(maxRow, r);
+    const double kMax = type.maxStiffness();
+    std::cout << "kMax " << kMax << ", largest row sum " << maxRow << '\n';
+    EXPECT_GT(kMax, maxRow/3);   // diagonal block trace/3
+    EXPECT_LT(kMax, 2.0*maxRow*1.0001);
+}
+
+
+TEST(MembraneForces, unknownTermNamesTheValidOnes)
+{
+    const TriMesh m = sphere(4, 100);
+    try
+    {
+        MembraneForce::New("stretchin", m, {{"ks", 1}});
+        FAIL() << "no exception";
+    }
+    catch (const std::invalid_argument& e)
+    {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("stretchin"), std::string::npos);
+        EXPECT_NE(msg.find("localArea"), std::string::npos);
+    }
+    EXPECT_THROW(MembraneForce::New("stretching", m, {{"kb", 1}}),
+                 std::invalid_argument);
+}
