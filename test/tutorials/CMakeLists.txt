@@ -23,3 +23,18 @@ endforeach()
 add_test(NAME tutorialChannelVoxelised
     COMMAND bash ${T}/voxelised.sh ${TUT}/channel ${W}/voxelised)
 set_tests_properties(tutorialChannelVoxelised PROPERTIES LABELS tutorial TIMEOUT 300)
+
+# Immersed cells, Sect. 4.1 of the paper: the sphere run and the m_ib
+# calibration (rbcDragCalibrate -check: one convex minimum per shape,
+# residual <= 5%, m_ib linear in volume with R^2 >= 0.98), and the
+# membranes written for ParaView
+add_test(NAME tutorialSphereDrag
+    COMMAND bash ${T}/sphereDrag.sh ${TUT}/sphereDrag ${W}/sphereDrag)
+set_tests_properties(tutorialSphereDrag PROPERTIES LABELS tutorial TIMEOUT 1200)
+
+foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
+        unknownForce unstableModuli badUnits)
+    add_test(NAME badCellInput_${kind}
+        COMMAND bash ${T}/badCellInput.sh ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
+    set_tests_properties(badCellInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300)
+endforeach()

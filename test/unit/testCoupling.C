@@ -200,3 +200,51 @@ TEST(Coupling, cellInUniformFlowMovesWithIt)
     EXPECT_LT((uc - Ufinal).norm(), 1e-6*U.norm());
     EXPECT_LT(std::abs(cell.volume()/V0 - 1), 1e-6);
 }
+
+
+TEST(Coupling, externalForcesAddTheirMomentum)
+{
+    // A total force on the cell adds exactly t F to the conserved
+    // momentum; equal and opposite point forces add none and stretch it
+    lbm::Lattice lat({20, 20, 20}, {true, true, true});
+    auto solver = periodicBox(lat, 0.9);
+    const membrane::TriMesh mesh = membrane::sphere(4, 300);
+    membrane::CellType type("sphere", mesh, 0.5, 0.05);
+    type.addForce("stretching", {{"ks", 0.01}});
+    type.addForce("volume", {{"kv", 0.01}});
+    coupling::ImmersedSystem sys(*solver);
+    auto& cell = sys.addCell(type, placed(mesh, Vec3(10, 10, 10)), Vec3::Zero());
+
+    const Vec3 F(2e-4, -1e-4, 5e-5);
+    cell.cellForce = F;
+    // two opposite caps of points, pulled apart along x
+    std::vector<int> left, right;
+    for (std::size_t j = 0; j < cell.size(); ++j)
+    {
+        const double x = mesh.points()[j][0];
+        if (x < -3.5) left.push_back(int(j));
+        if (x > 3.5) right.push_back(int(j));
+    }
+    ASSERT_FALSE(left.empty());
+    ASSERT_FALSE(right.empty());
+    cell.addPatchForce(left, Vec3(-1e-3, 0, 0));
+    cell.addPatchForce(right, Vec3(1e-3, 0, 0));
+    sys.refreshForces();
+
+    auto extent = [&]()
+    {
+        double lo = 1e9, hi = -1e9;
+        for (const Vec3& p : cell.x) { lo = std::min(lo, p[0]); hi = std::max(hi, p[0]); }
+        return hi - lo;
+    };
+    const double d0 = extent();
+    const Vec3 P0 = sys.totalMomentum();
+    const int steps = 400;
+    for (int t = 0; t < steps; ++t) sys.step();
+    const Vec3 dP = sys.totalMomentum() - P0;
+    std::cout << "momentum gained " << dP.transpose() << " for "
+              << (steps*F).transpose() << "; extent " << d0 << " -> "
+              << extent() << '\n';
+    EXPECT_LT((dP - steps*F).norm(), 1e-12*steps*F.norm());
+    EXPECT_GT(extent(), d0*1.001);
+}

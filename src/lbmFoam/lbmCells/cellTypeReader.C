@@ -226,7 +226,7 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
             k[info.name] = lat;
             if (verbose)
             {
-                Info<< "    " << term << ' ' << info.name << ' ' << v << ' '
+                Info<< "    " << term << ' ' << info.name.c_str() << ' ' << v << ' '
                     << (isForce ? cu.forceName() : cu.pressureName()) << " = "
                     << si << (isForce ? " N" : " N/m2") << " = " << lat
                     << " (lattice)" << nl;

@@ -61,6 +61,35 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
         );
         const vector F = c.getOrDefault<vector>("force", Zero);
         cell.cellForce = mb::Vec3(F.x(), F.y(), F.z())/forceToSI();
+
+        // Forces on chosen points: { points (i j ...); force (N); }
+        if (c.found("pointForces"))
+        {
+            const dictionary& pf = c.subDict("pointForces");
+            for (const entry& pe : pf)
+            {
+                const dictionary& d = pe.dict();
+                const labelList idx = d.get<labelList>("points");
+                const vector f = d.get<vector>("force");
+                std::vector<int> pts;
+                for (const label i : idx)
+                {
+                    if (i < 0 || i >= label(cell.size()))
+                    {
+                        FatalIOErrorInFunction(d)
+                            << "point " << i << " outside 0.."
+                            << label(cell.size()) - 1 << " of cell type "
+                            << cell.type->name().c_str() << exit(FatalIOError);
+                    }
+                    pts.push_back(int(i));
+                }
+                if (pts.empty()) continue;
+                cell.addPatchForce
+                (
+                    pts, mb::Vec3(f.x(), f.y(), f.z())/forceToSI()
+                );
+            }
+        }
     }
     system_->refreshForces();
     Info<< system_->cells().size() << " cell(s), " << system_->nPoints()
@@ -73,6 +102,7 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
             runTime_.globalPath()/"postProcessing"/"cells"/runTime_.timeName();
         mkDir(dir);
         statistics_.reset(new OFstream(dir/"cellStatistics.dat"));
+        statistics_().precision(10);
         statistics_()
             << "# time cell type cx cy cz vx vy vz volume surface"
             << " dAlong dAcross1 dAcross2   (SI: s, m, m/s, m3, m2)" << nl;
@@ -257,7 +287,7 @@ void Foam::lbmCells::writeStatistics()
         }
         const point cen = toSI(c.centroid());
         const mb::Vec3 v = velocityToSI()*c.meanVelocity();
-        os  << runTime_.value() << ' ' << c.id << ' ' << c.type->name() << ' '
+        os  << runTime_.value() << ' ' << c.id << ' ' << c.type->name().c_str() << ' '
             << cen.x() << ' ' << cen.y() << ' ' << cen.z() << ' '
             << v[0] << ' ' << v[1] << ' ' << v[2] << ' '
             << c.volume()*dx*dx*dx << ' ' << c.surface()*dx*dx << ' '

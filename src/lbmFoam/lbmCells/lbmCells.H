@@ -27,6 +27,10 @@ Usage
             rotation    (0 90 0);             // degrees about x, then y, then z
             velocity    (0 0 0);              // initial (m/s)
             force       (0 0 0);              // optional total external force (N)
+            pointForces                       // optional forces on points
+            {
+                left { points (12 40 41); force (-1e-10 0 0); }   // total (N)
+            }
         }
     }
     flowDirection       (1 0 0);    // for the extents along and across

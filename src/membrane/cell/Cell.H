@@ -52,11 +52,11 @@ struct Cell
 
     std::size_t size() const { return x.size(); }
 
-    //- Set the external force on points idx (total f shared equally)
-    void setPatchForce(const std::vector<int>& idx, const Vec3& f)
+    //- Add the external force f on points idx (total shared equally)
+    void addPatchForce(const std::vector<int>& idx, const Vec3& f)
     {
         if (pointForce.empty()) pointForce.assign(x.size(), Vec3::Zero());
-        for (int i : idx) pointForce[i] = f/double(idx.size());
+        for (int i : idx) pointForce[i] += f/double(idx.size());
     }
 
     Vec3 centroid() const { return type->mesh().centroid(x); }

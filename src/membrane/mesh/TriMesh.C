@@ -22,9 +22,9 @@ TriMesh::TriMesh(Points points, std::vector<Triangle> triangles)
 void TriMesh::buildTopology()
 {
     const int np = int(points_.size());
-    if (np < 4 || triangles_.size() < 4)
+    if (np < 3 || triangles_.empty())
     {
-        throw MeshError("fewer than 4 points or triangles: not a closed surface");
+        throw MeshError("no triangles: not a surface");
     }
 
     // Directed edge -> triangle; every directed edge once, its reverse once

@@ -1,0 +1,89 @@
+#!/bin/bash
+# badCellInput.sh <kind> <case> <work dir>: break the cells of a copy of a
+# case (sphereDrag) in one way and check that rbcLbmFoam stops with a
+# non-zero status and a clear message naming the problem
+[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+kind=$1; src=$2; work=$3
+rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
+cd "$work" || exit 1
+./Allclean > /dev/null 2>&1
+set_entry() { foamDictionary -entry "$2" -set "$3" "$1" > /dev/null || exit 1; }
+foamDictionary -entry endTime -set 1e-7 system/controlDict > /dev/null
+type=constant/cellTypes/ellipsoid
+
+# A tetrahedron as ASCII STL: faces given as vertex triples
+tet() {
+    local v=("0 0 0" "4 0 0" "0 4 0" "0 0 4")
+    echo "solid tet"
+    for f in "$@"; do
+        set -- $f
+        echo " facet normal 0 0 0"; echo "  outer loop"
+        for i in "$1" "$2" "$3"; do echo "   vertex ${v[$i]}"; done
+        echo "  endloop"; echo " endfacet"
+    done
+    echo "endsolid tet"
+}
+file_mesh() {
+    foamDictionary -entry mesh -set "{ shape file; file \"constant/$1\"; }" \
+        $type > /dev/null || exit 1
+}
+
+case "$kind" in
+unknownCellType)
+    set_entry constant/cellProperties cells/sphere/type erythrocyte
+    expect="cell type erythrocyte not found"
+    ;;
+cellOutside)      # centroid 2 um from a wall: the sphere (r = 4 um) cuts it
+    set_entry constant/cellProperties cells/sphere/position "(20e-6 2e-6 12.5e-6)"
+    expect="points outside the fluid"
+    ;;
+openMesh)         # a tetrahedron without its fourth face
+    tet "0 2 1" "0 1 3" "1 2 3" > constant/open.stl
+    file_mesh open.stl
+    expect="the surface is open"
+    ;;
+inwardMesh)       # all four faces reversed
+    tet "0 1 2" "0 3 1" "1 3 2" "0 2 3" > constant/inward.stl
+    file_mesh inward.stl
+    expect="triangles point inward"
+    ;;
+nonManifold)      # two tetrahedra sharing one vertex only
+    { tet "0 2 1" "0 1 3" "1 2 3" "0 3 2" | sed '$d'
+      tet "0 2 1" "0 1 3" "1 2 3" "0 3 2" | sed '1d' \
+          | awk '/vertex/ {print "   vertex", -$2, -$3, -$4; next} {print}'
+    } > constant/twoTets.stl
+    file_mesh twoTets.stl
+    expect="Euler characteristic|non-manifold"
+    ;;
+unknownForce)
+    foamDictionary -entry forces/stretch -set "{ ks 1; }" $type > /dev/null
+    expect="force term stretch unknown"
+    ;;
+unstableModuli)   # a stretching modulus 1e5 times the tutorial's
+    set_entry $type forces/stretching/ks 5000
+    expect="unstable at deltaT"
+    ;;
+badUnits)
+    set_entry $type units cgs
+    expect="units cgs unknown"
+    ;;
+*)
+    echo "unknown kind $kind"; exit 2
+    ;;
+esac
+
+blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
+timeout 120 rbcLbmFoam > log.rbcLbmFoam 2>&1
+status=$?
+tail -15 log.rbcLbmFoam
+if [ $status -eq 0 ] || [ $status -eq 124 ] || [ $status -gt 128 ]
+then
+    echo "badCellInput $kind: expected a fatal error, got exit status $status"
+    exit 1
+fi
+if ! grep -Eq "$expect" log.rbcLbmFoam
+then
+    echo "badCellInput $kind: message /$expect/ not found"
+    exit 1
+fi
+echo "badCellInput $kind: fatal error as expected (status $status)"

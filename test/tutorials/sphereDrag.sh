@@ -1,0 +1,24 @@
+#!/bin/bash
+# sphereDrag.sh <tutorial dir> <work dir>: the sphereDrag tutorial (its
+# Allrun fails unless rbcDragCalibrate -check passes), then the outputs a
+# user opens: the membrane series and the Table 1 analogue with 7 shapes
+[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+set -e
+src=$1; work=$2
+rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
+cd "$work"
+./Allclean > /dev/null
+./Allrun
+n=$(grep -c 'DataSet' membranes.pvd)
+[ "$n" -ge 2 ] || { echo "membranes.pvd lists $n files"; exit 1; }
+for f in $(sed -n 's/.*file="\([^"]*\)".*/\1/p' membranes.pvd)
+do
+    [ -s "$f" ] || { echo "missing $f"; exit 1; }
+done
+rows=$(grep -vc '^#' postProcessing/dragCalibration/table1.dat)
+[ "$rows" -eq 7 ] || { echo "table1.dat has $rows shapes, expected 7"; exit 1; }
+# statistics: the volume of the sphere stays within 1% while it slows down
+awk '!/^#/ { if (v0 == "") v0 = $10; d = $10/v0 - 1; if (d < 0) d = -d;
+     if (d > m) m = d } END { printf "max volume change %.2e\n", m;
+     exit (m > 0.01) }' postProcessing/cells/0/cellStatistics.dat
+echo "sphereDrag: $n membrane files, 7 shapes calibrated"
