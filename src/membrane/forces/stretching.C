@@ -47,9 +47,10 @@ public:
 
     static double kappa(double lambda)
     {
-        return
-            (std::sqrt(lambda) + std::pow(lambda, -2.5))
-           /(lambda + std::pow(lambda, -3));
+        // (lambda^0.5 + lambda^-2.5)/(lambda + lambda^-3), without pow
+        const double s = std::sqrt(lambda);
+        const double l3 = lambda*lambda*lambda;
+        return (s + 1/(lambda*lambda*s))/(lambda + 1/l3);
     }
 
     void addForces(const Points& x, Points& F) const override
