@@ -57,7 +57,10 @@ function(rbc_gtest name)
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} rbcLbmCore GTest::gtest GTest::gtest_main)
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+    # ctest -j runs tests side by side on the cores: one thread each (the
+    # determinism test sets its own thread counts)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT
+        "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endfunction()
 
 rbc_gtest(unitLattice unit/testLattice.C)

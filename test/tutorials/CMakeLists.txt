@@ -4,25 +4,32 @@ set(T ${CMAKE_CURRENT_SOURCE_DIR})
 set(TUT ${CMAKE_CURRENT_SOURCE_DIR}/../../tutorials)
 set(W ${CMAKE_CURRENT_BINARY_DIR})
 
+# Tests run side by side (ctest -j): one OpenMP thread each, and threads
+# that sleep instead of spinning when the cores are shared
+set(RBC_TEST_ENV "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
 # The channel tutorial: rbcLbmFoam against pimpleFoam on the same case
 # (velocity L2 difference <= 2%, pressure drop within 3%), and the output
 # readable by foamToVTK
 add_test(NAME tutorialChannel
     COMMAND bash ${T}/runTutorial.sh ${TUT}/channel ${W}/channel)
-set_tests_properties(tutorialChannel PROPERTIES LABELS tutorial TIMEOUT 900)
+set_tests_properties(tutorialChannel PROPERTIES LABELS tutorial TIMEOUT 900
+    ENVIRONMENT "${RBC_TEST_ENV}")
 
 # Bad input: each must stop with a clear fatal error (message checked)
 foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         missingEntry unknownCollision diverging)
     add_test(NAME badInput_${kind}
         COMMAND bash ${T}/badInput.sh ${kind} ${TUT}/channel ${W}/bad_${kind})
-    set_tests_properties(badInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300)
+    set_tests_properties(badInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300
+        ENVIRONMENT "${RBC_TEST_ENV}")
 endforeach()
 
 # A graded mesh voxelised on latticeSpacing gives the uniform mesh's lattice
 add_test(NAME tutorialChannelVoxelised
     COMMAND bash ${T}/voxelised.sh ${TUT}/channel ${W}/voxelised)
-set_tests_properties(tutorialChannelVoxelised PROPERTIES LABELS tutorial TIMEOUT 300)
+set_tests_properties(tutorialChannelVoxelised PROPERTIES LABELS tutorial TIMEOUT 300
+    ENVIRONMENT "${RBC_TEST_ENV}")
 
 # Immersed cells, Sect. 4.1 of the paper: the sphere run and the m_ib
 # calibration (rbcDragCalibrate -check: one convex minimum per shape,
@@ -30,11 +37,21 @@ set_tests_properties(tutorialChannelVoxelised PROPERTIES LABELS tutorial TIMEOUT
 # membranes written for ParaView
 add_test(NAME tutorialSphereDrag
     COMMAND bash ${T}/sphereDrag.sh ${TUT}/sphereDrag ${W}/sphereDrag)
-set_tests_properties(tutorialSphereDrag PROPERTIES LABELS tutorial TIMEOUT 1200)
+set_tests_properties(tutorialSphereDrag PROPERTIES LABELS tutorial TIMEOUT 1200
+    ENVIRONMENT "${RBC_TEST_ENV}")
 
 foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
         unknownForce unstableModuli badUnits)
     add_test(NAME badCellInput_${kind}
         COMMAND bash ${T}/badCellInput.sh ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
-    set_tests_properties(badCellInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300)
+    set_tests_properties(badCellInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300
+        ENVIRONMENT "${RBC_TEST_ENV}")
 endforeach()
+
+# Red-cell stretching, Sect. 4.2: the paper's moduli in fluid and
+# membrane-only (equal within 1%), and the calibration against Table 2
+# (rms diameter error <= 0.3 um, surface 2%, volume 1%, monotonic)
+add_test(NAME tutorialRbcStretching
+    COMMAND bash ${T}/rbcStretching.sh ${TUT}/rbcStretching ${W}/rbcStretching)
+set_tests_properties(tutorialRbcStretching PROPERTIES LABELS tutorial TIMEOUT 1200
+    ENVIRONMENT "${RBC_TEST_ENV}")

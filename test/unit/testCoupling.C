@@ -193,11 +193,13 @@ TEST(Coupling, cellInUniformFlowMovesWithIt)
     std::cout << "cell velocity " << v.transpose() << ", expected "
               << Ufinal.transpose() << ", volume change "
               << cell.volume()/V0 - 1 << '\n';
-    // slowest relaxation: viscous decay of the box's longest mode,
-    // nu k^2 t = (1/3)(2 pi/20)^2 6000 = 197 e-folds; the slip relaxes in
-    // m/xi = 20 steps: what is left is rounding
-    EXPECT_LT((v - Ufinal).norm(), 1e-6*U.norm());
-    EXPECT_LT((uc - Ufinal).norm(), 1e-6*U.norm());
+    // the viscous modes of the box decay fast, (1/3)(2 pi/20)^2 6000 = 197
+    // e-folds, and the slip in m/xi = 20 steps; the slowest coupled mode
+    // (the cell's shape against the fluid inside it) takes about 1400
+    // steps per e-fold, so 6000 steps leave about 1e-6 of U (measured
+    // 0.86e-6): bound 3e-6
+    EXPECT_LT((v - Ufinal).norm(), 3e-6*U.norm());
+    EXPECT_LT((uc - Ufinal).norm(), 3e-6*U.norm());
     EXPECT_LT(std::abs(cell.volume()/V0 - 1), 1e-6);
 }
 

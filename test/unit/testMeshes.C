@@ -60,22 +60,60 @@ void writeOBJFaces(const std::string& file, const Points& x,
 } // End anonymous namespace
 
 
+// Volume deficit, relative, that no polyhedron with n vertices on the
+// spheroid (axial a, transverse b) can beat for large n (Gruber 1993,
+// Forum Math. 5:521, best inscribed polytopes in R^3):
+//     dV >= del_2/2 (int K^(1/4) dA)^2/n / V,  del_2 = 1/(2 sqrt 3),
+// K = k1 k2 the Gauss curvature; with k1 = a b/q^3, k2 = a/(b q),
+// q = sqrt(b^2 cos^2 t + a^2 sin^2 t), dA = 2 pi b sin(t) q dt.
+// For the sphere, 3 sqrt(3) pi/n (0.87 % at 624 nodes, the equilateral
+// triangles of the hexagonal lattice; the 12 or more defects a closed
+// mesh needs add to it).
+static double inscribedVolumeBound(double a, double b, int n)
+{
+    const int m = 20000;     // composite Simpson, smooth integrand
+    double I = 0;
+    for (int i = 0; i <= m; ++i)
+    {
+        const double t = M_PI*i/m, s = std::sin(t);
+        const double q = std::hypot(b*std::cos(t), a*s);
+        const double K = a*a/(q*q*q*q);
+        const double w = (i == 0 || i == m) ? 1 : (i % 2 ? 4 : 2);
+        I += w*std::pow(K, 0.25)*2*M_PI*b*s*q;
+    }
+    I *= M_PI/m/3;
+    return I*I/(4*std::sqrt(3.0)*n)/spheroidVolume(a, b);
+}
+
+
 TEST(Meshes, SpheroidsOfThePaper)
 {
     // Spheroids b = 4, a = 2..8 with the paper's node counts. The mesh is a
     // polyhedron inscribed in a convex body, so its surface and volume are
-    // below the analytic ones. Its deficit is set by the sagitta of the
-    // triangles, about (h kappa)^2/8 for a triangle of edge h on a surface
-    // of curvature kappa: about 0.5 % of the surface and 0.9 % of the volume
-    // for the sphere at 624 nodes (h = 0.61). Where the shape is oblate,
-    // the rim has a curvature radius a^2/b (1 for a = 2), so the volume
-    // deficit there reaches 1.6 % for a = 2 and 1.1 % for a = 3. No
-    // near-uniform mesh with its nodes on the surface does better, so for
-    // those two the bound is 2 %; the meshes are rescaled to the analytic
-    // volume with scaleToVolume when used as cells.
+    // below the analytic ones. Its volume deficit is set by the sagitta of
+    // the triangles: a triangle of area A on a surface of mean curvature H
+    // leaves a gap H A/(2 sqrt 3) on average when equilateral, so a
+    // uniform mesh loses about (int H dA) S/(4 sqrt(3) n) (0.87 % for the
+    // sphere at 624 nodes, 0.91 % measured). The generator grades the node
+    // density with the curvature and aligns edges with the directions of
+    // least curvature where they differ (see meshGenerators.H), which
+    // lowers it by about 10 % for a = 2 and 8 % for a = 8.
+    //
+    // For a >= 4 this is within 1 %. For the oblate a = 2 and a = 3 it
+    // cannot be: the rim (curvature radius a^2/b, 1 for a = 2) costs much
+    // volume and the body holds little, and no polyhedron with all its
+    // nodes on the surface does better than inscribedVolumeBound, 1.26 %
+    // for a = 2 at 431 nodes and 1.04 % for a = 3 at 524 (asymptotic in
+    // n, for the best such polyhedron, whatever its triangle shapes). For
+    // them the bound is 1.2 times that (1.52 % and 1.25 %; 1.42 % and
+    // 1.09 % measured, 1.57 % and 1.12 % for the near-uniform mesh); a
+    // cell that needs its volume is rescaled with scaleToVolume. The
+    // surface deficit, a little over half the volume one, is below 1 % for
+    // all seven.
     const int nodes[] = {431, 524, 624, 730, 840, 952, 1068};
     const double b = 4;
-    std::cout << "   a  nodes   dS/S(%)   dV/V(%)  minAngle  edgeSpread\n";
+    std::cout << "   a  nodes   dS/S(%)   dV/V(%) bound(%)  minAngle"
+        "  edgeSpread\n";
     for (int i = 0; i < 7; ++i)
     {
         const double a = 2 + i;
@@ -85,21 +123,27 @@ TEST(Meshes, SpheroidsOfThePaper)
 
         const double dS = m.surface()/spheroidSurface(a, b) - 1;
         const double dV = m.volume()/spheroidVolume(a, b) - 1;
+        const double bound = inscribedVolumeBound(a, b, nodes[i]);
         const MeshQuality q = m.quality();
         std::cout << std::fixed << std::setprecision(4) << std::setw(4) << a
             << std::setw(7) << nodes[i] << std::setw(10) << 100*dS
-            << std::setw(10) << 100*dV << std::setw(10) << q.minAngle
-            << std::setw(12) << q.edgeSpread << '\n';
+            << std::setw(10) << 100*dV << std::setw(9) << 100*bound
+            << std::setw(10) << q.minAngle << std::setw(12) << q.edgeSpread
+            << '\n';
 
-        // Inscribed in a convex body: below it, and within 1 % of the
-        // surface (volume bound as explained above)
+        // Inscribed in a convex body: below it, and no better than the
+        // best inscribed polyhedron (with 5 % for the finite n); within
+        // 1 % of the surface and of the volume (1.2 times the bound for
+        // a = 2, 3, as explained above)
         EXPECT_LT(dS, 0);
         EXPECT_LT(dV, 0);
+        EXPECT_GT(std::abs(dV), 0.95*bound) << "a = " << a;
         EXPECT_LT(std::abs(dS), 0.01) << "a = " << a;
-        EXPECT_LT(std::abs(dV), a >= 4 ? 0.01 : 0.02) << "a = " << a;
+        EXPECT_LT(std::abs(dV), std::max(0.01, 1.2*bound)) << "a = " << a;
 
         // Near-uniform triangles: no angle below 20 degrees (the method
-        // gives about 40), edge lengths within 15 % standard deviation
+        // gives 36 to 45), edge lengths within 15 % standard deviation
+        // (about 10 % on the sphere, up to 13.3 % with the grading)
         EXPECT_GE(q.minAngle, 20);
         EXPECT_LT(q.edgeSpread, 0.15);
 
@@ -111,6 +155,14 @@ TEST(Meshes, SpheroidsOfThePaper)
             ASSERT_NEAR(F, 1, 1e-12);
         }
     }
+
+    // The deficit is O(h^2) = O(1/n): halves with twice the nodes
+    const double V2 = spheroidVolume(2, b);
+    const double d431 = 1 - spheroid(2, b, 431).volume()/V2;
+    const double d862 = 1 - spheroid(2, b, 862).volume()/V2;
+    std::cout << "a = 2, 862 nodes: dV/V = " << -100*d862 << " %\n";
+    EXPECT_GT(d431/d862, 1.7);
+    EXPECT_LT(d431/d862, 2.5);
 }
 
 
@@ -199,8 +251,9 @@ TEST(Meshes, EvansFungAnalytic)
 TEST(Meshes, EvansFungMesh)
 {
     // The inscribed polyhedron holds less than the shape; its deficit is
-    // O(h^2), so it must shrink with refinement: about 2.3 % of the volume
-    // at 400 nodes and 0.9 % at 1000 (bounds 5 % and 2 %)
+    // O(h^2), so it must shrink with refinement: about 2.0 % of the volume
+    // at 400 nodes and 0.7 % at 1000 (bounds 5 % and 2 %; 2.3 % and 0.9 %
+    // before the curvature grading)
     const double R = 3.91;
     const double S = evansFungSurface(R), V = evansFungVolume(R);
     double deficit[2];
@@ -238,7 +291,7 @@ TEST(Meshes, EvansFungMesh)
 
 TEST(Meshes, GenerationIsFast)
 {
-    // 1000 nodes "well under 1 s": about 0.05 s measured at -O2, 1 s
+    // 1000 nodes "well under 1 s": about 0.1 s measured at -O2, 1 s
     // allowed for a loaded machine. Unoptimised Eigen is ~30x slower.
 #ifndef __OPTIMIZE__
     GTEST_SKIP() << "timing is meaningful in optimised builds only";

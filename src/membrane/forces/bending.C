@@ -70,7 +70,9 @@ public:
             const double h1 = a1/le;
             const double h2 = a2/le;
 
-            const double theta = dihedralAngle(x, h);
+            // dihedralAngle(x, h), from the normals at hand
+            const double theta =
+                M_PI - std::atan2(m1.cross(m2).dot(e)/le, m1.dot(m2));
             const double s =
                 -kb_*(theta - theta0_[i])/theta0_[i]*0.5*(h1 + h2);
 

@@ -74,6 +74,18 @@ std::array<double, 2> integrate(const Profile& p, double t0, double t1, int n)
     return SV;
 }
 
+// Principal curvatures of the surface at theta t, positive where convex
+// (outward normal along P_theta x P_phi): meridional
+// k1 = (z' r'' - r' z'')/|P'|^3 and parallel k2 = -z'/(r |P'|), which
+// tends to k1 at the poles (t is kept off them)
+std::array<double, 2> curvatures(const Profile& p, double t)
+{
+    t = std::clamp(t, 1e-6, M_PI - 1e-6);
+    const Curve C = p(t);
+    const double v = std::hypot(C.r1, C.z1);
+    return {(C.z1*C.r2 - C.r1*C.z2)/(v*v*v), -C.z1/(C.r*v)};
+}
+
 Vec3 pointAt(const Profile& p, double t, double phi)
 {
     const Curve C = p(t);
@@ -207,9 +219,39 @@ double angleAt(const Vec3& c, const Vec3& a, const Vec3& b)
     return std::atan2(u.cross(v).norm(), u.dot(v));
 }
 
-// One pass of Delaunay flips, each triangle flipped at most once;
-// returns the number of flips
-int flipPass(const Points& x, std::vector<Triangle>& tris)
+// Distance from the midpoint of edge (a, b) to the surface: the chord
+// sagitta, about kappa L^2/8 for a chord of length L along a normal
+// section of curvature kappa
+double sagitta(const Profile& p, const Points& x,
+    const std::vector<double>& theta, int a, int b)
+{
+    const Vec3 m = 0.5*(x[a] + x[b]);
+    double t = 0.5*(theta[a] + theta[b]);
+    return (project(p, m, t) - m).norm();
+}
+
+double minAngle(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    return std::min({angleAt(a, b, c), angleAt(b, c, a), angleAt(c, a, b)});
+}
+
+// One pass of edge flips, each triangle flipped at most once; returns the
+// number of flips. Of the two diagonals of the quad (a, c, b, d) around
+// edge (a, b), the one kept is
+//   - where both choices have all angles >= goodAngle: the one with the
+//     smaller sagitta, which lies closer to the surface (on a convex part
+//     the convex choice, on a concave one the concave choice). Where the
+//     curvature is anisotropic (the rim of an oblate cell: meridional
+//     curvature b/a^2, parallel 1/b) this aligns the edges with the
+//     directions of least curvature, which the inscribed polyhedron
+//     follows more closely;
+//   - otherwise: the one with the larger smallest angle (max-min, as a
+//     Delaunay flip).
+// A flip is skipped if the new edge exists already (non-manifold) or a
+// new triangle would fold against the old mean normal.
+int flipPass(const Profile& p, const Points& x,
+    const std::vector<double>& theta, std::vector<Triangle>& tris,
+    double goodAngle)
 {
     const int n = int(x.size());
     std::unordered_map<long long, std::array<int, 2>> emap;
@@ -239,9 +281,14 @@ int flipPass(const Points& x, std::vector<Triangle>& tris)
             int d = -1;
             for (int v : tris[t2]) if (v != a && v != b) d = v;
 
-            const double sum =
-                angleAt(x[c], x[a], x[b]) + angleAt(x[d], x[a], x[b]);
-            if (sum <= M_PI + 1e-9) continue;
+            const double oldMin =
+                std::min(minAngle(x[a], x[b], x[c]), minAngle(x[b], x[a], x[d]));
+            const double newMin =
+                std::min(minAngle(x[c], x[a], x[d]), minAngle(x[d], x[b], x[c]));
+            const bool flip = oldMin >= goodAngle && newMin >= goodAngle
+                ? sagitta(p, x, theta, c, d) < sagitta(p, x, theta, a, b)
+                : newMin > oldMin + 1e-12;
+            if (!flip) continue;
             if (emap.count(edgeKey(c, d, n))) continue;    // would duplicate
 
             // No folding: new normals along the old mean normal
@@ -265,34 +312,85 @@ int flipPass(const Points& x, std::vector<Triangle>& tris)
     return nFlips;
 }
 
+
+// Node density per unit area, relative: w = (kappa/kappaMean)^P with
+// kappa^2 = (k1^2 + k2^2)/2 (never 0, unlike the mean or Gauss curvature
+// on the Evans-Fung shape), kappaMean its area mean, clamped to
+// [1/2, 2] (edge lengths within a factor 2 on very flat shapes);
+// tabulated in theta, linear in between
+struct Density
+{
+    std::vector<double> w;      // at theta = pi i/(w.size() - 1)
+
+    Density(const Profile& prof, int nt, double P)
+    :
+        w(nt + 1)
+    {
+        std::vector<double> kappa(nt + 1);
+        for (int i = 0; i <= nt; ++i)
+        {
+            const auto k = curvatures(prof, M_PI*i/nt);
+            kappa[i] = std::sqrt(0.5*(k[0]*k[0] + k[1]*k[1]));
+        }
+        // Area mean by the trapezoidal rule on the grid
+        double kS = 0, S = 0;
+        for (int i = 0; i < nt; ++i)
+        {
+            const double t = M_PI*(i + 0.5)/nt;
+            const Curve C = prof(t);
+            const double dA = C.r*std::hypot(C.r1, C.z1);
+            kS += 0.5*(kappa[i] + kappa[i + 1])*dA;
+            S += dA;
+        }
+        for (int i = 0; i <= nt; ++i)
+        {
+            w[i] = std::clamp(std::pow(kappa[i]/(kS/S), P), 0.5, 2.0);
+        }
+    }
+
+    double operator()(double t) const
+    {
+        const int nt = int(w.size()) - 1;
+        const double u = std::clamp(t/M_PI*nt, 0.0, double(nt));
+        const int i = std::min(int(u), nt - 1);
+        return w[i] + (u - i)*(w[i + 1] - w[i]);
+    }
+};
+
+
 // One Jacobi sweep of tangential Laplacian smoothing: each point moves
-// half-way to the area-weighted mean of its one-ring triangle centroids,
-// i.e. x/3 + 2/3 of the mean of its neighbours weighted by the areas they
-// share with it (more uniform areas than the plain neighbour mean), then
-// back onto the surface. Moves that would turn a triangle against the
-// surface normal are undone. Returns the largest displacement.
-double smooth(const Profile& p, Points& x, std::vector<double>& theta,
-    const std::vector<Triangle>& tris)
+// half-way to the weighted mean of its one-ring triangle centroids,
+// weights the triangle area times the node density w there (the mean of
+// w at its corners), then back onto the surface. With w = 1 this is a
+// mean of the neighbours weighted by the areas they share with the point,
+// which evens the areas better than the plain mean; with w it makes the
+// triangle areas about proportional to 1/w, keeping the density the nodes
+// were placed with. Moves that would turn a triangle against the surface
+// normal are undone. Returns the largest displacement.
+double smooth(const Profile& p, const Density& rho, Points& x,
+    std::vector<double>& theta, const std::vector<Triangle>& tris)
 {
     const int n = int(x.size());
     Points sum(n, Vec3::Zero());
-    std::vector<double> w(n, 0);
+    std::vector<double> wSum(n, 0), wv(n);
+    for (int i = 0; i < n; ++i) wv[i] = rho(theta[i]);
     for (const Triangle& T : tris)
     {
         const Vec3 c = (x[T[0]] + x[T[1]] + x[T[2]])/3;
-        const double A =
-            0.5*(x[T[1]] - x[T[0]]).cross(x[T[2]] - x[T[0]]).norm();
+        const double m =
+            0.5*(x[T[1]] - x[T[0]]).cross(x[T[2]] - x[T[0]]).norm()
+           *(wv[T[0]] + wv[T[1]] + wv[T[2]])/3;
         for (int v : T)
         {
-            sum[v] += A*c;
-            w[v] += A;
+            sum[v] += m*c;
+            wSum[v] += m;
         }
     }
     const Points x0 = x;
     const std::vector<double> theta0 = theta;
     for (int i = 0; i < n; ++i)
     {
-        x[i] = project(p, 0.5*(x[i] + sum[i]/w[i]), theta[i]);
+        x[i] = project(p, 0.5*(x[i] + sum[i]/wSum[i]), theta[i]);
     }
     for (bool undone = true; undone;)
     {
@@ -327,15 +425,36 @@ TriMesh generate(const Profile& p, int nPoints)
             << " radii " << p.a << ' ' << p.b << " (positive)";
         throw MeshError(os.str());
     }
+    // Tuning (b = 4, a = 2..8 at the paper's node counts, Evans-Fung at
+    // 400 and 1000): the volume deficit of an equilateral mesh is least
+    // for a node density ~ H^(1/2) (mean curvature H; for anisotropic
+    // triangles Gruber's K^(1/4)); kappa^0.375, a little less graded,
+    // keeps the edge spread below 0.14 at the cost of about 1 % (relative)
+    // more deficit than kappa^0.5.
+    // Flips toward the closer chord need both choices at 37.5 degrees or
+    // more, which keeps the smallest angles above 35 (35 degrees gives 1 %
+    // less volume deficit, but a larger surface deficit for a = 3).
+    const double P = 0.375, goodAngle = 37.5*M_PI/180;
 
-    // 1. Cumulative area on a fine theta grid
+    // 1. Cumulative node density (w dA) on a fine theta grid
     const int nt = 4096;
+    const Density rho(p, nt, P);
     std::vector<double> cum(nt + 1, 0);
+    double S = 0;
     for (int i = 0; i < nt; ++i)
     {
-        cum[i + 1] = cum[i] + integrate(p, M_PI*i/nt, M_PI*(i + 1)/nt, 1)[0];
+        const double h = 0.5*M_PI/nt;
+        double W = 0;
+        for (int q = 0; q < 5; ++q)
+        {
+            const double t = (2*i + 1 + glX[q])*h;
+            const Curve C = p(t);
+            const double dA = glW[q]*h*2*M_PI*C.r*std::hypot(C.r1, C.z1);
+            S += dA;
+            W += dA*rho(t);
+        }
+        cum[i + 1] = cum[i] + W;
     }
-    const double S = cum[nt];
 
     const double golden = M_PI*(3 - std::sqrt(5.0));
     Points x(nPoints), s(nPoints);
@@ -343,7 +462,7 @@ TriMesh generate(const Profile& p, int nPoints)
     for (int k = 0; k < nPoints; ++k)
     {
         const double f = (k + 0.5)/nPoints;
-        const double target = f*S;
+        const double target = f*cum[nt];
         const int j = int(std::upper_bound(cum.begin(), cum.end(), target)
             - cum.begin()) - 1;
         const int jj = std::clamp(j, 0, nt - 1);
@@ -368,14 +487,15 @@ TriMesh generate(const Profile& p, int nPoints)
         int flips = 0;
         for (int pass = 0; pass < 20; ++pass)
         {
-            const int f = flipPass(x, tris);
+            const int f = flipPass(p, x, theta, tris, goodAngle);
             flips += f;
             if (!f) break;
         }
-        const double moved = smooth(p, x, theta, tris);
+        const double moved = smooth(p, rho, x, theta, tris);
         if (it >= 10 && flips == 0 && moved < 1e-3*h) break;
     }
-    for (int pass = 0; pass < 20 && flipPass(x, tris); ++pass) {}
+    for (int pass = 0; pass < 20 && flipPass(p, x, theta, tris, goodAngle);
+        ++pass) {}
 
     // 4. Checked mesh
     return TriMesh(std::move(x), std::move(tris));

@@ -25,24 +25,44 @@ Description
         accurate to rounding).
 
     Mesh generation, for any number of nodes N >= 12:
-      1. Fibonacci spiral equal in the cumulative area A(theta) of the real
-         surface (Gonzalez 2010, Math. Geosci. 42:49): node k at
-         A(theta_k) = (k + 1/2)/N S, phi_k = k pi (3 - sqrt 5).
+      1. Fibonacci spiral equal in the cumulative measure W(theta) of
+         w dA on the real surface (Gonzalez 2010, Math. Geosci. 42:49):
+         node k at W(theta_k) = (k + 1/2)/N W(pi), phi_k = k pi (3 - sqrt 5).
+         w, the node density, grows with the curvature:
+         w = (kappa/kappaMean)^0.375, kappa^2 = (k1^2 + k2^2)/2 (k1, k2
+         principal curvatures), within [1/2, 2]; w = 1 on a sphere. The
+         inscribed polyhedron's volume deficit per area goes as
+         H x (triangle area) (H the mean curvature), so putting more nodes where the surface is
+         more curved (the rim of an oblate cell) lowers it at a given N.
       2. Connectivity: the convex hull of the nodes mapped to the unit
-         sphere (z' = 1 - 2 A/S, same phi; the map keeps areas, so the
-         hull is the spherical Delaunay triangulation of a uniform set).
+         sphere (z' = 1 - 2 W/W(pi), same phi; the map makes the density
+         uniform, so the hull is the spherical Delaunay triangulation of
+         a uniform set).
       3. Up to 40 sweeps of tangential Laplacian smoothing alternated with
-         Delaunay edge flips. Smoothing: each node moves half-way to the
-         area-weighted mean of its one-ring triangle centroids (a mean of
-         its neighbours weighted by the triangle areas, which evens the
-         areas better than the plain mean), then back onto the exact
-         surface (phi = atan2(y, x), theta by Newton on the distance to the
+         edge flips. Smoothing: each node moves half-way to the mean of
+         its one-ring triangle centroids weighted by the triangle areas
+         times w (with w = 1 a mean of its neighbours weighted by the
+         areas, which evens them better than the plain mean; with w it
+         keeps the areas ~ 1/w), then back onto the exact surface
+         (phi = atan2(y, x), theta by Newton on the distance to the
          profile); a move that would turn a triangle against the surface
-         normal is undone. Flips: an edge whose two opposite angles sum to
-         more than pi, unless the new edge exists already (non-manifold)
-         or a new triangle would fold. Stops when no flip is left and the
-         largest move is below 1e-3 edge lengths.
+         normal is undone. Flips: of the two diagonals of a quad, the
+         one whose midpoint is closer to the surface where both choices
+         have all angles of 37.5 degrees or more (this aligns edges with
+         the directions of least curvature where the curvature is
+         anisotropic, as on an oblate rim, which the polyhedron then
+         follows more closely), else the one with the larger smallest
+         angle (Delaunay); never one that duplicates an edge or folds a
+         triangle. Stops when no flip is left and the largest move is
+         below 1e-3 edge lengths.
       4. TriMesh construction, which checks the result.
+    Every node is on the analytic surface (to rounding); the volume is
+    below the analytic one by the chords' sagitta, O(1/N): for b = 4 at
+    the paper's node counts 1.42 % (a = 2, 431 nodes), 1.09 % (a = 3),
+    0.91 % (sphere, 624) down to 0.56 % (a = 8, 1068). No polyhedron with
+    its nodes on the surface can get a = 2 or a = 3 within 1 %: the best
+    possible, asymptotically (Gruber 1993, Forum Math. 5:521), is 1.26 %
+    and 1.04 %. scaleToVolume restores the volume where it matters.
 
 SourceFiles
     meshGenerators.C
