@@ -29,6 +29,7 @@ Description
     axis        (1 0 0);                 // force direction
     transverse  (0 1 0);                 // transverse diameter direction
     forces      (67e-12 130e-12 193e-12);   // N, in order
+    // sweep    { from 0; to 2e-10; steps 10; }   // instead of forces
     fluidForces (193e-12);               // fluid mode only (default: forces)
     patch       { radius 1e-6; }         // or { fraction 0.02; }
     mode        both;
@@ -127,7 +128,25 @@ int main(int argc, char *argv[])
     vector trans = sd.get<vector>("transverse");
     axis /= mag(axis);
     trans /= mag(trans);
-    const scalarList forces = sd.get<scalarList>("forces");
+    // forces: a list, or sweep { from; to; steps; } (steps + 1 forces)
+    scalarList forces;
+    if (sd.found("sweep"))
+    {
+        const dictionary& sw = sd.subDict("sweep");
+        const scalar from = sw.get<scalar>("from");
+        const scalar to = sw.get<scalar>("to");
+        const label steps = sw.get<label>("steps");
+        if (steps < 1)
+        {
+            FatalIOErrorInFunction(sw) << "steps " << steps << " must be >= 1"
+                << exit(FatalIOError);
+        }
+        for (label i = 0; i <= steps; ++i) forces.append(from + (to - from)*i/steps);
+    }
+    else
+    {
+        forces = sd.get<scalarList>("forces");
+    }
     const dictionary& pd = sd.subDict("patch");
 
     lbmFluid fluid(mesh, runTime);

@@ -251,7 +251,11 @@ void Foam::lbmCells::advance()
 
 void Foam::lbmCells::write()
 {
-    if (empty() || !writer_) return;
+    if (empty()) return;
+    if (!writer_)
+    {
+        writer_.reset(new membraneVtkWriter(runTime_.path(), runTime_.startTime().value()));
+    }
     const fileName f = writer_->write
     (
         runTime_.value(), system_->cells(), typeNames_,
