@@ -78,6 +78,8 @@ rbc_gtest(unitMembraneForces unit/testMembraneForces.C)
 target_link_libraries(unitMembraneForces rbcMembraneCore)
 rbc_gtest(unitCoupling unit/testCoupling.C)
 target_link_libraries(unitCoupling rbcCouplingCore)
+rbc_gtest(unitContact unit/testContact.C)
+target_link_libraries(unitContact rbcCouplingCore)
 
 # End-to-end OpenFOAM tutorials (need the environment from etc/bashrc and
 # a built solver); enabled by ./Alltest

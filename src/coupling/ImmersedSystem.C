@@ -15,7 +15,8 @@ namespace coupling
 ImmersedSystem::ImmersedSystem(lbm::LbmSolver& fluid)
 :
     fluid_(fluid),
-    nextId_(0)
+    nextId_(0),
+    contact_(nullptr)
 {
     for (lbm::Block& B : fluid_.lattice().blocks())
     {
@@ -53,6 +54,10 @@ void ImmersedSystem::explicitForces(std::size_t c)
 
     for (Vec3& f : cell.F) f.setZero();
     cell.type->addElasticForces(cell.x, cell.F);
+    if (contact_ && c < contactForce_.size() && contactForce_[c].size() == cell.size())
+    {
+        for (std::size_t j = 0; j < cell.size(); ++j) cell.F[j] += contactForce_[c][j];
+    }
     for (std::size_t j = 0; j < cell.size(); ++j)
     {
         const Vec3 u = interpolate(fluid_, stencils_[c][j]);
@@ -93,12 +98,25 @@ void ImmersedSystem::removeCell(std::size_t i)
 {
     cells_.erase(cells_.begin() + long(i));
     stencils_.erase(stencils_.begin() + long(i));
+    if (i < contactForce_.size()) contactForce_.erase(contactForce_.begin() + long(i));
+}
+
+
+void ImmersedSystem::computeContact()
+{
+    contactForce_.resize(cells_.size());
+    for (std::size_t c = 0; c < cells_.size(); ++c)
+    {
+        contactForce_[c].assign(cells_[c].size(), Vec3::Zero());
+    }
+    if (contact_) contact_->addForces(cells_, contactForce_);
 }
 
 
 void ImmersedSystem::refreshForces()
 {
     fluid_.prepareStep();
+    computeContact();
     for (std::size_t c = 0; c < cells_.size(); ++c) explicitForces(c);
 }
 
@@ -149,15 +167,12 @@ void ImmersedSystem::advance()
     fluid_.prepareStep();
     std::string error;
 
+    // Kick and drift every cell first: contact needs all new positions
     #pragma omp parallel for schedule(dynamic)
     for (std::size_t c = 0; c < cells_.size(); ++c)
     {
         membrane::Cell& cell = cells_[c];
-        const double m = cell.type->mass();
-        const double xi = cell.type->friction();
-        const double h = 0.5/m;
-        const double nInv = 1.0/double(cell.size());
-
+        const double h = 0.5/cell.type->mass();
         for (std::size_t j = 0; j < cell.size(); ++j)
         {
             cell.v[j] += h*cell.F[j];
@@ -171,11 +186,26 @@ void ImmersedSystem::advance()
         {
             #pragma omp critical
             error = e.what();
-            continue;
         }
+    }
+    if (!error.empty()) throw CouplingError(error);
+    if (contact_) computeContact();
+
+    #pragma omp parallel for schedule(dynamic)
+    for (std::size_t c = 0; c < cells_.size(); ++c)
+    {
+        membrane::Cell& cell = cells_[c];
+        const double m = cell.type->mass();
+        const double xi = cell.type->friction();
+        const double h = 0.5/m;
+        const double nInv = 1.0/double(cell.size());
 
         for (Vec3& f : cell.F) f.setZero();
         cell.type->addElasticForces(cell.x, cell.F);
+        if (contact_)
+        {
+            for (std::size_t j = 0; j < cell.size(); ++j) cell.F[j] += contactForce_[c][j];
+        }
 
         const double denom = 1.0/(1 + xi*h);
         for (std::size_t j = 0; j < cell.size(); ++j)

@@ -52,6 +52,7 @@ SourceFiles
 #include "LbmSolver.H"
 #include "Cell.H"
 #include "ibStencil.H"
+#include "contact.H"
 
 #include <deque>
 #include <stdexcept>
@@ -80,6 +81,12 @@ class ImmersedSystem
 
     int nextId_;
 
+    //- Contact model (none: no contact forces) and its force buffers
+    ContactModel* contact_;
+    std::deque<membrane::Points> contactForce_;
+
+    void computeContact();
+
     void updateStencils(std::size_t c);
 
     //- Forces on cell c at its positions with fluid velocity of its
@@ -100,6 +107,9 @@ public:
         const membrane::Points& x0,
         const Vec3& v0
     );
+
+    //- Add the contact forces of a model (walls, cells) from now on
+    void setContact(ContactModel& m) { contact_ = &m; }
 
     //- Remove cell i (for outlets)
     void removeCell(std::size_t i);

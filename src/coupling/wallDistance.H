@@ -1,0 +1,60 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: fluid-object coupling
+
+Description
+    Signed distance to the walls of the lattice geometry, computed once
+    (for object-wall contact, Cimrak et al. 2012, Sect. 1 and 4.2 outlook).
+    Walls lie halfway between fluid and solid nodes (bounce-back), so a
+    node's distance is the distance to the nearest node of the other kind
+    less one half: positive in the fluid, negative in walls, zero on the
+    wall. Values are exact for walls normal to a lattice axis and within
+    half a spacing elsewhere, and capped at +-range.
+
+    At a point the distance is interpolated trilinearly from the 8 nodes
+    around it and the wall normal is the gradient of that interpolant.
+
+SourceFiles
+    wallDistance.C
+
+\*---------------------------------------------------------------------------*/
+#ifndef rbcCoupling_wallDistance_H
+#define rbcCoupling_wallDistance_H
+
+#include "Lattice.H"
+#include "TriMesh.H"
+
+#include <vector>
+
+namespace rbc
+{
+namespace coupling
+{
+
+using membrane::Vec3;
+
+class WallDistance
+{
+    const lbm::Lattice& lattice_;
+    double range_;
+
+    //- Distance per node of block 0 (halo included), lattice units
+    std::vector<double> d_;
+
+public:
+
+    //- Compute from the geometry; distances beyond range are capped
+    WallDistance(const lbm::Lattice& lattice, double range);
+
+    double range() const { return range_; }
+
+    //- Distance of node (i, j, k) (global, ghost layer allowed)
+    double node(int i, int j, int k) const;
+
+    //- Distance at a point and its gradient (unit-ish wall normal)
+    double at(const Vec3& X, Vec3& gradient) const;
+};
+
+} // End namespace coupling
+} // End namespace rbc
+
+#endif

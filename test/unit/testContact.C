@@ -1,0 +1,175 @@
+// Contact (MODEL.md section 6): the wall distance field, a cell pushed into
+// a wall, two cells pushed together.
+#include "ImmersedSystem.H"
+#include "meshGenerators.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace rbc;
+using membrane::Vec3;
+using membrane::Points;
+
+namespace
+{
+
+//- Periodic in x and z, walls in the ghost layer below and above y
+std::unique_ptr<lbm::LbmSolver> channel(lbm::Lattice& lat)
+{
+    const auto n = lat.n();
+    lat.setAllFluid();
+    lbm::LbmSolver* s = new lbm::LbmSolver
+    (
+        lat, lbm::CollisionModel::New("TRT", {{"tau", 0.8}})
+    );
+    const int wall = s->addBoundary(lbm::BoundaryCondition::New("bounceBack", "walls"));
+    for (int k = -1; k <= n[2]; ++k)
+    for (int i = -1; i <= n[0]; ++i)
+    for (int j : {-1, n[1]})
+    {
+        lat.setFlag(i, j, k, lbm::SOLID);
+        lat.setBoundaryId(i, j, k, wall);
+    }
+    lat.finaliseGeometry();
+    lat.initialise(1.0, {0, 0, 0});
+    s->buildLinks();
+    return std::unique_ptr<lbm::LbmSolver>(s);
+}
+
+Points placed(const membrane::TriMesh& m, const Vec3& c)
+{
+    Points x = m.points();
+    for (Vec3& p : x) p += c;
+    return x;
+}
+
+} // namespace
+
+
+TEST(Contact, wallDistanceOfAChannel)
+{
+    lbm::Lattice lat({8, 12, 6}, {true, false, true});
+    auto solver = channel(lat);
+    coupling::WallDistance wd(lat, 3.0);
+    // nodes: halfway walls at y = -0.5 and 11.5
+    for (int j = -1; j <= 12; ++j)
+    {
+        const double exact = std::min(j + 0.5, 11.5 - j);
+        EXPECT_DOUBLE_EQ(wd.node(3, j, 2), std::max(-3.0, std::min(exact, 3.0)))
+            << "node j = " << j;
+    }
+    // points below node 2 (nodes above reach the cap of 3): d = y + 0.5,
+    // normal +y
+    // (trilinear interpolation of a linear field: exact to rounding)
+    for (double y : {-0.5, -0.2, 0.0, 0.3, 1.7, 1.95})
+    {
+        Vec3 g;
+        const double d = wd.at(Vec3(2.3, y, 4.6), g);
+        EXPECT_NEAR(d, y + 0.5, 1e-14) << "y = " << y;
+        EXPECT_NEAR((g - Vec3(0, 1, 0)).norm(), 0, 1e-14);
+    }
+}
+
+
+TEST(Contact, cellPushedIntoAWallStopsOutsideIt)
+{
+    lbm::Lattice lat({20, 16, 20}, {true, false, true});
+    auto solver = channel(lat);
+    coupling::WallDistance wd(lat, 3.0);
+
+    const membrane::TriMesh mesh = membrane::sphere(3, 250);
+    membrane::CellType type("bead", mesh, 1.0, 0.05);
+    type.addForce("stretching", {{"ks", 0.02}});
+    type.addForce("bending", {{"kb", 0.004}});
+    type.addForce("localArea", {{"kal", 0.02}});
+    type.addForce("globalArea", {{"kag", 0.2}});
+    type.addForce("volume", {{"kv", 0.05}});
+
+    coupling::ContactModel contact;
+    contact.setWalls(wd);
+    contact.setWall("bead", {2e-4, 1.0, 2});
+    coupling::ImmersedSystem sys(*solver);
+    sys.setContact(contact);
+    auto& cell = sys.addCell(type, placed(mesh, Vec3(10, 5, 10)), Vec3::Zero());
+    cell.cellForce = Vec3(0, -0.02, 0);     // towards the lower wall
+    sys.refreshForces();
+
+    double minD = 1e300;
+    long crossings = 0;
+    for (int t = 0; t < 4000; ++t)
+    {
+        sys.step();
+        crossings += contact.wallCrossings();
+        for (const Vec3& p : cell.x)
+        {
+            Vec3 g;
+            minD = std::min(minD, wd.at(p, g));
+        }
+    }
+    std::cout << "closest point to the wall " << minD << ", centroid y "
+              << cell.centroid()[1] << ", speed " << cell.meanVelocity().norm()
+              << '\n';
+    EXPECT_EQ(crossings, 0);
+    EXPECT_GT(minD, 0.0);
+    // it did reach the wall's contact range and stopped there
+    EXPECT_LT(minD, 1.0);
+    EXPECT_LT(cell.meanVelocity().norm(), 1e-4);
+}
+
+
+TEST(Contact, cellsPushedTogetherSeparateWithoutOverlap)
+{
+    lbm::Lattice lat({28, 14, 14}, {true, true, true});
+    lat.setAllFluid();
+    lat.finaliseGeometry();
+    lat.initialise(1.0, {0, 0, 0});
+    lbm::LbmSolver solver(lat, lbm::CollisionModel::New("TRT", {{"tau", 0.8}}));
+
+    const membrane::TriMesh mesh = membrane::sphere(3, 250);
+    membrane::CellType type("cell", mesh, 1.0, 0.05);
+    type.addForce("stretching", {{"ks", 0.02}});
+    type.addForce("bending", {{"kb", 0.004}});
+    type.addForce("localArea", {{"kal", 0.02}});
+    type.addForce("globalArea", {{"kag", 0.2}});
+    type.addForce("volume", {{"kv", 0.05}});
+
+    coupling::ContactModel contact;
+    contact.setPair("cell", "cell", {2e-4, 1.0, 2});
+    coupling::ImmersedSystem sys(solver);
+    sys.setContact(contact);
+    auto& a = sys.addCell(type, placed(mesh, Vec3(9, 7, 7)), Vec3::Zero());
+    auto& b = sys.addCell(type, placed(mesh, Vec3(19, 7, 7)), Vec3::Zero());
+    a.cellForce = Vec3(0.01, 0, 0);
+    b.cellForce = Vec3(-0.01, 0, 0);
+    sys.refreshForces();
+    const Vec3 P0 = sys.totalMomentum();
+
+    double minSep = 1e300;
+    for (int t = 0; t < 3000; ++t)
+    {
+        sys.step();
+        minSep = std::min(minSep, contact.minSeparation());
+    }
+    const double pushed = contact.minSeparation();
+    a.cellForce.setZero();
+    b.cellForce.setZero();
+    for (int t = 0; t < 3000; ++t)
+    {
+        sys.step();
+        minSep = std::min(minSep, contact.minSeparation());
+    }
+    const double released = contact.minSeparation();
+    const double gap = b.centroid()[0] - a.centroid()[0];
+    std::cout << "closest points: " << minSep << " (pushed " << pushed
+              << ", released " << released << "), centroid distance " << gap
+              << ", momentum change " << (sys.totalMomentum() - P0).norm() << '\n';
+    // the repulsion range is 1: pushed they meet inside it, never closer
+    // than a fifth of it, and let go they move apart again
+    EXPECT_LT(pushed, 1.0);
+    EXPECT_GT(minSep, 0.2);
+    EXPECT_GT(released, pushed);
+    EXPECT_GT(gap, 6.0);    // two radii: no overlap of the bodies
+    // equal and opposite pair forces: momentum conserved to rounding
+    EXPECT_LT((sys.totalMomentum() - P0).norm(), 1e-10);
+}
