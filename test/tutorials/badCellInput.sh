@@ -4,6 +4,8 @@
 # non-zero status and a clear message naming the problem
 [ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
 kind=$1; src=$2; work=$3
+# shellcheck source=expectFatal.sh
+source "$(dirname "$0")/expectFatal.sh"
 rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
 cd "$work" || exit 1
 ./Allclean > /dev/null 2>&1
@@ -72,18 +74,5 @@ badUnits)
     ;;
 esac
 
-blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
-timeout 120 rbcLbmFoam > log.rbcLbmFoam 2>&1
-status=$?
-tail -15 log.rbcLbmFoam
-if [ $status -eq 0 ] || [ $status -eq 124 ] || [ $status -gt 128 ]
-then
-    echo "badCellInput $kind: expected a fatal error, got exit status $status"
-    exit 1
-fi
-if ! grep -Eq "$expect" log.rbcLbmFoam
-then
-    echo "badCellInput $kind: message /$expect/ not found"
-    exit 1
-fi
+expect_fatal badCellInput "$kind" "$expect"
 echo "badCellInput $kind: fatal error as expected (status $status)"

@@ -5,6 +5,8 @@
 # the project environment (OpenFOAM tools, rbcLbmFoam), also outside ./Alltest
 [ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
 kind=$1; src=$2; work=$3
+# shellcheck source=expectFatal.sh
+source "$(dirname "$0")/expectFatal.sh"
 rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
 cd "$work" || exit 1
 rm -rf [0-9]*.[0-9]* pimpleFoam log.*
@@ -50,20 +52,7 @@ diverging)        # tau = 0.5015 at lattice velocity 0.09 (Re about 2900 on
     ;;
 esac
 
-blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
-timeout 120 rbcLbmFoam > log.rbcLbmFoam 2>&1
-status=$?
-tail -25 log.rbcLbmFoam
-if [ $status -eq 0 ] || [ $status -eq 124 ] || [ $status -gt 128 ]
-then
-    echo "badInput $kind: expected a fatal error, got exit status $status"
-    exit 1
-fi
-if ! grep -Eq "$expect" log.rbcLbmFoam
-then
-    echo "badInput $kind: message /$expect/ not found"
-    exit 1
-fi
+expect_fatal badInput "$kind" "$expect"
 if [ "$kind" = diverging ]
 then
     # the last written time is kept and holds finite values

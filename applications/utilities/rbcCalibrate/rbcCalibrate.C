@@ -50,6 +50,7 @@ Description
 #include "lbmFluid.H"
 #include "lbmCells.H"
 #include "equilibrium.H"
+#include "stretchSetup.H"
 #include "OSspecific.H"
 
 #include <chrono>
@@ -117,13 +118,6 @@ int main(int argc, char *argv[])
     IOdictionary typeDict = readCellTypeDict(runTime, typeName);
     const scalar dx = fluid.units().dx();
     const scalar rho = fluid.rho();
-    vector axis = sd.get<vector>("axis");
-    vector trans = sd.get<vector>("transverse");
-    axis /= mag(axis);
-    trans /= mag(trans);
-    const mb::Vec3 ax(axis.x(), axis.y(), axis.z());
-    const mb::Vec3 tr(trans.x(), trans.y(), trans.z());
-
     // Where each fitted modulus lives: forces/<term>/<name>
     wordList terms(params.size());
     forAll(params, i)
@@ -142,16 +136,11 @@ int main(int argc, char *argv[])
 
     // Placement and patches, from the type as read
     const mb::CellType& type0 = cells.type(typeName);
-    const mb::Points x0 = cells.addCell
-    (
-        typeName, sd.get<point>("position"),
-        sd.getOrDefault<vector>("rotation", Zero), Zero, sd.name()
-    ).x;
-    cells.clearCells();
-    const dictionary& pd = sd.subDict("patch");
-    const mb::StretchPatches patches = pd.found("fraction")
-        ? mb::patchesByFraction(x0, ax, pd.get<scalar>("fraction"))
-        : mb::patchesByRadius(x0, ax, pd.getOrDefault<scalar>("radius", 1e-6)/dx);
+    const stretchSetup setup(sd, cells, typeName);
+    const mb::Vec3& ax = setup.axis;
+    const mb::Vec3& tr = setup.transverse;
+    const mb::Points& x0 = setup.x0;
+    const mb::StretchPatches& patches = setup.patches;
     const scalar V0 = type0.mesh().volume(x0);
     const scalar S0 = type0.mesh().surface(x0);
 
@@ -371,9 +360,12 @@ int main(int argc, char *argv[])
         if (mag(dS) <= holdS && mag(dV) <= holdV) break;
         Info<< "surface change " << 100*dS << "%, volume change " << 100*dV
             << "% at the largest force: raising kal, kag, kv three times" << endl;
-        for (const word& t : {"localArea", "globalArea", "volume"})
+        const std::pair<word, word> areaVolume[] =
+            {{"localArea", "kal"}, {"globalArea", "kag"}, {"volume", "kv"}};
+        for (const auto& tk : areaVolume)
         {
-            const word key = t == word("localArea") ? "kal" : t == word("globalArea") ? "kag" : "kv";
+            const word& t = tk.first;
+            const word& key = tk.second;
             if (work.subDict("forces").found(t))
             {
                 dictionary& d = work.subDict("forces").subDict(t);

@@ -53,6 +53,7 @@ Description
 #include "lbmFluid.H"
 #include "lbmCells.H"
 #include "equilibrium.H"
+#include "stretchSetup.H"
 #include "OSspecific.H"
 
 #include <chrono>
@@ -124,10 +125,6 @@ int main(int argc, char *argv[])
     const word typeName = sd.get<word>("cellType");
     const point position = sd.get<point>("position");
     const vector rotation = sd.getOrDefault<vector>("rotation", Zero);
-    vector axis = sd.get<vector>("axis");
-    vector trans = sd.get<vector>("transverse");
-    axis /= mag(axis);
-    trans /= mag(trans);
     // forces: a list, or sweep { from; to; steps; } (steps + 1 forces)
     scalarList forces;
     if (sd.found("sweep"))
@@ -147,30 +144,16 @@ int main(int argc, char *argv[])
     {
         forces = sd.get<scalarList>("forces");
     }
-    const dictionary& pd = sd.subDict("patch");
-
     lbmFluid fluid(mesh, runTime);
     lbmCells cells(fluid, runTime, false);
     const mb::CellType& type = cells.type(typeName);
     const scalar dx = fluid.units().dx();
     const scalar rho = fluid.rho();
-    const mb::Vec3 ax(axis.x(), axis.y(), axis.z());
-    const mb::Vec3 tr(trans.x(), trans.y(), trans.z());
-
-    mb::Points x0 =
-        cells.addCell(typeName, position, rotation, Zero, sd.name()).x;
-    cells.clearCells();
-
-    mb::StretchPatches patches;
-    if (pd.found("fraction"))
-    {
-        patches = mb::patchesByFraction(x0, ax, pd.get<scalar>("fraction"));
-    }
-    else
-    {
-        const scalar r = pd.getOrDefault<scalar>("radius", 1e-6);
-        patches = mb::patchesByRadius(x0, ax, r/dx);
-    }
+    const stretchSetup setup(sd, cells, typeName);
+    const mb::Vec3& ax = setup.axis;
+    const mb::Vec3& tr = setup.transverse;
+    const mb::Points& x0 = setup.x0;
+    const mb::StretchPatches& patches = setup.patches;
     const scalar V0 = type.mesh().volume(x0);
     const scalar S0 = type.mesh().surface(x0);
     Info<< "Stretching " << typeName << ": " << x0.size() << " points, patches of "

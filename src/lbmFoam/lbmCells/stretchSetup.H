@@ -1,0 +1,54 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: OpenFOAM adapter
+
+Description
+    The load set-up of the stretching test shared by rbcStretch and
+    rbcCalibrate, from system/stretchingDict: the cell placed at position
+    and rotation (lattice units), the force axis and transverse direction,
+    and the two contact patches (patch { radius (m) } or { fraction }).
+
+\*---------------------------------------------------------------------------*/
+#ifndef stretchSetup_H
+#define stretchSetup_H
+
+#include "lbmCells.H"
+#include "stretchLoad.H"
+
+namespace Foam
+{
+
+struct stretchSetup
+{
+    rbc::membrane::Vec3 axis, transverse;
+    rbc::membrane::Points x0;
+    rbc::membrane::StretchPatches patches;
+
+    stretchSetup(const dictionary& sd, lbmCells& cells, const word& typeName)
+    {
+        namespace mb = rbc::membrane;
+        const vector a = sd.get<vector>("axis");
+        const vector t = sd.get<vector>("transverse");
+        if (mag(a) < SMALL || mag(t) < SMALL)
+        {
+            FatalIOErrorInFunction(sd) << "axis and transverse must not be"
+                << " zero" << exit(FatalIOError);
+        }
+        axis = mb::Vec3(a.x(), a.y(), a.z()).normalized();
+        transverse = mb::Vec3(t.x(), t.y(), t.z()).normalized();
+        x0 = cells.addCell
+        (
+            typeName, sd.get<point>("position"),
+            sd.getOrDefault<vector>("rotation", Zero), Zero, sd.name()
+        ).x;
+        cells.clearCells();
+        const dictionary& pd = sd.subDict("patch");
+        const scalar dx = (cells.toSI(mb::Vec3(1, 0, 0)) - cells.toSI(mb::Vec3::Zero())).x();
+        patches = pd.found("fraction")
+            ? mb::patchesByFraction(x0, axis, pd.get<scalar>("fraction"))
+            : mb::patchesByRadius(x0, axis, pd.getOrDefault<scalar>("radius", 1e-6)/dx);
+    }
+};
+
+} // End namespace Foam
+
+#endif
