@@ -22,7 +22,8 @@ Description
     One step: the cells' drag reaction is spread to the lattice, the fluid
     streams and collides, the cells move and take their new forces
     (src/coupling/ImmersedSystem.H). Membranes are written at write times
-    as membranes/*.vtp with the series membranes.pvd; cell statistics go to
+    as membranes/membranes_<time>.vtp with the series membranes.pvd; cell
+    statistics go to
     postProcessing/cells/<startTime>/cellStatistics.dat.
 
 \*---------------------------------------------------------------------------*/

@@ -154,7 +154,7 @@ int main(int argc, char *argv[])
         r.nodes = label(type.mesh().nPoints());
         r.surface = type.mesh().surface()*sqr(dx)/cu.area();
         r.volume = type.mesh().volume()*pow3(dx)/cu.volume();
-        r.paper = results.size() < paper.size() ? paper[results.size()] : 0;
+        r.paper = label(results.size()) < paper.size() ? paper[results.size()] : 0;
 
         const scalar m = rho*r.exactVolume*pow3(L);
         const scalar rate = 6*M_PI*mu*b*L*r.K/m;
