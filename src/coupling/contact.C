@@ -38,6 +38,7 @@ void ContactModel::addForces
 {
     // Walls
     wallCrossings_ = 0;
+    crossingCell_ = -1;
     if (walls_)
     {
         for (std::size_t c = 0; c < cells.size(); ++c)
@@ -49,7 +50,11 @@ void ContactModel::addForces
             {
                 Vec3 g;
                 const double d = walls_->at(cells[c].x[j], g);
-                if (d < 0) ++wallCrossings_;
+                if (d < 0)
+                {
+                    if (!wallCrossings_) crossingCell_ = cells[c].id;
+                    ++wallCrossings_;
+                }
                 if (d < s.cutoff && g.norm() > 0)
                 {
                     F[c][j] += s.force(d)*g.normalized();

@@ -54,8 +54,9 @@ class ContactModel
     std::map<std::string, SoftRepulsion> wall_;
     std::map<std::pair<std::string, std::string>, SoftRepulsion> pair_;
 
-    //- Points inside walls in the last call
+    //- Points inside walls in the last call, and the first cell with one
     long wallCrossings_;
+    int crossingCell_;
 
     //- Smallest distance between points of different cells in the last call
     double minSeparation_;
@@ -64,7 +65,11 @@ class ContactModel
 
 public:
 
-    ContactModel() : walls_(nullptr), wallCrossings_(0), minSeparation_(1e300) {}
+    ContactModel()
+    :
+        walls_(nullptr), wallCrossings_(0), crossingCell_(-1),
+        minSeparation_(1e300)
+    {}
 
     void setWalls(const WallDistance& w) { walls_ = &w; }
     void setWall(const std::string& type, const SoftRepulsion& s) { wall_[type] = s; }
@@ -78,6 +83,11 @@ public:
     );
 
     long wallCrossings() const { return wallCrossings_; }
+
+    //- Id of the first cell with a point in a wall (-1: none)
+    int crossingCell() const { return crossingCell_; }
+
+    bool empty() const { return wall_.empty() && pair_.empty(); }
     double minSeparation() const { return minSeparation_; }
 };
 

@@ -41,7 +41,7 @@ set_tests_properties(tutorialSphereDrag PROPERTIES LABELS tutorial TIMEOUT 1200
     ENVIRONMENT "${RBC_TEST_ENV}")
 
 foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
-        unknownForce unstableModuli badUnits)
+        unknownForce unstableModuli badUnits overlap)
     add_test(NAME badCellInput_${kind}
         COMMAND bash ${T}/badCellInput.sh ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
     set_tests_properties(badCellInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300
@@ -54,4 +54,10 @@ endforeach()
 add_test(NAME tutorialRbcStretching
     COMMAND bash ${T}/rbcStretching.sh ${TUT}/rbcStretching ${W}/rbcStretching)
 set_tests_properties(tutorialRbcStretching PROPERTIES LABELS tutorial TIMEOUT 1200
+    ENVIRONMENT "${RBC_TEST_ENV}")
+
+# A red cell through a gap narrower than its diameter (the default Allrun)
+add_test(NAME tutorialRbcConstriction
+    COMMAND bash ${T}/rbcConstriction.sh ${TUT}/rbcConstriction ${W}/rbcConstriction)
+set_tests_properties(tutorialRbcConstriction PROPERTIES LABELS tutorial TIMEOUT 900
     ENVIRONMENT "${RBC_TEST_ENV}")

@@ -69,6 +69,12 @@ badUnits)
     set_entry $type units cgs
     expect="units cgs unknown"
     ;;
+overlap)          # a second sphere 3 um from the first (radius 4 um)
+    foamDictionary -entry cells/second -set \
+        "{ type ellipsoid; position (23e-6 12.5e-6 12.5e-6); }" \
+        constant/cellProperties > /dev/null
+    expect="overlaps cell 0"
+    ;;
 *)
     echo "unknown kind $kind"; exit 2
     ;;

@@ -116,7 +116,7 @@ void Foam::latticeMesh::buildFromCells(const dictionary& dict)
         ghosts.setSize(pp.size());
         ghostFace_[patchi] = identity(pp.size());
         const labelUList& owner = pp.faceCells();
-        const vectorField& Sf = pp.faceAreas();
+        const vectorField Sf(pp.faceAreas());   // a copy: faceAreas() is a temporary
         forAll(pp, facei)
         {
             const vector nf = Sf[facei]/mag(Sf[facei]);

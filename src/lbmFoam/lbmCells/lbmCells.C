@@ -12,7 +12,12 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
     system_(new rbc::coupling::ImmersedSystem(fluid.solver())),
     flowDirection_(1, 0, 0),
     statisticsInterval_(10),
-    steps_(0)
+    steps_(0),
+    outletActive_(false),
+    outletDirection_(1, 0, 0),
+    outletPosition_(0),
+    reinsert_(false),
+    removed_(0)
 {
     IOobject io
     (
@@ -91,6 +96,8 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
             }
         }
     }
+    if (dict.found("contact")) readContact(dict.subDict("contact"));
+    if (dict.found("outlet")) readOutlet(dict.subDict("outlet"));
     system_->refreshForces();
     Info<< system_->cells().size() << " cell(s), " << system_->nPoints()
         << " immersed-boundary points" << nl << endl;
@@ -209,14 +216,178 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
             << "    Move it (entry position) so that the whole membrane lies"
             << " in the fluid." << exit(FatalError);
     }
+    checkOverlap(x, where);
     const vector vl = velocity/velocityToSI();
-    return system_->addCell(t, x, mb::Vec3(vl.x(), vl.y(), vl.z()));
+    mb::Cell& cell = system_->addCell(t, x, mb::Vec3(vl.x(), vl.y(), vl.z()));
+    placements_[cell.id] = placement{typeName, position, rotationDeg, velocity};
+    return cell;
+}
+
+
+void Foam::lbmCells::checkOverlap
+(
+    const mb::Points& x,
+    const string& where
+) const
+{
+    auto box = [](const mb::Points& p, mb::Vec3& lo, mb::Vec3& hi)
+    {
+        lo = hi = p[0];
+        for (const mb::Vec3& q : p) { lo = lo.cwiseMin(q); hi = hi.cwiseMax(q); }
+    };
+    mb::Vec3 lo, hi;
+    box(x, lo, hi);
+    for (const mb::Cell& c : system_->cells())
+    {
+        mb::Vec3 clo, chi;
+        box(c.x, clo, chi);
+        if ((lo.array() > chi.array()).any() || (clo.array() > hi.array()).any())
+        {
+            continue;
+        }
+        // a point of one inside the other (winding number above one half)
+        label inside = 0;
+        for (const mb::Vec3& p : x)
+        {
+            if (c.type->mesh().windingNumber(c.x, p) > 0.5) ++inside;
+        }
+        if (inside)
+        {
+            FatalErrorInFunction
+                << where << ": the cell overlaps cell " << c.id << " (type "
+                << c.type->name().c_str() << " at " << toSI(c.centroid())
+                << " m): " << inside << " of its " << label(x.size())
+                << " points lie inside it. Move it (entry position)."
+                << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::lbmCells::readContact(const dictionary& cd)
+{
+    namespace cp = rbc::coupling;
+    const scalar dx = fluid_.lattice().dx();
+    auto repulsion = [&](const dictionary& d)
+    {
+        cp::SoftRepulsion s;
+        s.F0 = d.get<scalar>("strength")/forceToSI();
+        s.cutoff = d.get<scalar>("cutoff")/dx;
+        s.exponent = d.getOrDefault<scalar>("exponent", 2);
+        if (!(s.F0 > 0) || !(s.cutoff > 0) || !(s.exponent > 0))
+        {
+            FatalIOErrorInFunction(d)
+                << "strength, cutoff and exponent must be positive"
+                << exit(FatalIOError);
+        }
+        return s;
+    };
+    // Explicit update of the points: stable while dt sqrt(k/m_ib) < 2,
+    // with k the contact stiffness at a quarter of the cutoff
+    auto checkStable = [&](const dictionary& d, const cp::SoftRepulsion& s, const word& t)
+    {
+        const scalar k = s.F0*s.exponent*std::pow(4.0, s.exponent + 1)/s.cutoff;
+        const scalar w = std::sqrt(k/type(t).mass());
+        if (!(w < 2))
+        {
+            FatalIOErrorInFunction(d)
+                << "contact with " << t << " is unstable at deltaT = "
+                << fluid_.units().dt() << " s: deltaT sqrt(k/m_ib) = " << w
+                << " at a quarter of the cutoff (must be below 2)."
+                << " Lower strength below " << d.get<scalar>("strength")*3.2/(w*w)
+                << " N or deltaT." << exit(FatalIOError);
+        }
+    };
+    if (cd.found("walls"))
+    {
+        const scalar range = 3;   // lattice units
+        scalar maxCut = 0;
+        for (const entry& e : cd.subDict("walls"))
+        {
+            const cp::SoftRepulsion s = repulsion(e.dict());
+            type(e.keyword());
+            checkStable(e.dict(), s, e.keyword());
+            contact_.setWall(e.keyword(), s);
+            maxCut = max(maxCut, s.cutoff);
+        }
+        walls_.reset(new cp::WallDistance(fluid_.lattice().lattice(), max(range, maxCut + 1)));
+        contact_.setWalls(*walls_);
+    }
+    if (cd.found("cells"))
+    {
+        for (const entry& e : cd.subDict("cells"))
+        {
+            const wordList t = e.dict().get<wordList>("types");
+            if (t.size() != 2)
+            {
+                FatalIOErrorInFunction(e.dict()) << "types needs two cell types"
+                    << exit(FatalIOError);
+            }
+            const cp::SoftRepulsion s = repulsion(e.dict());
+            checkStable(e.dict(), s, t[0]);
+            checkStable(e.dict(), s, t[1]);
+            contact_.setPair(t[0], t[1], s);
+        }
+    }
+    if (!contact_.empty())
+    {
+        system_->setContact(contact_);
+        Info<< "Contact: " << (walls_ ? "walls (distance field computed)" : "no walls")
+            << ", " << (cd.found("cells") ? "between cells" : "not between cells")
+            << nl;
+    }
+}
+
+
+void Foam::lbmCells::readOutlet(const dictionary& od)
+{
+    outletDirection_ = od.get<vector>("direction");
+    if (mag(outletDirection_) < SMALL)
+    {
+        FatalIOErrorInFunction(od) << "direction must not be zero"
+            << exit(FatalIOError);
+    }
+    outletDirection_ /= mag(outletDirection_);
+    outletPosition_ = od.get<scalar>("position");
+    reinsert_ = od.getOrDefault<bool>("reinsert", false);
+    outletActive_ = true;
+}
+
+
+void Foam::lbmCells::checkOutlet()
+{
+    auto& cs = system_->cells();
+    for (std::size_t i = 0; i < cs.size(); ++i)
+    {
+        const point c = toSI(cs[i].centroid());
+        if ((c & outletDirection_) < outletPosition_) continue;
+        const int id = cs[i].id;
+        Info<< "Cell " << id << " (" << cs[i].type->name().c_str()
+            << ") left through the outlet at time " << runTime_.timeName()
+            << ", centroid " << c << " m" << endl;
+        system_->removeCell(i);
+        ++removed_;
+        const auto it = placements_.find(id);
+        if (reinsert_ && it != placements_.end())
+        {
+            const placement p = it->second;
+            mb::Cell& n = addCell
+            (
+                p.type, p.position, p.rotation, p.velocity,
+                "re-inserted cell " + Foam::name(id)
+            );
+            Info<< "    re-inserted at " << p.position << " m as cell " << n.id
+                << endl;
+        }
+        --i;
+    }
 }
 
 
 void Foam::lbmCells::clearCells()
 {
     while (!system_->cells().empty()) system_->removeCell(0);
+    placements_.clear();
 }
 
 
@@ -242,6 +413,14 @@ void Foam::lbmCells::advance()
             << exit(FatalError);
     }
     ++steps_;
+    if (contact_.wallCrossings())
+    {
+        WarningInFunction
+            << "time " << runTime_.timeName() << ": " << contact_.wallCrossings()
+            << " point(s) inside walls, first in cell " << contact_.crossingCell()
+            << " (raise the wall strength or cutoff)" << endl;
+    }
+    if (outletActive_) checkOutlet();
     if (statistics_.valid() && steps_ % statisticsInterval_ == 0)
     {
         writeStatistics();

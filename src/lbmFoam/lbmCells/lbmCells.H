@@ -35,6 +35,25 @@ Usage
     }
     flowDirection       (1 0 0);    // for the extents along and across
     statisticsInterval  10;         // steps between statistics lines
+
+    contact                         // optional: soft repulsion
+    {                               //   F = strength ((cutoff/d)^exponent - 1)
+        walls                       // per cell type, from the nearest wall
+        {
+            RBC { strength 1e-12; cutoff 0.5e-6; exponent 2; }   // N, m
+        }
+        cells                       // per pair of types, between points
+        {
+            RBC_RBC { types (RBC RBC); strength 1e-12; cutoff 0.5e-6; exponent 2; }
+        }
+    }
+
+    outlet                          // optional: remove cells leaving
+    {
+        direction   (1 0 0);        // a cell whose centroid passes
+        position    44e-6;          // this plane (m) is removed and logged
+        reinsert    true;           // place it again where it started
+    }
     \endverbatim
 
     | key                | required | default | unit  |
@@ -59,6 +78,8 @@ SourceFiles
 #include "membraneVtk.H"
 #include "ImmersedSystem.H"
 #include "OFstream.H"
+#include "wallDistance.H"
+#include "contact.H"
 
 #include <map>
 #include <memory>
@@ -85,7 +106,31 @@ class lbmCells
     std::unique_ptr<membraneVtkWriter> writer_;
     autoPtr<OFstream> statistics_;
 
+    // Contact and outlet
+
+        std::unique_ptr<rbc::coupling::WallDistance> walls_;
+        rbc::coupling::ContactModel contact_;
+        bool outletActive_;
+        vector outletDirection_;
+        scalar outletPosition_;
+        bool reinsert_;
+
+        //- Where each cell was placed: (type, position, rotation, velocity)
+        struct placement { word type; point position; vector rotation, velocity; };
+        std::map<int, placement> placements_;
+
+        label removed_;
+
+    void readContact(const dictionary& dict);
+    void readOutlet(const dictionary& dict);
+
+    //- Cells past the outlet: removed (and placed again if asked)
+    void checkOutlet();
+
     void readCells(const IOdictionary& dict);
+
+    //- Fatal if x (lattice units) overlaps an existing cell
+    void checkOverlap(const rbc::membrane::Points& x, const string& where) const;
 
     //- Number of points of x (lattice units) not in a fluid node's cell
     label pointsOutsideFluid

@@ -201,6 +201,22 @@ MeshQuality TriMesh::quality(const Points& x) const
 }
 
 
+double TriMesh::windingNumber(const Points& x, const Vec3& p) const
+{
+    double omega = 0;
+    for (const Triangle& T : triangles_)
+    {
+        const Vec3 a = x[T[0]] - p, b = x[T[1]] - p, c = x[T[2]] - p;
+        const double la = a.norm(), lb = b.norm(), lc = c.norm();
+        const double num = a.dot(b.cross(c));
+        const double den =
+            la*lb*lc + a.dot(b)*lc + b.dot(c)*la + c.dot(a)*lb;
+        omega += 2*std::atan2(num, den);
+    }
+    return omega/(4*M_PI);
+}
+
+
 void TriMesh::transform(double scale, const Eigen::Matrix3d& R, const Vec3& t)
 {
     for (Vec3& p : points_) p = R*(scale*p) + t;

@@ -101,6 +101,11 @@ public:
 
         MeshQuality quality(const Points& x) const;
 
+        //- Generalised winding number of point p about the surface x:
+        //  1 inside, 0 outside (solid angles summed over the triangles,
+        //  van Oosterom and Strackee 1983)
+        double windingNumber(const Points& x, const Vec3& p) const;
+
         double surface() const { return surface(points_); }
         double volume() const { return volume(points_); }
         MeshQuality quality() const { return quality(points_); }

@@ -1,0 +1,17 @@
+#!/bin/bash
+# rbcConstriction.sh <tutorial dir> <work dir>: a red cell through a 4 um
+# gap (thicker than the cell's 2.5 um, narrower than its 7.8 um diameter):
+# it must pass, keep its volume within 2%, and no point may enter a wall
+[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+set -e
+src=$1; work=$2
+rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
+cd "$work"
+./Allclean > /dev/null
+./Allrun
+grep -q "^passed 1" postProcessing/passage.summary || { echo "the cell did not pass"; exit 1; }
+awk '$1 == "dV" { exit !($2 < 0.02) }' postProcessing/passage.summary \
+    || { echo "volume changed by more than 2%"; exit 1; }
+if grep -q "inside walls" log.rbcLbmFoam; then echo "points entered a wall"; exit 1; fi
+grep -q "left through the outlet" log.rbcLbmFoam || { echo "no outlet removal logged"; exit 1; }
+echo "rbcConstriction: passed the gap, volume held, no wall crossing"
