@@ -46,24 +46,35 @@ void ImmersedSystem::updateStencils(std::size_t c)
 }
 
 
+void ImmersedSystem::nonDragForces(std::size_t c)
+{
+    membrane::Cell& cell = cells_[c];
+    const double nInv = 1.0/double(cell.size());
+    for (Vec3& f : cell.F) f.setZero();
+    cell.type->addElasticForces(cell.x, cell.F);
+    const bool contact =
+        contact_ && c < contactForce_.size()
+     && contactForce_[c].size() == cell.size();
+    for (std::size_t j = 0; j < cell.size(); ++j)
+    {
+        if (contact) cell.F[j] += contactForce_[c][j];
+        cell.F[j] += cell.cellForce*nInv;
+        if (!cell.pointForce.empty()) cell.F[j] += cell.pointForce[j];
+    }
+}
+
+
 void ImmersedSystem::explicitForces(std::size_t c)
 {
     membrane::Cell& cell = cells_[c];
     const double xi = cell.type->friction();
-    const double nInv = 1.0/double(cell.size());
 
-    for (Vec3& f : cell.F) f.setZero();
-    cell.type->addElasticForces(cell.x, cell.F);
-    if (contact_ && c < contactForce_.size() && contactForce_[c].size() == cell.size())
-    {
-        for (std::size_t j = 0; j < cell.size(); ++j) cell.F[j] += contactForce_[c][j];
-    }
+    nonDragForces(c);
     for (std::size_t j = 0; j < cell.size(); ++j)
     {
         const Vec3 u = interpolate(fluid_, stencils_[c][j]);
         cell.drag[j] = -xi*(cell.v[j] - u);
-        cell.F[j] += cell.drag[j] + cell.cellForce*nInv;
-        if (!cell.pointForce.empty()) cell.F[j] += cell.pointForce[j];
+        cell.F[j] += cell.drag[j];
     }
 }
 
@@ -198,21 +209,14 @@ void ImmersedSystem::advance()
         const double m = cell.type->mass();
         const double xi = cell.type->friction();
         const double h = 0.5/m;
-        const double nInv = 1.0/double(cell.size());
 
-        for (Vec3& f : cell.F) f.setZero();
-        cell.type->addElasticForces(cell.x, cell.F);
-        if (contact_)
-        {
-            for (std::size_t j = 0; j < cell.size(); ++j) cell.F[j] += contactForce_[c][j];
-        }
+        nonDragForces(c);
 
         const double denom = 1.0/(1 + xi*h);
         for (std::size_t j = 0; j < cell.size(); ++j)
         {
             const Vec3 u = interpolate(fluid_, stencils_[c][j]);
-            Vec3 Fo = cell.F[j] + cell.cellForce*nInv;
-            if (!cell.pointForce.empty()) Fo += cell.pointForce[j];
+            const Vec3 Fo = cell.F[j];
             cell.v[j] = (cell.v[j] + h*(Fo + xi*u))*denom;
             cell.drag[j] = -xi*(cell.v[j] - u);
             cell.F[j] = Fo + cell.drag[j];

@@ -89,6 +89,9 @@ class ImmersedSystem
 
     void updateStencils(std::size_t c);
 
+    //- Elastic, contact and external forces of cell c into its F
+    void nonDragForces(std::size_t c);
+
     //- Forces on cell c at its positions with fluid velocity of its
     //  stencils; drag explicit with the current v (initial state)
     void explicitForces(std::size_t c);

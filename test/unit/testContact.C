@@ -2,6 +2,7 @@
 // a wall, two cells pushed together.
 #include "ImmersedSystem.H"
 #include "meshGenerators.H"
+#include "cellHelpers.H"
 
 #include <gtest/gtest.h>
 
@@ -80,11 +81,7 @@ TEST(Contact, cellPushedIntoAWallStopsOutsideIt)
 
     const membrane::TriMesh mesh = membrane::sphere(3, 250);
     membrane::CellType type("bead", mesh, 1.0, 0.05);
-    type.addForce("stretching", {{"ks", 0.02}});
-    type.addForce("bending", {{"kb", 0.004}});
-    type.addForce("localArea", {{"kal", 0.02}});
-    type.addForce("globalArea", {{"kag", 0.2}});
-    type.addForce("volume", {{"kv", 0.05}});
+    rbcTest::addFiveTerms(type, {0.02, 0.004, 0.02, 0.2, 0.05});
 
     coupling::ContactModel contact;
     contact.setWalls(wd);
@@ -128,11 +125,7 @@ TEST(Contact, cellsPushedTogetherSeparateWithoutOverlap)
 
     const membrane::TriMesh mesh = membrane::sphere(3, 250);
     membrane::CellType type("cell", mesh, 1.0, 0.05);
-    type.addForce("stretching", {{"ks", 0.02}});
-    type.addForce("bending", {{"kb", 0.004}});
-    type.addForce("localArea", {{"kal", 0.02}});
-    type.addForce("globalArea", {{"kag", 0.2}});
-    type.addForce("volume", {{"kv", 0.05}});
+    rbcTest::addFiveTerms(type, {0.02, 0.004, 0.02, 0.2, 0.05});
 
     coupling::ContactModel contact;
     contact.setPair("cell", "cell", {2e-4, 1.0, 2});

@@ -2,6 +2,7 @@
 // spreading, momentum conservation, a cell carried by a uniform flow.
 #include "ImmersedSystem.H"
 #include "meshGenerators.H"
+#include "cellHelpers.H"
 
 #include <gtest/gtest.h>
 
@@ -110,11 +111,7 @@ TEST(Coupling, spreadPlusInterpolationConserveMomentum)
 
         const membrane::TriMesh mesh = membrane::sphere(4, 300);
         membrane::CellType type("sphere", mesh, 0.05, 0.2);
-        type.addForce("stretching", {{"ks", 0.01}});
-        type.addForce("bending", {{"kb", 0.002}});
-        type.addForce("localArea", {{"kal", 0.01}});
-        type.addForce("globalArea", {{"kag", 0.1}});
-        type.addForce("volume", {{"kv", 0.02}});
+        rbcTest::addFiveTerms(type, {0.01, 0.002, 0.01, 0.1, 0.02});
 
         coupling::ImmersedSystem sys(*solver);
         auto& cell = sys.addCell(type, placed(mesh, Vec3(9.3, 10.1, 8.7)),
@@ -168,11 +165,7 @@ TEST(Coupling, cellInUniformFlowMovesWithIt)
 
     const membrane::TriMesh mesh = membrane::evansFung(3.91, 400);
     membrane::CellType type("rbc", mesh, 1.0, 0.05);
-    type.addForce("stretching", {{"ks", 0.02}});
-    type.addForce("bending", {{"kb", 0.004}});
-    type.addForce("localArea", {{"kal", 0.02}});
-    type.addForce("globalArea", {{"kag", 0.2}});
-    type.addForce("volume", {{"kv", 0.05}});
+    rbcTest::addFiveTerms(type, {0.02, 0.004, 0.02, 0.2, 0.05});
 
     // explicit point update stable: dt sqrt(kMax/m) < 2
     ASSERT_LT(std::sqrt(type.maxStiffness()/type.mass()), 1.0);

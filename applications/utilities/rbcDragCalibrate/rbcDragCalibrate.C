@@ -178,9 +178,7 @@ int main(int argc, char *argv[])
             std::vector<scalar> v;
             for (label i = 1; i <= samples; ++i)
             {
-                cells.spreadForces();
-                fluid.evolve();
-                cells.advance();
+                cells.step();
                 const auto vm = c.meanVelocity();
                 v.push_back(toSI*(vm[0]*motion.x() + vm[1]*motion.y() + vm[2]*motion.z()));
             }

@@ -227,9 +227,7 @@ int main(int argc, char *argv[])
                 (
                     cell.size(), patches, ax, flPrev + w*(fl - flPrev)
                 );
-                cells.spreadForces();
-                fluid.evolve();
-                cells.advance();
+                cells.step();
                 ++step;
                 if (s >= rampSteps && (s - rampSteps) % checkSteps == 0)
                 {

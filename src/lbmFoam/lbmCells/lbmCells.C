@@ -428,6 +428,14 @@ void Foam::lbmCells::advance()
 }
 
 
+void Foam::lbmCells::step()
+{
+    spreadForces();
+    fluid_.evolve();
+    advance();
+}
+
+
 void Foam::lbmCells::write()
 {
     if (empty()) return;

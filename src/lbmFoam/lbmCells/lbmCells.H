@@ -177,6 +177,9 @@ public:
     void spreadForces();
     void advance();
 
+    //- One coupled step: spreadForces, the fluid's evolve, advance
+    void step();
+
     //- Membranes at this write time
     void write();
 
