@@ -25,6 +25,12 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         ENVIRONMENT "${RBC_TEST_ENV}")
 endforeach()
 
+# A gap of the mesh narrower than the lattice spacing (micropost case)
+add_test(NAME badInput_narrowGap
+    COMMAND bash ${T}/badInput.sh narrowGap ${TUT}/micropost ${W}/bad_narrowGap)
+set_tests_properties(badInput_narrowGap PROPERTIES LABELS badInput TIMEOUT 300
+    ENVIRONMENT "${RBC_TEST_ENV}")
+
 # A graded mesh voxelised on latticeSpacing gives the uniform mesh's lattice
 add_test(NAME tutorialChannelVoxelised
     COMMAND bash ${T}/voxelised.sh ${TUT}/channel ${W}/voxelised)
@@ -41,7 +47,7 @@ set_tests_properties(tutorialSphereDrag PROPERTIES LABELS tutorial TIMEOUT 1200
     ENVIRONMENT "${RBC_TEST_ENV}")
 
 foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
-        unknownForce unstableModuli badUnits overlap)
+        unknownForce unstableModuli badUnits overlap unstableContact)
     add_test(NAME badCellInput_${kind}
         COMMAND bash ${T}/badCellInput.sh ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
     set_tests_properties(badCellInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300
@@ -61,3 +67,25 @@ add_test(NAME tutorialRbcConstriction
     COMMAND bash ${T}/rbcConstriction.sh ${TUT}/rbcConstriction ${W}/rbcConstriction)
 set_tests_properties(tutorialRbcConstriction PROPERTIES LABELS tutorial TIMEOUT 900
     ENVIRONMENT "${RBC_TEST_ENV}")
+
+# Flow past a micropost and past a row of three posts: rbcLbmFoam against
+# pimpleFoam on the same O-grid (velocity L2 difference <= 3% (micropost)
+# and <= 5% (row), pressure drop and the force on every post within 5%)
+add_test(NAME tutorialMicropost
+    COMMAND bash ${T}/runTutorial.sh ${TUT}/micropost ${W}/micropost)
+add_test(NAME tutorialPostRow
+    COMMAND bash ${T}/postRow.sh ${TUT} ${W}/postRow)
+set_tests_properties(tutorialMicropost tutorialPostRow PROPERTIES LABELS tutorial
+    TIMEOUT 900 ENVIRONMENT "${RBC_TEST_ENV}")
+
+# Contact in a case: a stiff bead larger than the 4 um gap stops in front
+# of it with no point in a wall; two red cells pushed together by 300 pN
+# stay apart (no point inside the other, checked every 50 steps) and
+# separate when released
+add_test(NAME tutorialBeadBlocked
+    COMMAND bash ${T}/beadBlocked.sh ${TUT}/rbcConstriction ${W}/beadBlocked)
+add_test(NAME tutorialCellPair
+    COMMAND bash ${T}/cellPair.sh ${TUT}/rbcConstriction ${W}/cellPair)
+set_tests_properties(tutorialBeadBlocked tutorialCellPair PROPERTIES LABELS tutorial
+    TIMEOUT 600 ENVIRONMENT "${RBC_TEST_ENV}")
+

@@ -75,6 +75,12 @@ overlap)          # a second sphere 3 um from the first (radius 4 um)
         constant/cellProperties > /dev/null
     expect="overlaps cell 0"
     ;;
+unstableContact)  # wall repulsion 1e-6 N at 0.5 um: far too stiff for m_ib and dt
+    foamDictionary -entry contact -set \
+        "{ walls { ellipsoid { strength 1e-6; cutoff 0.5e-6; exponent 2; } } }" \
+        constant/cellProperties > /dev/null
+    expect="contact with ellipsoid is unstable at deltaT = .*Lower strength below"
+    ;;
 *)
     echo "unknown kind $kind"; exit 2
     ;;

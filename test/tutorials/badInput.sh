@@ -47,6 +47,11 @@ diverging)        # tau = 0.5015 at lattice velocity 0.09 (Re about 2900 on
     set_entry system/controlDict endTime 1e-6
     expect="diverged at time"
     ;;
+narrowGap)        # micropost case: two posts 0.4 um apart (0.2 um at the
+                  # side walls) on a 0.5 um lattice
+    ./makeMesh -posts 2 -pitch 10.4 -radius 5 -cells 8 > /dev/null || exit 1
+    expect="gaps of the mesh narrower than latticeSpacing 5e-07 m; the narrowest is 2e-07 m wide"
+    ;;
 *)
     echo "unknown kind $kind"; exit 2
     ;;

@@ -121,6 +121,71 @@ TEST(Boundary, MovingLidDrivesFlowAndLinksAreComplete)
     EXPECT_NEAR(F[lid][0] + F[wall][0], 0, 0.01*std::abs(F[lid][0]));
 }
 
+TEST(Boundary, WallForceIsGaugePressure)
+{
+    // Fluid at rest at density 1 + d in a closed box: the momentum exchange
+    // on the top face (an open patch: the other walls are another patch)
+    // is the gauge pressure d/3 times its area n^2, along +y, to rounding.
+    // The closed box as a whole feels nothing.
+    const int n = 6;
+    const double d = 0.01;
+    Lattice lat({n, n, n});
+    LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.9}}));
+    const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
+    const int top = s.addBoundary(BoundaryCondition::New("bounceBack", "top"));
+    for (int k = -1; k <= n; ++k)
+    for (int j = -1; j <= n; ++j)
+    for (int i = -1; i <= n; ++i)
+    {
+        const bool inside = i >= 0 && j >= 0 && k >= 0 && i < n && j < n && k < n;
+        lat.setFlag(i, j, k, inside ? FLUID : SOLID);
+        if (!inside) lat.setBoundaryId(i, j, k, j == n ? top : wall);
+    }
+    lat.finaliseGeometry();
+    lat.initialise(1.0 + d, {0, 0, 0});
+    s.buildLinks();
+    const auto F = s.stepWithForces();
+    EXPECT_NEAR(F[top][1], d/3*n*n, 1e-13);
+    EXPECT_NEAR(F[top][0], 0, 1e-13);
+    EXPECT_NEAR(F[top][2], 0, 1e-13);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(F[top][a] + F[wall][a], 0, 1e-13);
+}
+
+TEST(Boundary, WallForceBalancesBodyForce)
+{
+    // Duct periodic along x, driven by a body force density g: in the
+    // steady state the walls take exactly what the force puts in,
+    // sum F_wall = g N_fluid (1e-6: the residual transient after 4000
+    // steps, about 10 viscous times of the 8-node duct at tau 1)
+    const int nx = 3, n = 8;
+    const double g = 1e-6;
+    for (const char* model : {"BGK", "TRT"})
+    {
+        Lattice lat({nx, n, n}, {true, false, false});
+        LbmSolver s(lat, CollisionModel::New(model, {{"tau", 1.0}}));
+        const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
+        for (int k = -1; k <= n; ++k)
+        for (int j = -1; j <= n; ++j)
+        for (int i = 0; i < nx; ++i)
+        {
+            const bool inside = j >= 0 && k >= 0 && j < n && k < n;
+            lat.setFlag(i, j, k, inside ? FLUID : SOLID);
+            if (!inside) lat.setBoundaryId(i, j, k, wall);
+        }
+        lat.finaliseGeometry();
+        lat.initialise(1.0, {0, 0, 0});
+        s.buildLinks();
+        s.setBodyForce({g, 0, 0});
+        for (int t = 0; t < 4000; ++t) s.step();
+        const auto F = s.stepWithForces();
+        const double input = g*nx*n*n;
+        EXPECT_NEAR(F[wall][0], input, 1e-6*input) << model;
+        // across: zero to the rounding of ~10^3 link terms of order 0.1
+        EXPECT_NEAR(F[wall][1], 0, 1e-13) << model;
+        EXPECT_NEAR(F[wall][2], 0, 1e-13) << model;
+    }
+}
+
 TEST(Boundary, MissingBoundaryIsAnError)
 {
     Lattice lat({4, 4, 4});

@@ -7,7 +7,8 @@ Application
 Description
     Compares U and p of this case with those of a reference case on the
     same mesh (e.g. rbcLbmFoam against pimpleFoam), at cell centres:
-      - relative L2 difference of U over all cells, ||U - Uref||/||Uref||
+      - relative L2 difference of U, ||U - Uref||/||Uref||, volume-weighted
+        (the integral over the domain)
       - pressure drop between two cross sections normal to the flow axis
         (area-weighted mean p of the cells cut by each), and its relative
         difference
@@ -119,7 +120,11 @@ int main(int argc, char *argv[])
     const scalarField p(readInternal<scalar>(here/"p", n));
     const scalarField pref(readInternal<scalar>(there/"p", n));
 
-    const scalar l2U = Foam::sqrt(gSum(magSqr(U - Uref))/gSum(magSqr(Uref)));
+    // Volume-weighted, so that a mesh refined near a post compares the
+    // same flow as a uniform one (on a uniform mesh: the plain cell sum)
+    const scalarField& V = mesh.V().field();
+    const scalar l2U =
+        Foam::sqrt(gSum(V*magSqr(U - Uref))/gSum(V*magSqr(Uref)));
     const scalar maxU = gMax(mag(U - Uref))/gMax(mag(Uref));
 
     const word axisName = args.getOrDefault<word>("axis", "x");

@@ -37,7 +37,12 @@ void BoundaryCondition::addLink
 
 std::array<double, 3> BoundaryCondition::force(const Block& b) const
 {
-    // Momentum exchange: per link the wall receives e_q (f*_q(x) + f_opp(y))
+    // Momentum exchange: per link the wall receives e_q (f*_q(x) + f_opp(y)),
+    // less the share 2 w_q rho0 of the reference state (rho0 = 1, at rest):
+    // the force of the gauge pressure p - p0, as OpenFOAM's kinematic p. On
+    // a closed body the reference sums to zero; on a patch that is open
+    // (a post ending on the channel walls) it would add the reference
+    // pressure times the patch's projected area.
     using L = D3Q19;
     const std::size_t nn = b.nNodes();
     const double* f = b.f();
@@ -46,7 +51,7 @@ std::array<double, 3> BoundaryCondition::force(const Block& b) const
     {
         const int q = l.q;
         const std::size_t y = l.node + b.offset(q);
-        const double m = f[q*nn + l.node] + f[L::opp[q]*nn + y];
+        const double m = f[q*nn + l.node] + f[L::opp[q]*nn + y] - 2*L::w[q];
         F[0] += L::cx[q]*m;
         F[1] += L::cy[q]*m;
         F[2] += L::cz[q]*m;

@@ -140,6 +140,61 @@ void Foam::latticeMesh::buildFromCells(const dictionary& dict)
 }
 
 
+void Foam::latticeMesh::checkNarrowGaps
+(
+    const dictionary& dict,
+    const meshSearch& ms
+) const
+{
+    using namespace rbc::lbm;
+    // A fluid node with solid on both sides along an axis is a passage one
+    // node wide, which halfway bounce-back makes dx wide: measure the
+    // mesh's width there (boundary faces hit along the axis)
+    scalar worst = GREAT;
+    point where(Zero);
+    direction axis = 0;
+    label nNarrow = 0;
+    for (label k = 0; k < n_.z(); ++k)
+    for (label j = 0; j < n_.y(); ++j)
+    for (label i = 0; i < n_.x(); ++i)
+    {
+        if (lattice_->flag(i, j, k) != FLUID) continue;
+        for (direction a = 0; a < 3; ++a)
+        {
+            if (lattice_->periodic()[a]) continue;
+            Vector<label> m(i, j, k), p(i, j, k);
+            m[a] -= 1;
+            p[a] += 1;
+            if (lattice_->flag(m.x(), m.y(), m.z()) == FLUID) continue;
+            if (lattice_->flag(p.x(), p.y(), p.z()) == FLUID) continue;
+            const point x = nodePosition(Vector<label>(i, j, k));
+            vector e(Zero);
+            e[a] = dx_;
+            const pointIndexHit hp = ms.intersection(x, x + e);
+            const pointIndexHit hm = ms.intersection(x, x - e);
+            if (!hp.hit() || !hm.hit()) continue;
+            const scalar w = mag(hp.hitPoint() - hm.hitPoint());
+            if (w < (1 - 1e-6)*dx_)
+            {
+                ++nNarrow;
+                if (w < worst) { worst = w; where = x; axis = a; }
+            }
+        }
+    }
+    if (nNarrow)
+    {
+        FatalIOErrorInFunction(dict)
+            << nNarrow << " lattice node(s) lie in gaps of the mesh narrower"
+            << " than latticeSpacing " << dx_ << " m; the narrowest is "
+            << worst << " m wide along " << "xyz"[axis] << " at " << where
+            << " m. The lattice would make it " << dx_ << " m wide." << nl
+            << "    Allowed: latticeSpacing at most the narrowest gap ("
+            << worst << " m), better a few nodes across it, in"
+            << " constant/lbmProperties." << exit(FatalIOError);
+    }
+}
+
+
 void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
 {
     using namespace rbc::lbm;
@@ -176,8 +231,10 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
             << " the mesh (bounding box " << bb << ")" << exit(FatalIOError);
     }
 
-    // Each cell from its nearest fluid node
+    // Each cell from its nearest fluid node; a cell without a fluid node
+    // around it lies in a passage the lattice does not resolve
     const vectorField& C = mesh_.C().primitiveField();
+    label nUnresolved = 0, firstUnresolved = -1;
     forAll(C, celli)
     {
         const vector r = (C[celli] - origin_)/dx_;
@@ -198,10 +255,28 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
                 const scalar d = magSqr(nodePosition(h) - C[celli]);
                 if (d < best) { best = d; gb = h; }
             }
+            if (best == GREAT)
+            {
+                ++nUnresolved;
+                if (firstUnresolved < 0) firstUnresolved = celli;
+            }
             g = gb;
         }
         cellNode_[celli] = g;
     }
+    if (nUnresolved)
+    {
+        FatalIOErrorInFunction(dict)
+            << nUnresolved << " mesh cell(s), the first at "
+            << C[firstUnresolved] << " m, have no fluid lattice node within"
+            << " one latticeSpacing (" << dx_ << " m): a gap or channel of"
+            << " the mesh is narrower than the lattice spacing and the"
+            << " lattice closes it." << nl
+            << "    Allowed: latticeSpacing below the narrowest gap; halve"
+            << " latticeSpacing in constant/lbmProperties or widen the gap."
+            << exit(FatalIOError);
+    }
+    checkNarrowGaps(dict, ms);
 
     // Solid nodes next to fluid: patch of the nearest boundary face
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
@@ -253,6 +328,7 @@ Foam::latticeMesh::latticeMesh(const fvMesh& mesh, const dictionary& dict)
     origin_(Zero),
     n_(Zero),
     cellNode_(mesh.nCells()),
+    voxelised_(false),
     faceGhost_(mesh.boundaryMesh().size()),
     ghostFace_(mesh.boundaryMesh().size())
 {
@@ -270,6 +346,7 @@ Foam::latticeMesh::latticeMesh(const fvMesh& mesh, const dictionary& dict)
         Info<< "Voxelising the mesh on latticeSpacing " << dx_ << " m"
             << (uniform ? " (the mesh is uniform: cells are not nodes)" : "")
             << nl;
+        voxelised_ = true;
         buildByVoxelising(dict);
     }
     else if (uniform)

@@ -16,8 +16,10 @@ Description
     of a lattice centred in the bounding box are fluid where inside a mesh
     cell (meshSearch::findCell), each solid node next to fluid takes the
     patch of its nearest boundary face (walls are then staircases at the
-    lattice resolution), and each cell is written from its nearest fluid
-    node.
+    lattice resolution); lbmFluid writes each cell interpolated from the
+    nodes around it. A gap of the mesh narrower than the spacing is fatal:
+    either no fluid node lies near its cells (the lattice closes it) or
+    it is one node wide while the mesh is thinner (the lattice widens it).
 
     Cyclic patch pairs on opposite faces of the bounding box make that
     direction periodic.
@@ -34,6 +36,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "boundBox.H"
+#include "meshSearch.H"
 #include "volFields.H"
 #include "Lattice.H"
 
@@ -59,6 +62,9 @@ class latticeMesh
 
     std::unique_ptr<rbc::lbm::Lattice> lattice_;
 
+    //- Nodes are not cell centres (the mesh was voxelised)
+    bool voxelised_;
+
     //- Ghost nodes of each patch, and the patch face each belongs to
     List<List<Vector<label>>> faceGhost_;
     List<labelList> ghostFace_;
@@ -76,6 +82,10 @@ class latticeMesh
     //  node next to fluid tagged with the patch of its nearest boundary face
     void buildByVoxelising(const dictionary& dict);
 
+    //- Fatal error where a passage one node wide is narrower in the mesh
+    //  than the lattice spacing
+    void checkNarrowGaps(const dictionary& dict, const meshSearch& ms) const;
+
 public:
 
     //- Build from a mesh; dict is constant/lbmProperties for messages
@@ -89,6 +99,9 @@ public:
     const rbc::lbm::Lattice& lattice() const { return *lattice_; }
 
     const List<Vector<label>>& cellNode() const { return cellNode_; }
+
+    //- Was the mesh voxelised (cells are not nodes)
+    bool voxelised() const { return voxelised_; }
 
     //- Ghost nodes of patch i
     const List<Vector<label>>& faceGhost(label patchi) const

@@ -17,7 +17,8 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
     outletDirection_(1, 0, 0),
     outletPosition_(0),
     reinsert_(false),
-    removed_(0)
+    removed_(0),
+    penetrations_(0)
 {
     IOobject io
     (
@@ -66,6 +67,10 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
         );
         const vector F = c.getOrDefault<vector>("force", Zero);
         cell.cellForce = mb::Vec3(F.x(), F.y(), F.z())/forceToSI();
+        if (c.found("forceUntil"))
+        {
+            forceUntil_[cell.id] = c.get<scalar>("forceUntil");
+        }
 
         // Forces on chosen points: { points (i j ...); force (N); }
         if (c.found("pointForces"))
@@ -264,6 +269,57 @@ void Foam::lbmCells::checkOverlap
 }
 
 
+Foam::label Foam::lbmCells::checkPenetration()
+{
+    const auto& cells = system_->cells();
+    const label n = cells.size();
+    if (n < 2) return 0;
+    std::vector<mb::Vec3> lo(n), hi(n);
+    for (label i = 0; i < n; ++i)
+    {
+        lo[i] = hi[i] = cells[i].x[0];
+        for (const mb::Vec3& p : cells[i].x)
+        {
+            lo[i] = lo[i].cwiseMin(p);
+            hi[i] = hi[i].cwiseMax(p);
+        }
+    }
+    label total = 0;
+    for (label a = 0; a < n; ++a)
+    for (label b = 0; b < n; ++b)
+    {
+        if (a == b) continue;
+        if ((lo[a].array() > hi[b].array()).any()
+         || (lo[b].array() > hi[a].array()).any())
+        {
+            continue;
+        }
+        const mb::Cell& A = cells[a];
+        const mb::Cell& B = cells[b];
+        label inside = 0;
+        for (const mb::Vec3& p : A.x)
+        {
+            if ((p.array() < lo[b].array()).any() || (p.array() > hi[b].array()).any())
+            {
+                continue;
+            }
+            if (B.type->mesh().windingNumber(B.x, p) > 0.5) ++inside;
+        }
+        if (inside)
+        {
+            WarningInFunction
+                << "time " << runTime_.timeName() << ": " << inside
+                << " point(s) of cell " << A.id << " (" << A.type->name().c_str()
+                << ") inside cell " << B.id << " (" << B.type->name().c_str()
+                << ") (raise the cells' contact strength or cutoff)" << endl;
+            total += inside;
+        }
+    }
+    penetrations_ += total;
+    return total;
+}
+
+
 void Foam::lbmCells::readContact(const dictionary& cd)
 {
     namespace cp = rbc::coupling;
@@ -326,6 +382,23 @@ void Foam::lbmCells::readContact(const dictionary& cd)
             const cp::SoftRepulsion s = repulsion(e.dict());
             checkStable(e.dict(), s, t[0]);
             checkStable(e.dict(), s, t[1]);
+            // Point-to-point repulsion holds a membrane only where its
+            // reach covers the gaps between the other's points: below the
+            // mean edge length points slip through between them
+            for (const word& ti : t)
+            {
+                const scalar edge = type(ti).mesh().quality().edgeMean;
+                if (s.cutoff < edge)
+                {
+                    FatalIOErrorInFunction(e.dict())
+                        << "cutoff " << s.cutoff*dx << " m is shorter than the"
+                        << " mean edge " << edge*dx << " m of cell type " << ti
+                        << ": points of another cell pass between its points"
+                        << " unrepelled. Allowed: cutoff >= " << edge*dx
+                        << " m (or a finer mesh of " << ti << ")."
+                        << exit(FatalIOError);
+                }
+            }
             contact_.setPair(t[0], t[1], s);
         }
     }
@@ -420,10 +493,47 @@ void Foam::lbmCells::advance()
             << " point(s) inside walls, first in cell " << contact_.crossingCell()
             << " (raise the wall strength or cutoff)" << endl;
     }
-    if (outletActive_) checkOutlet();
-    if (statistics_.valid() && steps_ % statisticsInterval_ == 0)
+    for (auto it = forceUntil_.begin(); it != forceUntil_.end(); )
     {
-        writeStatistics();
+        if (runTime_.value() < it->second - 0.5*runTime_.deltaTValue())
+        {
+            ++it;
+            continue;
+        }
+        for (mb::Cell& c : system_->cells())
+        {
+            if (c.id != it->first) continue;
+            c.cellForce.setZero();
+            Info<< "Time " << runTime_.timeName() << ": force on cell "
+                << c.id << " off" << endl;
+        }
+        it = forceUntil_.erase(it);
+    }
+    if (outletActive_) checkOutlet();
+    if (steps_ % statisticsInterval_ == 0)
+    {
+        const label inside = checkPenetration();
+        if (statistics_.valid()) writeStatistics();
+        if (system_->cells().size() > 1)
+        {
+            if (!contactStatistics_.valid())
+            {
+                const fileName dir =
+                    runTime_.globalPath()/"postProcessing"/"cells"
+                   /Time::timeName(runTime_.startTime().value());
+                mkDir(dir);
+                contactStatistics_.reset(new OFstream(dir/"contact.dat"));
+                contactStatistics_().precision(8);
+                contactStatistics_()
+                    << "# time minSeparation(m, -1: beyond the cutoff)"
+                    << " pointsInsideOtherCells" << nl;
+            }
+            const scalar d = contact_.minSeparation();
+            contactStatistics_()
+                << runTime_.value() << ' '
+                << (d < 1e299 ? d*fluid_.lattice().dx() : -1) << ' '
+                << inside << endl;
+        }
     }
 }
 

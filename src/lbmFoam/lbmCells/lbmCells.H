@@ -12,6 +12,15 @@ Description
     times and their statistics to
     postProcessing/cells/<startTime>/cellStatistics.dat.
 
+    Nothing crosses silently: points inside a wall are reported at the
+    step they occur, and every statisticsInterval steps each pair of cells
+    whose bounding boxes meet is checked for points of one inside the
+    other (count, cells, time). With two cells or more,
+    postProcessing/cells/<startTime>/contact.dat logs at the same interval
+    the smallest distance between points of different cells (within the
+    largest pair cutoff; -1 beyond) and the points found inside another
+    cell.
+
     Without constant/cellProperties the case has no cells and this class
     does nothing.
 
@@ -27,6 +36,7 @@ Usage
             rotation    (0 90 0);             // degrees about x, then y, then z
             velocity    (0 0 0);              // initial (m/s)
             force       (0 0 0);              // optional total external force (N)
+            forceUntil  1e-3;                 // optional: force off from then (s)
             pointForces                       // optional forces on points
             {
                 left { points (12 40 41); force (-1e-10 0 0); }   // total (N)
@@ -63,6 +73,7 @@ Usage
     | cells/NAME/rotation| no       | (0 0 0) | deg   |
     | cells/NAME/velocity| no       | (0 0 0) | m/s   |
     | cells/NAME/force   | no       | (0 0 0) | N     |
+    | cells/NAME/forceUntil | no    | end     | s     |
     | flowDirection      | no       | (1 0 0) |       |
     | statisticsInterval | no       | 10      | steps |
 
@@ -120,6 +131,21 @@ class lbmCells
         std::map<int, placement> placements_;
 
         label removed_;
+
+        //- Cells whose 'force' stops at a time: id -> end time (s)
+        std::map<int, scalar> forceUntil_;
+
+        //- Points found inside another cell, over the run
+        label penetrations_;
+
+        //- postProcessing/cells/<t>/contact.dat: closest approach of
+        //  points of different cells, points inside other cells
+        autoPtr<OFstream> contactStatistics_;
+
+    //- Points of each cell inside another cell (winding number), for the
+    //  pairs whose bounding boxes overlap; reported with time and cells.
+    //  Returns the number of such points.
+    label checkPenetration();
 
     void readContact(const dictionary& dict);
     void readOutlet(const dictionary& dict);

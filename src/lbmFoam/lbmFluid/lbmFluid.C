@@ -46,6 +46,7 @@ void Foam::lbmFluid::setBoundaries()
     using namespace rbc::lbm;
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     patchKinds_.setSize(pbm.size());
+    patchBoundary_.setSize(pbm.size(), -1);
     Lattice& lat = lmesh_.lattice();
 
     forAll(pbm, patchi)
@@ -58,6 +59,7 @@ void Foam::lbmFluid::setBoundaries()
         (
             BoundaryCondition::New(pk.latticeType, pbm[patchi].name())
         );
+        patchBoundary_[patchi] = id;
         BoundaryCondition& bc = solver_->boundary(id);
         const List<Vector<label>>& ghosts = lmesh_.faceGhost(patchi);
         const labelList& ghostFace = lmesh_.ghostFace(patchi);
@@ -128,6 +130,65 @@ void Foam::lbmFluid::initialise()
             {
                 f[q*nn + idx] = D3Q19::equilibrium(q, rho, u.x(), u.y(), u.z());
             }
+        }
+    }
+}
+
+
+void Foam::lbmFluid::setForces()
+{
+    if (!lbmProperties_.found("forces")) return;
+    const dictionary& d = lbmProperties_.subDict("forces");
+    const wordRes patches(d.get<wordRes>("patches"));
+    forceInterval_ = d.getOrDefault<label>("writeInterval", 100);
+    if (forceInterval_ < 1)
+    {
+        FatalIOErrorInFunction(d)
+            << "forces/writeInterval " << forceInterval_
+            << " must be >= 1 (steps)" << exit(FatalIOError);
+    }
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const labelHashSet ids(pbm.patchSet(patches, false, true));
+    Info<< "    forces on";
+    for (const label patchi : ids.sortedToc())
+    {
+        if (patchBoundary_[patchi] < 0) continue;
+        forceBoundaries_.append(patchBoundary_[patchi]);
+        forcePatches_.append(pbm[patchi].name());
+        Info<< ' ' << pbm[patchi].name();
+    }
+    if (forceBoundaries_.empty())
+    {
+        FatalIOErrorInFunction(d)
+            << "forces/patches " << patches << " match no wall or open patch"
+            << " of the mesh; patches are " << pbm.names()
+            << exit(FatalIOError);
+    }
+    Info<< " every " << forceInterval_ << " steps -> postProcessing/forces/"
+        << runTime_.timeName() << "/force.dat" << nl;
+    const fileName dir =
+        runTime_.path()/"postProcessing"/"forces"/runTime_.timeName();
+    mkDir(dir);
+    forceFile_.reset(new OFstream(dir/"force.dat"));
+    forceFile_()
+        << "# Force (N) of the fluid on" << ids.sortedToc().size()
+        << " patch(es) " << patches << " by momentum exchange" << nl
+        << "# Time total_x total_y total_z" << nl;
+    forceFile_().precision(9);
+    if (forcePatches_.size() > 1)
+    {
+        patchForceFiles_.setSize(forcePatches_.size());
+        forAll(forcePatches_, i)
+        {
+            patchForceFiles_.set
+            (
+                i, new OFstream(dir/("force_" + forcePatches_[i] + ".dat"))
+            );
+            patchForceFiles_[i]
+                << "# Force (N) of the fluid on patch " << forcePatches_[i]
+                << " by momentum exchange" << nl
+                << "# Time total_x total_y total_z" << nl;
+            patchForceFiles_[i].precision(9);
         }
     }
 }
@@ -240,6 +301,8 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
     (
         lbmProperties_.getOrDefault<scalar>("maxLatticeVelocity", 0.1)
     ),
+    forceInterval_(0),
+    force_(Zero),
     stepsAtLastReport_(0),
     steps_(0),
     lastWritten_(runTime.timeName())
@@ -299,6 +362,7 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
     }
 
     setBoundaries();
+    setForces();
     checkVelocity();
     initialise();
 
@@ -313,7 +377,33 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
 
 void Foam::lbmFluid::evolve()
 {
-    solver_->step();
+    if (forceInterval_ > 0 && (steps_ + 1) % forceInterval_ == 0)
+    {
+        // Momentum exchange over the links of this step (t -> t + dt)
+        const auto F = solver_->stepWithForces();
+        vector sum(Zero);
+        forAll(forceBoundaries_, i)
+        {
+            const label id = forceBoundaries_[i];
+            const vector Fi(F[id][0], F[id][1], F[id][2]);
+            sum += Fi;
+            if (patchForceFiles_.size())
+            {
+                const vector f = units_.forceToSI(Fi, rho_.value());
+                patchForceFiles_[i]
+                    << runTime_.timeName() << ' ' << f.x() << ' ' << f.y()
+                    << ' ' << f.z() << endl;
+            }
+        }
+        force_ = units_.forceToSI(sum, rho_.value());
+        forceFile_()
+            << runTime_.timeName() << ' ' << force_.x() << ' '
+            << force_.y() << ' ' << force_.z() << endl;
+    }
+    else
+    {
+        solver_->step();
+    }
     ++steps_;
     if (steps_ % checkInterval_ == 0)
     {
@@ -341,18 +431,111 @@ void Foam::lbmFluid::checkHealth() const
 }
 
 
+void Foam::lbmFluid::cellValue
+(
+    const label celli,
+    scalar& rho,
+    vector& u
+) const
+{
+    using namespace rbc::lbm;
+    const Vector<label>& cn = lmesh_.cellNode()[celli];
+    if (!lmesh_.voxelised())
+    {
+        std::array<double, 3> uu;
+        double r;
+        solver_->moments(cn.x(), cn.y(), cn.z(), r, uu);
+        rho = r;
+        u = vector(uu[0], uu[1], uu[2]);
+        return;
+    }
+
+    // Trilinear interpolation of the 8 nodes around the cell centre. A
+    // solid corner takes minus the mean velocity of its fluid face
+    // neighbours in the stencil (the linear profile through the halfway
+    // wall) and their mean density; solid corners without one carry no
+    // weight. Without any fluid corner: the nearest fluid node.
+    const Lattice& lat = lmesh_.lattice();
+    const vector r = (mesh_.C()[celli] - lmesh_.origin())/lmesh_.dx();
+    const Vector<label> i0
+    (
+        label(std::floor(r.x())), label(std::floor(r.y())), label(std::floor(r.z()))
+    );
+    const vector t(r.x() - i0.x(), r.y() - i0.y(), r.z() - i0.z());
+    bool fluid[8];
+    double rc[8];
+    vector uc[8];
+    for (int c = 0; c < 8; ++c)
+    {
+        std::array<int, 3> g
+            {int(i0.x() + (c & 1)), int(i0.y() + ((c >> 1) & 1)), int(i0.z() + ((c >> 2) & 1))};
+        bool inside = true;
+        for (int a = 0; a < 3; ++a)
+        {
+            if (lat.periodic()[a]) g = lat.wrap(g);
+            else if (g[a] < 0 || g[a] >= lmesh_.n()[a]) inside = false;
+        }
+        fluid[c] = inside && lat.flag(g[0], g[1], g[2]) == FLUID;
+        if (fluid[c])
+        {
+            std::array<double, 3> uu;
+            solver_->moments(g[0], g[1], g[2], rc[c], uu);
+            uc[c] = vector(uu[0], uu[1], uu[2]);
+        }
+    }
+    scalar w = 0, rs = 0;
+    vector us(Zero);
+    for (int c = 0; c < 8; ++c)
+    {
+        const scalar wc =
+            ((c & 1) ? t.x() : 1 - t.x())
+           *(((c >> 1) & 1) ? t.y() : 1 - t.y())
+           *(((c >> 2) & 1) ? t.z() : 1 - t.z());
+        if (fluid[c])
+        {
+            w += wc; rs += wc*rc[c]; us += wc*uc[c];
+            continue;
+        }
+        label nf = 0;
+        scalar rm = 0;
+        vector um(Zero);
+        for (int a = 0; a < 3; ++a)
+        {
+            const int d = c ^ (1 << a);
+            if (fluid[d]) { ++nf; rm += rc[d]; um += uc[d]; }
+        }
+        if (nf)
+        {
+            w += wc; rs += wc*rm/nf; us -= wc*um/nf;
+        }
+    }
+    if (w > SMALL)
+    {
+        rho = rs/w;
+        u = us/w;
+    }
+    else
+    {
+        std::array<double, 3> uu;
+        double rr;
+        solver_->moments(cn.x(), cn.y(), cn.z(), rr, uu);
+        rho = rr;
+        u = vector(uu[0], uu[1], uu[2]);
+    }
+}
+
+
 void Foam::lbmFluid::updateFields()
 {
     checkHealth();
-    const List<Vector<label>>& cn = lmesh_.cellNode();
     vectorField& U = U_.primitiveFieldRef();
     scalarField& p = p_.primitiveFieldRef();
-    forAll(cn, celli)
+    forAll(U, celli)
     {
-        double rho;
-        std::array<double, 3> u;
-        solver_->moments(cn[celli].x(), cn[celli].y(), cn[celli].z(), rho, u);
-        U[celli] = units_.uToSI(vector(u[0], u[1], u[2]));
+        scalar rho;
+        vector u;
+        cellValue(celli, rho, u);
+        U[celli] = units_.uToSI(u);
         p[celli] = units_.rhoToP(rho);
     }
     U_.correctBoundaryConditions();

@@ -8,7 +8,9 @@ Description
     The lattice-Boltzmann fluid of an OpenFOAM case: builds the lattice from
     the mesh (latticeMesh), the conditions from 0/U and 0/p (lbmPatches),
     steps the core solver and writes U (m/s) and p (m2/s2, kinematic, as
-    pimpleFoam) at the write times.
+    pimpleFoam) at the write times: on a lattice mesh each cell is its
+    node; on a voxelised mesh U and p are interpolated trilinearly at the
+    cell centres (walls halfway between fluid and solid nodes).
 
     The lattice time step is controlDict's deltaT; the spacing is the mesh
     cell size. tau = 3 nu deltaT/dx^2 + 1/2.
@@ -21,6 +23,11 @@ Usage
     rho             [1 -3 0 0 0 0 0] 1025;   // fluid density (forces)
     bodyForce       [0 1 -2 0 0 0 0] (0 0 0); // force per mass, e.g. -grad p
     checkInterval   100;            // steps between divergence checks
+    forces                          // force on patches (momentum exchange)
+    {
+        patches     (post "wall.*");    // names or regular expressions
+        writeInterval 100;          // steps between samples
+    }
     reportInterval  5;              // seconds (wall) between progress lines
     maxLatticeVelocity 0.1;         // lattice Mach guard |u| dt/dx
     minTau          0.501;          // smallest accepted relaxation time
@@ -36,6 +43,12 @@ Usage
     | reportInterval | no       | 5       | s      |
     | maxLatticeVelocity | no   | 0.1     |        |
     | minTau         | no       | 0.501   |        |
+    | forces         | no       |         |        |
+
+    The forces go to postProcessing/forces/<startTime>/force.dat: time (s)
+    and the total force (N) the fluid exerts on the listed patches, as the
+    total of OpenFOAM's forces function object; with several patches also
+    force_<patch>.dat for each.
 
     constant/transportProperties: nu [0 2 -1 0 0 0 0] (m2/s).
 
@@ -49,6 +62,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "IOdictionary.H"
+#include "OFstream.H"
 #include "latticeMesh.H"
 #include "lbmUnits.H"
 #include "lbmPatches.H"
@@ -87,6 +101,28 @@ class lbmFluid
 
     List<lbmPatchKind> patchKinds_;
 
+    //- Lattice boundary id of each patch (-1: periodic)
+    labelList patchBoundary_;
+
+    // Forces on patches (optional 'forces' sub-dictionary)
+
+        //- Lattice boundary ids summed, and their patch names
+        labelList forceBoundaries_;
+        wordList forcePatches_;
+
+        //- Steps between force samples (0: off)
+        label forceInterval_;
+
+        //- Last sampled force (N)
+        vector force_;
+
+        autoPtr<OFstream> forceFile_;
+
+        //- One file per patch when several are listed
+        PtrList<OFstream> patchForceFiles_;
+
+    void setForces();
+
     label checkInterval_;
     scalar reportInterval_;
     scalar maxLatticeVelocity_;
@@ -102,6 +138,10 @@ class lbmFluid
     void setBoundaries();
     void initialise();
     void checkVelocity() const;
+
+    //- Density and velocity (lattice units) at a cell centre: the node on
+    //  a lattice mesh, interpolated on a voxelised one
+    void cellValue(const label celli, scalar& rho, vector& u) const;
 
 public:
 
@@ -135,6 +175,9 @@ public:
 
     //- Progress line every reportInterval seconds (force: now)
     void report(bool force = false);
+
+    //- Force (N) on the 'forces' patches at the last sample
+    const vector& force() const { return force_; }
 
     //- Lattice updates per second (millions) since the start
     scalar MLUPS() const;

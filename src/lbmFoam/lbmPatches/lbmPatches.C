@@ -70,7 +70,7 @@ Foam::lbmPatchKind Foam::classifyPatch
                 << " fix the pressure (one of " << pFixedTypes << "), not '"
                 << pt << "'." << exit(FatalIOError);
         }
-        return {"pressureOutlet", "pressureNonEquilibrium"};
+        return {"fixedPressure", "pressureNonEquilibrium"};
     }
 
     FatalIOErrorInField(U)

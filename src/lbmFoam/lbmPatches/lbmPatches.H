@@ -36,7 +36,7 @@ namespace Foam
 
 struct lbmPatchKind
 {
-    //- wall, movingWall, velocityInlet, pressureOutlet, periodic
+    //- wall, movingWall, velocityInlet, fixedPressure (inlet or outlet), periodic
     word kind;
 
     //- Name of the lattice condition (src/lbm/boundary)

@@ -1,0 +1,16 @@
+#!/bin/bash
+# postRow.sh <tutorials dir> <work dir>: the postRow tutorial (it takes its
+# case files from ../micropost, so both are copied), then its output read
+# by foamToVTK
+[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+set -e
+tut=$1; work=$2
+rm -rf "$work"; mkdir -p "$work"
+cp -r "$tut/micropost" "$tut/postRow" "$work"
+cd "$work/postRow"
+./Allclean
+./Allrun
+[ "$(grep -c '^force_post[0-2]:' log.compareForces)" -eq 3 ] \
+    || { echo "expected the force on each of the 3 posts"; exit 1; }
+foamToVTK -latestTime > log.foamToVTK 2>&1 || { tail -20 log.foamToVTK; exit 1; }
+echo "postRow: passed"
