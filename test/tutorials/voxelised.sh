@@ -2,9 +2,8 @@
 # voxelised.sh <channel case> <work dir>: the channel on a graded mesh
 # (30 x 10 x 10 cells, grading 2 along the flow) voxelised on
 # latticeSpacing 1 um gives the same lattice as the uniform 48 x 16 x 16
-# mesh: the same fluid nodes and boundary links, and its cells (sampled at
-# their nearest node) the same peak velocity within 1% (the uniform run's
-# cells are nodes; the graded cells sample nodes off the centre line).
+# mesh: the same fluid nodes and boundary links, and its cells
+# (interpolated at their centres) the same bulk velocity within 1%.
 [ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
 src=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
@@ -27,13 +26,27 @@ if [ "$(lat uniform)" != "$(lat graded)" ]
 then
     echo "lattices differ:"; lat uniform; lat graded; exit 1
 fi
-umax() { awk '/^internalField/ { on = 1; next }
-                 on && /^\)/ { exit }
-                 on && /^\(/ { gsub(/[()]/, ""); if ($1 > m) m = $1 }
-                 END { printf "%.8g", m }' "$work/$1/0.0004/U"; }
-a=$(umax uniform); b=$(umax graded)
+# The same lattice flow seen through two meshes: the bulk velocity (the
+# volume-weighted mean of Ux over the cells; the graded cells are
+# interpolated at their centres, the uniform ones are the nodes)
+bulk() {
+    ( cd "$work/$1" && postProcess -func writeCellVolumes -time 0.0004 > log.V 2>&1 ) || exit 1
+    python3 - "$work/$1/0.0004" <<'PY'
+import re, sys
+def field(path, vec):
+    s = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<\w+>\s*(\d+)\s*\(", s)
+    n, body = int(m.group(1)), s[m.end():]
+    if vec:
+        return [float(v.split()[0]) for v in re.findall(r"\(([^()]*)\)", body)[:n]]
+    return [float(v) for v in body.split()[:n]]
+ux = field(sys.argv[1] + "/U", True); V = field(sys.argv[1] + "/V", False)
+print("%.8g" % (sum(a*b for a, b in zip(ux, V))/sum(V)))
+PY
+}
+a=$(bulk uniform); b=$(bulk graded)
 echo "lattice: $(lat graded | tr '\n' ' ')"
-echo "peak Ux uniform $a, graded (voxelised) $b"
+echo "bulk Ux uniform $a, graded (voxelised) $b"
 awk -v a="$a" -v b="$b" 'BEGIN { d = (a - b)/a; if (d < 0) d = -d; exit !(a > 0 && d < 0.01) }' \
-    || { echo "peak velocities differ by more than 1%"; exit 1; }
+    || { echo "bulk velocities differ by more than 1%"; exit 1; }
 echo "voxelised: passed"
