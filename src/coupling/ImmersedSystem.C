@@ -1,6 +1,7 @@
 #include "ImmersedSystem.H"
 
 #include <sstream>
+#include <algorithm>
 #include <cstdlib>
 
 #ifdef _OPENMP
@@ -16,7 +17,8 @@ ImmersedSystem::ImmersedSystem(lbm::LbmSolver& fluid)
 :
     fluid_(fluid),
     nextId_(0),
-    contact_(nullptr)
+    contact_(nullptr),
+    stamp_(0)
 {
     for (lbm::Block& B : fluid_.lattice().blocks())
     {
@@ -172,6 +174,58 @@ void ImmersedSystem::spreadForces()
 }
 
 
+void ImmersedSystem::cacheNodeVelocities()
+{
+    const lbm::Block& B = fluid_.lattice().blocks()[0];
+    const std::size_t nn = B.nNodes();
+    if (nodeStamp_.size() != nn)
+    {
+        nodeStamp_.assign(nn, 0);
+        nodeVelocity_.assign(nn, Vec3::Zero());
+        stamp_ = 0;
+    }
+    if (++stamp_ == 0)
+    {
+        std::fill(nodeStamp_.begin(), nodeStamp_.end(), 0);
+        stamp_ = 1;
+    }
+    touched_.clear();
+    for (const std::vector<Stencil>& st : stencils_)
+    {
+        for (const Stencil& s : st)
+        {
+            for (int c = 0; c < 8; ++c)
+            {
+                const std::size_t n = s.node[c];
+                if (s.w[c] != 0 && nodeStamp_[n] != stamp_)
+                {
+                    nodeStamp_[n] = stamp_;
+                    touched_.push_back(n);
+                }
+            }
+        }
+    }
+    const auto& g = fluid_.bodyForce();
+    const double* F = B.hasForce() ? B.force().data() : nullptr;
+    const long m = long(touched_.size());
+    #pragma omp parallel for schedule(static)
+    for (long t = 0; t < m; ++t)
+    {
+        const std::size_t n = touched_[t];
+        double rho;
+        std::array<double, 3> mom;
+        fluid_.streamedMoments(n, rho, mom);
+        Vec3 u;
+        for (int a = 0; a < 3; ++a)
+        {
+            const double Fa = g[a] + (F ? F[a*nn + n] : 0);
+            u[a] = (mom[a] + 0.5*Fa)/rho;
+        }
+        nodeVelocity_[n] = u;
+    }
+}
+
+
 void ImmersedSystem::advance()
 {
     // Streamed populations of the coming collision, read by interpolate
@@ -201,6 +255,7 @@ void ImmersedSystem::advance()
     }
     if (!error.empty()) throw CouplingError(error);
     if (contact_) computeContact();
+    cacheNodeVelocities();
 
     #pragma omp parallel for schedule(dynamic)
     for (std::size_t c = 0; c < cells_.size(); ++c)
@@ -215,7 +270,12 @@ void ImmersedSystem::advance()
         const double denom = 1.0/(1 + xi*h);
         for (std::size_t j = 0; j < cell.size(); ++j)
         {
-            const Vec3 u = interpolate(fluid_, stencils_[c][j]);
+            const Stencil& st = stencils_[c][j];
+            Vec3 u = Vec3::Zero();
+            for (int k = 0; k < 8; ++k)
+            {
+                if (st.w[k] != 0) u += st.w[k]*nodeVelocity_[st.node[k]];
+            }
             const Vec3 Fo = cell.F[j];
             cell.v[j] = (cell.v[j] + h*(Fo + xi*u))*denom;
             cell.drag[j] = -xi*(cell.v[j] - u);

@@ -54,6 +54,7 @@ SourceFiles
 #include "ibStencil.H"
 #include "contact.H"
 
+#include <cstdint>
 #include <deque>
 #include <stdexcept>
 
@@ -84,6 +85,18 @@ class ImmersedSystem
     //- Contact model (none: no contact forces) and its force buffers
     ContactModel* contact_;
     std::deque<membrane::Points> contactForce_;
+
+    // Fluid velocity of the nodes the stencils touch, once per step: a
+    // node is shared by many points, and its streamed moments cost 19
+    // scattered loads
+
+        std::vector<Vec3> nodeVelocity_;
+        std::vector<std::uint32_t> nodeStamp_;
+        std::uint32_t stamp_;
+        std::vector<std::size_t> touched_;
+
+        //- Fill nodeVelocity_ for every node of every stencil
+        void cacheNodeVelocities();
 
     void computeContact();
 

@@ -1,6 +1,7 @@
 #include "ibStencil.H"
 
 #include <cmath>
+#include <cstdint>
 
 namespace rbc
 {
@@ -23,20 +24,33 @@ bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s)
         f[a] = X[a] - fl;
         if (!L.periodic()[a] && (i0[a] < -1 || i0[a] + 1 > n[a])) return false;
     }
+    // The two node coordinates per axis, wrapped once (periodic axes)
+    int g[3][2];
+    for (int a = 0; a < 3; ++a)
+    {
+        for (int d = 0; d < 2; ++d)
+        {
+            int v = i0[a] + d;
+            if (L.periodic()[a])
+            {
+                v %= n[a];
+                if (v < 0) v += n[a];
+            }
+            g[a][d] = v;
+        }
+    }
+    const double wx[2] = {1 - f[0], f[0]};
+    const double wy[2] = {1 - f[1], f[1]};
+    const double wz[2] = {1 - f[2], f[2]};
+    const std::uint8_t* flags = B.flags().data();
     int c = 0;
     for (int dk = 0; dk < 2; ++dk)
     for (int dj = 0; dj < 2; ++dj)
     for (int di = 0; di < 2; ++di, ++c)
     {
-        const std::array<int, 3> g =
-            L.wrap({i0[0] + di, i0[1] + dj, i0[2] + dk});
-        const double w =
-            (di ? f[0] : 1 - f[0])
-           *(dj ? f[1] : 1 - f[1])
-           *(dk ? f[2] : 1 - f[2]);
-        s.node[c] = B.index(g[0], g[1], g[2]);
-        s.k[c] = g[2];
-        s.w[c] = B.flags()[s.node[c]] == lbm::FLUID ? w : 0;
+        s.node[c] = B.index(g[0][di], g[1][dj], g[2][dk]);
+        s.k[c] = g[2][dk];
+        s.w[c] = flags[s.node[c]] == lbm::FLUID ? wx[di]*wy[dj]*wz[dk] : 0;
     }
     return true;
 }

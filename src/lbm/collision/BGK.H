@@ -31,27 +31,51 @@ public:
         omega_(1.0/CollisionModel::option(o, "tau"))
     {}
 
+    //- T: double, or a vector of doubles (the kernel's SIMD lanes)
+    template<class T>
     inline void collide
     (
-        double* f,
-        const double rho,
-        const double* u,
-        const double* F
+        T* f,
+        const T rho,
+        const T* u,
+        const T* F
+    ) const
+    {
+        collide(f, rho, u, F, [f](const int q, const T& v) { f[q] = v; });
+    }
+
+    //- The same, handing each post-collision population to out(q, value)
+    //  as soon as it is final (the kernel stores it at once, which keeps
+    //  fewer values live)
+    template<class T, class Out>
+    inline void collide
+    (
+        const T* f,
+        const T rho,
+        const T* u,
+        const T* F,
+        Out&& out
     ) const
     {
         using L = D3Q19;
-        const double uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
-        const double uF = u[0]*F[0] + u[1]*F[1] + u[2]*F[2];
+        const T uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
+        const T uF = u[0]*F[0] + u[1]*F[1] + u[2]*F[2];
         const double cf = 1.0 - 0.5*omega_;
-        for (int q = 0; q < L::Q; ++q)
-        {
-            const double eu = L::cx[q]*u[0] + L::cy[q]*u[1] + L::cz[q]*u[2];
-            const double eF = L::cx[q]*F[0] + L::cy[q]*F[1] + L::cz[q]*F[2];
-            const double feq =
-                L::w[q]*rho*(1.0 + 3.0*eu + 4.5*eu*eu - 1.5*uu);
-            const double S = L::w[q]*(3.0*(eF - uF) + 9.0*eu*eF);
-            f[q] += -omega_*(f[q] - feq) + cf*S;
-        }
+        // Every direction, unrolled at compile time
+        forEachDirection
+        (
+            std::make_integer_sequence<int, L::Q>{},
+            [&](auto qc)
+            {
+                constexpr int q = decltype(qc)::value;
+                const T eu = dotE<q>(u);
+                const T eF = dotE<q>(F);
+                const T feq =
+                    L::w[q]*rho*(1.0 + 3.0*eu + 4.5*eu*eu - 1.5*uu);
+                const T S = L::w[q]*(3.0*(eF - uF) + 9.0*eu*eF);
+                out(q, f[q] + (-omega_*(f[q] - feq) + cf*S));
+            }
+        );
     }
 };
 

@@ -52,46 +52,69 @@ public:
     double omegaPlus() const { return omegaP_; }
     double omegaMinus() const { return omegaM_; }
 
+    //- T: double, or a vector of doubles (the kernel's SIMD lanes)
+    template<class T>
     inline void collide
     (
-        double* f,
-        const double rho,
-        const double* u,
-        const double* F
+        T* f,
+        const T rho,
+        const T* u,
+        const T* F
+    ) const
+    {
+        collide(f, rho, u, F, [f](const int q, const T& v) { f[q] = v; });
+    }
+
+    //- The same, handing each post-collision population to out(q, value)
+    //  as soon as it is final (the kernel stores it at once, which keeps
+    //  fewer values live)
+    template<class T, class Out>
+    inline void collide
+    (
+        const T* f,
+        const T rho,
+        const T* u,
+        const T* F,
+        Out&& out
     ) const
     {
         using L = D3Q19;
-        const double uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
-        const double uF = u[0]*F[0] + u[1]*F[1] + u[2]*F[2];
+        const T uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
+        const T uF = u[0]*F[0] + u[1]*F[1] + u[2]*F[2];
         const double cP = 1.0 - 0.5*omegaP_;
         const double cM = 1.0 - 0.5*omegaM_;
 
         // Rest population: symmetric only
         {
-            const double feq = L::w[0]*rho*(1.0 - 1.5*uu);
-            f[0] += -omegaP_*(f[0] - feq) + cP*L::w[0]*(-3.0*uF);
+            const T feq = L::w[0]*rho*(1.0 - 1.5*uu);
+            out(0, f[0] + (-omegaP_*(f[0] - feq) + cP*L::w[0]*(-3.0*uF)));
         }
 
-        // Pairs (q, q+1) are opposite directions
-        for (int q = 1; q < L::Q; q += 2)
-        {
-            const double eu = L::cx[q]*u[0] + L::cy[q]*u[1] + L::cz[q]*u[2];
-            const double eF = L::cx[q]*F[0] + L::cy[q]*F[1] + L::cz[q]*F[2];
-            const double w = L::w[q];
+        // Pairs (q, q+1) are opposite directions, unrolled at compile time
+        forEachDirection
+        (
+            std::integer_sequence<int, 1, 3, 5, 7, 9, 11, 13, 15, 17>{},
+            [&](auto qc)
+            {
+                constexpr int q = decltype(qc)::value;
+                const T eu = dotE<q>(u);
+                const T eF = dotE<q>(F);
+                const double w = L::w[q];
 
-            const double fP = 0.5*(f[q] + f[q + 1]);
-            const double fM = 0.5*(f[q] - f[q + 1]);
-            const double eqP = w*rho*(1.0 + 4.5*eu*eu - 1.5*uu);
-            const double eqM = w*rho*3.0*eu;
-            const double SP = w*(9.0*eu*eF - 3.0*uF);
-            const double SM = w*3.0*eF;
+                const T fP = 0.5*(f[q] + f[q + 1]);
+                const T fM = 0.5*(f[q] - f[q + 1]);
+                const T eqP = w*rho*(1.0 + 4.5*eu*eu - 1.5*uu);
+                const T eqM = w*rho*3.0*eu;
+                const T SP = w*(9.0*eu*eF - 3.0*uF);
+                const T SM = w*3.0*eF;
 
-            const double dP = -omegaP_*(fP - eqP) + cP*SP;
-            const double dM = -omegaM_*(fM - eqM) + cM*SM;
+                const T dP = -omegaP_*(fP - eqP) + cP*SP;
+                const T dM = -omegaM_*(fM - eqM) + cM*SM;
 
-            f[q] += dP + dM;
-            f[q + 1] += dP - dM;
-        }
+                out(q, f[q] + (dP + dM));
+                out(q + 1, f[q + 1] + (dP - dM));
+            }
+        );
     }
 };
 

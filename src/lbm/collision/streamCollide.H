@@ -8,7 +8,8 @@ Description
         f_i = f*_i(x - e_i)                 (pull; ghosts pre-filled)
         rho = sum f_i, rho u = sum f_i e_i + F/2
         f*_i(x) = collide(f, rho, u, F)     (written to the other copy)
-    F = g + per-node force. OpenMP over z-y lines.
+    F = g + per-node force. OpenMP over z-y rows, each row vectorised
+    along x (streamCollideRow).
 
 \*---------------------------------------------------------------------------*/
 #ifndef rbcLbm_streamCollide_H
@@ -16,10 +17,236 @@ Description
 
 #include "CollisionModel.H"
 
+#include <cstdint>
+#include <cstring>
+#include <algorithm>
+#if defined(__AVX512F__) || defined(__AVX__)
+#include <immintrin.h>
+#endif
+
 namespace rbc
 {
 namespace lbm
 {
+
+//- One z-y row of the block: unit-stride loads per direction, the lanes
+//  of the i loop vectorised (omp simd), stores masked to fluid nodes (a
+//  solid node keeps its populations: only boundary fills write them).
+//  Solid lanes are computed with rho = 1 so that nothing traps.
+template<class Model, bool withForce>
+inline void streamCollideRow
+(
+    const Model& model,
+    const double* const* __restrict s,
+    double* const* __restrict d,
+    const std::uint8_t* __restrict fl,
+    const double* __restrict Fx,
+    const double* __restrict Fy,
+    const double* __restrict Fz,
+    const double g0, const double g1, const double g2,
+    const int nx
+)
+{
+    using L = D3Q19;
+    constexpr int Q = L::Q;
+    #pragma omp simd
+    for (int i = 0; i < nx; ++i)
+    {
+        double f[Q];
+        #pragma GCC unroll 19
+        for (int q = 0; q < Q; ++q) f[q] = s[q][i];
+
+        double F[3] = {g0, g1, g2};
+        if (withForce)
+        {
+            F[0] += Fx[i];
+            F[1] += Fy[i];
+            F[2] += Fz[i];
+        }
+
+        double rho = 0, mx = 0, my = 0, mz = 0;
+        #pragma GCC unroll 19
+        for (int q = 0; q < Q; ++q)
+        {
+            rho += f[q];
+            mx += L::cx[q]*f[q];
+            my += L::cy[q]*f[q];
+            mz += L::cz[q]*f[q];
+        }
+        const bool fluid = (fl[i] == FLUID);
+        rho = fluid ? rho : 1.0;
+        const double rinv = 1.0/rho;
+        const double u[3] =
+        {
+            (mx + 0.5*F[0])*rinv,
+            (my + 0.5*F[1])*rinv,
+            (mz + 0.5*F[2])*rinv
+        };
+
+        model.collide(f, rho, u, F);
+
+        if (fluid)
+        {
+            #pragma GCC unroll 19
+            for (int q = 0; q < Q; ++q) d[q][i] = f[q];
+        }
+    }
+}
+
+
+#if defined(__AVX512F__) || defined(__AVX__)
+
+//- SIMD lanes of the build machine (GCC vector extensions) and their
+//  non-temporal store: populations are written once per step and not read
+//  again before the next, so streaming them past the cache saves the
+//  write-allocate read (a third of the traffic of an update)
+#if defined(__AVX512F__)
+constexpr int simdWidth = 8;
+typedef double simdDouble __attribute__((vector_size(64)));
+typedef long simdMask __attribute__((vector_size(64)));
+inline void streamStore(double* p, const simdDouble& v)
+{
+    _mm512_stream_pd(p, reinterpret_cast<const __m512d&>(v));
+}
+#else
+constexpr int simdWidth = 4;
+typedef double simdDouble __attribute__((vector_size(32)));
+typedef long simdMask __attribute__((vector_size(32)));
+inline void streamStore(double* p, const simdDouble& v)
+{
+    _mm256_stream_pd(p, reinterpret_cast<const __m256d&>(v));
+}
+#endif
+
+inline simdDouble loadU(const double* p)
+{
+    simdDouble v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+//- simdWidth nodes from i on, d[q] + i aligned: all nodes are computed,
+//  fluid nodes stored, solid ones reset to rest equilibrium w_q (only the
+//  boundary fills write, and read, solid nodes)
+template<class Model, bool withForce>
+inline void streamCollideVector
+(
+    const Model& model,
+    const double* const* __restrict s,
+    double* const* __restrict d,
+    const std::uint8_t* __restrict fl,
+    const double* __restrict Fx,
+    const double* __restrict Fy,
+    const double* __restrict Fz,
+    const double g0, const double g1, const double g2,
+    const int i
+)
+{
+    using L = D3Q19;
+    constexpr int Q = L::Q;
+    typedef simdDouble V;
+    V f[Q];
+    #pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) f[q] = loadU(s[q] + i);
+
+    V F[3] = {V{} + g0, V{} + g1, V{} + g2};
+    if (withForce)
+    {
+        F[0] += loadU(Fx + i);
+        F[1] += loadU(Fy + i);
+        F[2] += loadU(Fz + i);
+    }
+    V rho = f[0], mx = V{}, my = V{}, mz = V{};
+    #pragma GCC unroll 19
+    for (int q = 1; q < Q; ++q)
+    {
+        rho += f[q];
+        if (L::cx[q] > 0) mx += f[q]; else if (L::cx[q] < 0) mx -= f[q];
+        if (L::cy[q] > 0) my += f[q]; else if (L::cy[q] < 0) my -= f[q];
+        if (L::cz[q] > 0) mz += f[q]; else if (L::cz[q] < 0) mz -= f[q];
+    }
+    V flags;
+    for (int l = 0; l < simdWidth; ++l) flags[l] = fl[i + l];
+    const simdMask fluid = (flags == double(FLUID));
+    const V one = V{} + 1.0;
+    rho = fluid ? rho : one;
+    const V rinv = one/rho;
+    const V u[3] =
+    {
+        (mx + 0.5*F[0])*rinv,
+        (my + 0.5*F[1])*rinv,
+        (mz + 0.5*F[2])*rinv
+    };
+
+    model.collide
+    (
+        f, rho, u, F,
+        [&](const int q, const V& v)
+        {
+            const V rest = V{} + L::w[q];
+            streamStore(d[q] + i, fluid ? v : rest);
+        }
+    );
+}
+
+#endif
+
+
+//- A whole row: scalar lanes up to the first cache-line boundary of the
+//  destination, SIMD lanes, scalar remainder
+template<class Model, bool withForce>
+inline void streamCollideFullRow
+(
+    const Model& model,
+    const double* const* s,
+    double* const* d,
+    const std::uint8_t* fl,
+    const double* Fx,
+    const double* Fy,
+    const double* Fz,
+    const double g0, const double g1, const double g2,
+    const int nx
+)
+{
+#if defined(__AVX512F__) || defined(__AVX__)
+    constexpr int Q = D3Q19::Q;
+    int i0 = 0;
+    while
+    (
+        i0 < nx
+     && reinterpret_cast<std::uintptr_t>(d[0] + i0) % (simdWidth*sizeof(double))
+    )
+    {
+        ++i0;
+    }
+    auto scalarPart = [&](const int a, const int b)
+    {
+        if (b <= a) return;
+        const double* sa[Q];
+        double* da[Q];
+        for (int q = 0; q < Q; ++q) { sa[q] = s[q] + a; da[q] = d[q] + a; }
+        streamCollideRow<Model, withForce>
+        (
+            model, sa, da, fl + a,
+            withForce ? Fx + a : nullptr, withForce ? Fy + a : nullptr,
+            withForce ? Fz + a : nullptr, g0, g1, g2, b - a
+        );
+    };
+    scalarPart(0, std::min(i0, nx));
+    int i = i0;
+    for (; i + simdWidth <= nx; i += simdWidth)
+    {
+        streamCollideVector<Model, withForce>
+        (
+            model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i
+        );
+    }
+    scalarPart(std::max(i, i0), nx);
+#else
+    streamCollideRow<Model, withForce>(model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, nx);
+#endif
+}
+
 
 template<class Model>
 void streamCollideKernel
@@ -33,10 +260,10 @@ void streamCollideKernel
     constexpr int Q = L::Q;
 
     const std::size_t nn = B.nNodes();
-    const double* __restrict src = B.f();
-    double* __restrict dst = B.fNext();
-    const std::uint8_t* __restrict flag = B.flags().data();
-    const double* __restrict Fn = B.hasForce() ? B.force().data() : nullptr;
+    const double* src = B.f();
+    double* dst = B.fNext();
+    const std::uint8_t* flag = B.flags().data();
+    const double* Fn = B.hasForce() ? B.force().data() : nullptr;
 
     std::ptrdiff_t off[Q];
     for (int q = 0; q < Q; ++q) off[q] = B.offset(q);
@@ -45,55 +272,43 @@ void streamCollideKernel
     const int ny = B.n()[1];
     const int nz = B.n()[2];
 
-    #pragma omp parallel for collapse(2) schedule(static)
+    #pragma omp parallel
+    {
+    #pragma omp for collapse(2) schedule(static)
     for (int k = 0; k < nz; ++k)
     {
         for (int j = 0; j < ny; ++j)
         {
             const std::size_t row = B.index(0, j, k);
-            for (int i = 0; i < nx; ++i)
+            const double* s[Q];
+            double* d[Q];
+            for (int q = 0; q < Q; ++q)
             {
-                const std::size_t idx = row + i;
-                if (flag[idx] != FLUID) continue;
-
-                double f[Q];
-                for (int q = 0; q < Q; ++q)
-                {
-                    f[q] = src[q*nn + idx - off[q]];
-                }
-
-                double F[3] = {g[0], g[1], g[2]};
-                if (Fn)
-                {
-                    F[0] += Fn[idx];
-                    F[1] += Fn[nn + idx];
-                    F[2] += Fn[2*nn + idx];
-                }
-
-                double rho = 0, mx = 0, my = 0, mz = 0;
-                for (int q = 0; q < Q; ++q)
-                {
-                    rho += f[q];
-                    mx += L::cx[q]*f[q];
-                    my += L::cy[q]*f[q];
-                    mz += L::cz[q]*f[q];
-                }
-                const double rinv = 1.0/rho;
-                const double u[3] =
-                {
-                    (mx + 0.5*F[0])*rinv,
-                    (my + 0.5*F[1])*rinv,
-                    (mz + 0.5*F[2])*rinv
-                };
-
-                model.collide(f, rho, u, F);
-
-                for (int q = 0; q < Q; ++q)
-                {
-                    dst[q*nn + idx] = f[q];
-                }
+                s[q] = src + q*nn + row - off[q];
+                d[q] = dst + q*nn + row;
+            }
+            if (Fn)
+            {
+                streamCollideFullRow<Model, true>
+                (
+                    model, s, d, flag + row,
+                    Fn + row, Fn + nn + row, Fn + 2*nn + row,
+                    g[0], g[1], g[2], nx
+                );
+            }
+            else
+            {
+                streamCollideFullRow<Model, false>
+                (
+                    model, s, d, flag + row, nullptr, nullptr, nullptr,
+                    g[0], g[1], g[2], nx
+                );
             }
         }
+    }
+#if defined(__AVX512F__) || defined(__AVX__)
+    _mm_sfence();   // the streamed stores are visible before the next step
+#endif
     }
     B.swap();
 }

@@ -7,12 +7,24 @@ namespace rbc
 namespace lbm
 {
 
+// The nodes padded to a multiple of 8 (whole cache lines per direction),
+// and further by whole lines so that the 19 direction arrays do not start
+// at the same offset in a 4 KiB page (4K aliasing of their streams): the
+// arrays' page offsets step by 9 cache lines
+std::size_t Block::paddedNodes(const std::size_t n)
+{
+    std::size_t p = ((n + 7)/8)*8;
+    while ((p*sizeof(double)) % 4096 != 9*64) p += 8;
+    return p;
+}
+
+
 Block::Block(const std::array<int, 3>& origin, const std::array<int, 3>& n)
 :
     origin_(origin),
     n_(n),
     N_{n[0] + 2*halo, n[1] + 2*halo, n[2] + 2*halo},
-    nNodes_(std::size_t(N_[0])*N_[1]*N_[2]),
+    nNodes_(paddedNodes(std::size_t(N_[0])*N_[1]*N_[2])),
     flag_(nNodes_, SOLID),
     boundaryId_(nNodes_, -1),
     cur_(0)

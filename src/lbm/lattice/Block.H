@@ -25,6 +25,8 @@ Description
 #include <cstdint>
 #include <cstddef>
 #include <vector>
+#include <cstdlib>
+#include <new>
 
 namespace rbc
 {
@@ -36,6 +38,25 @@ enum NodeType : std::uint8_t
 {
     SOLID = 0,  //!< wall, obstacle or outside the domain
     FLUID = 1
+};
+
+//- 64-byte aligned storage (the kernel streams whole cache lines)
+template<class T>
+struct AlignedAllocator
+{
+    using value_type = T;
+    AlignedAllocator() = default;
+    template<class U> AlignedAllocator(const AlignedAllocator<U>&) {}
+    T* allocate(std::size_t n)
+    {
+        const std::size_t bytes = ((n*sizeof(T) + 63)/64)*64;
+        void* p = std::aligned_alloc(64, bytes);
+        if (!p) throw std::bad_alloc();
+        return static_cast<T*>(p);
+    }
+    void deallocate(T* p, std::size_t) { std::free(p); }
+    template<class U> bool operator==(const AlignedAllocator<U>&) const { return true; }
+    template<class U> bool operator!=(const AlignedAllocator<U>&) const { return false; }
 };
 
 class Block
@@ -54,11 +75,13 @@ private:
 
     std::vector<std::uint8_t> flag_;
     std::vector<std::int16_t> boundaryId_;
-    std::vector<double> f_[2];
+    std::vector<double, AlignedAllocator<double>> f_[2];
     int cur_;
 
     //- Per-node force (lattice units), SoA x,y,z; empty when unused
     std::vector<double> force_;
+
+    static std::size_t paddedNodes(const std::size_t n);
 
 public:
 
@@ -69,6 +92,9 @@ public:
         const std::array<int, 3>& origin() const { return origin_; }
         const std::array<int, 3>& n() const { return n_; }
         const std::array<int, 3>& N() const { return N_; }
+        //- Nodes of the storage: the nodes with halo, padded to a multiple
+        //  of 8 (the padding is solid) so that every direction's array
+        //  starts on a cache line
         std::size_t nNodes() const { return nNodes_; }
 
         //- Node index from local coordinates, -1 <= i <= n

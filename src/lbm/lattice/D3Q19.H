@@ -13,6 +13,9 @@ Description
 #ifndef rbcLbm_D3Q19_H
 #define rbcLbm_D3Q19_H
 
+#include <type_traits>
+#include <utility>
+
 namespace rbc
 {
 namespace lbm
@@ -58,6 +61,29 @@ struct D3Q19
         return w[i]*rho*(1.0 + 3.0*eu + 4.5*eu*eu - 1.5*uu);
     }
 };
+
+//- e_q . v with the zero components of e_q left out at compile time
+//  (exact: the same value as the full sum, without its multiplications)
+template<int q, class T>
+inline T dotE(const T* v)
+{
+    constexpr int x = D3Q19::cx[q], y = D3Q19::cy[q], z = D3Q19::cz[q];
+    auto term = [](const int c, const T& a) -> T { return c > 0 ? a : -a; };
+    if constexpr (x != 0 && y != 0) return term(x, v[0]) + term(y, v[1]);
+    else if constexpr (x != 0 && z != 0) return term(x, v[0]) + term(z, v[2]);
+    else if constexpr (y != 0 && z != 0) return term(y, v[1]) + term(z, v[2]);
+    else if constexpr (x != 0) return term(x, v[0]);
+    else if constexpr (y != 0) return term(y, v[1]);
+    else if constexpr (z != 0) return term(z, v[2]);
+    else return 0.0*v[0];
+}
+
+//- Call fn(std::integral_constant<int, q>) for each q of the sequence
+template<class Fn, int... q>
+inline void forEachDirection(std::integer_sequence<int, q...>, Fn&& fn)
+{
+    (fn(std::integral_constant<int, q>{}), ...);
+}
 
 } // End namespace lbm
 } // End namespace rbc

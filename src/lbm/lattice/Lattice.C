@@ -178,6 +178,7 @@ void Lattice::exchangeHalos()
         const std::size_t nd = D.nNodes();
         const std::size_t ns = S.nNodes();
         const std::size_t m = c.dst.size();
+        #pragma omp parallel for schedule(static) if(m > 4096)
         for (int q = 0; q < D3Q19::Q; ++q)
         {
             double* d = fd + q*nd;

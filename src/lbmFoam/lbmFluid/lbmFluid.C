@@ -295,14 +295,14 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
     ),
     lmesh_(mesh, lbmProperties_),
     units_(lmesh_.dx(), runTime.deltaTValue()),
+    forceInterval_(0),
+    force_(Zero),
     checkInterval_(lbmProperties_.getOrDefault<label>("checkInterval", 100)),
     reportInterval_(lbmProperties_.getOrDefault<scalar>("reportInterval", 5)),
     maxLatticeVelocity_
     (
         lbmProperties_.getOrDefault<scalar>("maxLatticeVelocity", 0.1)
     ),
-    forceInterval_(0),
-    force_(Zero),
     stepsAtLastReport_(0),
     steps_(0),
     lastWritten_(runTime.timeName())

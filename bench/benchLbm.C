@@ -1,0 +1,144 @@
+// rbcBenchLbm: speed of the fused D3Q19 stream-collide step against the
+// memory bandwidth measured in the same run (a STREAM triad).
+//
+//   rbcBenchLbm [sizes...]      (default 64 128 256; cubes, periodic)
+//   env: RBC_BENCH_REPS (default 5), RBC_BENCH_THREADS ("1 2")
+//
+// For each thread count: the triad bandwidth (median of the repetitions,
+// 24 bytes per element as STREAM counts it), then for each size and
+// collision model the median MLUPS of the kernel alone and of the whole
+// solver step (halo exchange included), and the fraction of the roofline
+// bandwidth/bytesPerUpdate. Lines are "key value" pairs for bench/run.
+#include "Lattice.H"
+#include "LbmSolver.H"
+
+#include <omp.h>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace rbc::lbm;
+using Clock = std::chrono::steady_clock;
+
+namespace
+{
+
+double seconds(Clock::time_point a, Clock::time_point b)
+{
+    return std::chrono::duration<double>(b - a).count();
+}
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n/2] : 0.5*(v[n/2 - 1] + v[n/2]);
+}
+
+// STREAM triad a = b + s c over 3 x 2^25 doubles (768 MB), first touch in
+// parallel as the lattice is
+double triad(int reps)
+{
+    const std::size_t n = std::size_t(1) << 25;
+    double* a = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
+    double* b = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
+    double* c = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) { a[i] = 0; b[i] = 1; c[i] = 2; }
+    std::vector<double> bw;
+    for (int r = 0; r < reps + 1; ++r)
+    {
+        const auto t0 = Clock::now();
+        #pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + 3.0*c[i];
+        const double t = seconds(t0, Clock::now());
+        if (r > 0) bw.push_back(3.0*8.0*n/t/1e9);
+    }
+    volatile double sink = a[n/2];
+    (void)sink;
+    std::free(a); std::free(b); std::free(c);
+    return median(bw);
+}
+
+struct Result { double kernel, solver; };
+
+Result lbm(int n, const std::string& model, int reps)
+{
+    Lattice lat({n, n, n}, {true, true, true});
+    LbmSolver s(lat, CollisionModel::New(model, {{"tau", 0.8}}));
+    lat.setAllFluid();
+    lat.finaliseGeometry();
+    lat.initialise(1.0, {0.01, 0.0, 0.0});
+    s.buildLinks();
+    const double nodes = double(n)*n*n;
+    Block& B = lat.blocks()[0];
+    const std::array<double, 3> g{1e-6, 0, 0};
+
+    // steps per repetition: about 0.4 s each
+    auto t0 = Clock::now();
+    s.step();
+    const double one = seconds(t0, Clock::now());
+    const int steps = std::max(2, int(0.4/std::max(one, 1e-6)));
+
+    std::vector<double> k, w;
+    for (int r = 0; r < reps; ++r)
+    {
+        t0 = Clock::now();
+        for (int t = 0; t < steps; ++t) s.collision().streamCollide(B, g);
+        k.push_back(nodes*steps/seconds(t0, Clock::now())/1e6);
+        t0 = Clock::now();
+        for (int t = 0; t < steps; ++t) s.step();
+        w.push_back(nodes*steps/seconds(t0, Clock::now())/1e6);
+    }
+    // keep the result alive: a finite state after all the steps
+    if (!s.checkHealth().ok) std::printf("# warning: state not healthy\n");
+    return {median(k), median(w)};
+}
+
+}
+
+int main(int argc, char* argv[])
+{
+    std::vector<int> sizes;
+    for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+    if (sizes.empty()) sizes = {64, 128, 256};
+    const int reps = std::getenv("RBC_BENCH_REPS") ? std::atoi(std::getenv("RBC_BENCH_REPS")) : 5;
+    std::vector<int> threads{1, 2};
+    if (const char* t = std::getenv("RBC_BENCH_THREADS"))
+    {
+        threads.clear();
+        std::istringstream is(t);
+        for (int x; is >> x; ) threads.push_back(x);
+    }
+    const double bytes = 2.0*19*sizeof(double);     // read + write per update
+
+    std::printf("# rbcBenchLbm: reps %d, bytes per update %.0f (double)\n", reps, bytes);
+    for (const int nt : threads)
+    {
+        omp_set_num_threads(nt);
+        const double bw = triad(reps);
+        std::printf("triad threads %d GBs %.2f rooflineMLUPS %.1f\n", nt, bw, bw*1e3/bytes);
+        std::fflush(stdout);
+        for (const int n : sizes)
+        for (const char* model : {"BGK", "TRT"})
+        {
+            const Result r = lbm(n, model, reps);
+            // the triad again right after, the machine is shared
+            const double bw2 = triad(std::max(1, reps/2));
+            const double roof = 0.5*(bw + bw2)*1e3/bytes;
+            std::printf
+            (
+                "lbm threads %d n %d model %s precision double kernelMLUPS %.1f"
+                " solverMLUPS %.1f rooflineMLUPS %.1f kernelFraction %.3f"
+                " solverFraction %.3f\n",
+                nt, n, model, r.kernel, r.solver, roof, r.kernel/roof, r.solver/roof
+            );
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,167 @@
+// rbcBenchMembrane: cost of the immersed cells per membrane point and step.
+//
+//   rbcBenchMembrane [cells...]     (default 1 100 1000)
+//   env: RBC_BENCH_REPS (default 5), RBC_BENCH_THREADS ("1 2")
+//
+// Red cells (Evans-Fung, 400 points, the five terms; m_ib set for a stable
+// step) on a grid in a periodic lattice with a slow uniform flow. Per thread
+// count and cell count, the median over the repetitions of the nanoseconds
+// per point and step of:
+//   forces       the five elastic terms (CellType::addElasticForces)
+//   interpolate  the stencil and the fluid velocity at each point
+//   spread       the drag reaction to the lattice (ImmersedSystem::spreadForces)
+//   coupled      the whole point update (ImmersedSystem::advance: kick,
+//                drift, stencils, forces, interpolation, implicit drag)
+// and the fluid step of the same lattice for comparison (ns per point too).
+#include "Lattice.H"
+#include "LbmSolver.H"
+#include "ImmersedSystem.H"
+#include "ibStencil.H"
+#include "CellType.H"
+#include "meshGenerators.H"
+
+#include <omp.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace rbc;
+using Clock = std::chrono::steady_clock;
+
+namespace
+{
+
+double seconds(Clock::time_point a, Clock::time_point b)
+{
+    return std::chrono::duration<double>(b - a).count();
+}
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n/2] : 0.5*(v[n/2 - 1] + v[n/2]);
+}
+
+}
+
+int main(int argc, char* argv[])
+{
+    std::vector<int> counts;
+    for (int i = 1; i < argc; ++i) counts.push_back(std::atoi(argv[i]));
+    if (counts.empty()) counts = {1, 100, 1000};
+    const int reps = std::getenv("RBC_BENCH_REPS") ? std::atoi(std::getenv("RBC_BENCH_REPS")) : 5;
+    std::vector<int> threads{1, 2};
+    if (const char* t = std::getenv("RBC_BENCH_THREADS"))
+    {
+        threads.clear();
+        std::istringstream is(t);
+        for (int x; is >> x; ) threads.push_back(x);
+    }
+
+    // Red cell of radius 3.91 lattice units (dx = 1 um), 400 points
+    membrane::CellType rbcType("RBC", membrane::evansFung(3.91, 400), 1.0, 1.17);
+    rbcType.addForce("stretching", {{"ks", 0.008}});
+    rbcType.addForce("bending", {{"kb", 0.0016}});
+    rbcType.addForce("localArea", {{"kal", 0.01}});
+    rbcType.addForce("globalArea", {{"kag", 1.0}});
+    rbcType.addForce("volume", {{"kv", 10.0}});
+    const std::size_t np = rbcType.mesh().points().size();
+    // stable explicit update: dt sqrt(kMax/m_ib) = 1/2
+    rbcType.setMass(std::max(1.0, 4*rbcType.maxStiffness()));
+
+    std::printf("# rbcBenchMembrane: reps %d, %zu points per cell\n", reps, np);
+    for (const int nt : threads)
+    {
+        omp_set_num_threads(nt);
+        for (const int nc : counts)
+        {
+            // cells on a grid 10 apart, in a periodic lattice
+            const int side = int(std::ceil(std::cbrt(double(nc))));
+            const int n = 10*side;
+            lbm::Lattice lat({n, n, n}, {true, true, true});
+            lbm::LbmSolver fluid(lat, lbm::CollisionModel::New("TRT", {{"tau", 1.0}}));
+            lat.setAllFluid();
+            lat.finaliseGeometry();
+            lat.initialise(1.0, {0.001, 0, 0});
+            fluid.buildLinks();
+            coupling::ImmersedSystem sys(fluid);
+            for (int c = 0; c < nc; ++c)
+            {
+                const int a = c % side, b = (c/side) % side, d = c/(side*side);
+                const membrane::Vec3 centre(10*a + 5.0, 10*b + 5.0, 10*d + 5.0);
+                membrane::Points x = rbcType.mesh().points();
+                // slightly deformed, so that every term works
+                for (std::size_t j = 0; j < x.size(); ++j)
+                {
+                    x[j] = centre + membrane::Vec3(1.05*x[j][0], 0.97*x[j][1], x[j][2]);
+                }
+                sys.addCell(rbcType, x, membrane::Vec3::Zero());
+            }
+            const double points = double(nc)*np;
+            const int steps = std::max(1, int(2e5/points));
+
+            std::vector<double> tf, ti, ts, tc, tl;
+            membrane::Points F(np);
+            for (int r = 0; r < reps; ++r)
+            {
+                auto t0 = Clock::now();
+                for (int t = 0; t < steps; ++t)
+                {
+                    #pragma omp parallel for schedule(dynamic) firstprivate(F)
+                    for (int c = 0; c < nc; ++c)
+                    {
+                        for (auto& f : F) f.setZero();
+                        rbcType.addElasticForces(sys.cells()[c].x, F);
+                    }
+                }
+                tf.push_back(1e9*seconds(t0, Clock::now())/(steps*points));
+
+                fluid.prepareStep();
+                double sink = 0;
+                t0 = Clock::now();
+                for (int t = 0; t < steps; ++t)
+                {
+                    #pragma omp parallel for schedule(dynamic) reduction(+:sink)
+                    for (int c = 0; c < nc; ++c)
+                    {
+                        coupling::Stencil st;
+                        for (const membrane::Vec3& X : sys.cells()[c].x)
+                        {
+                            coupling::ibStencil(lat, X, st);
+                            sink += coupling::interpolate(fluid, st)[0];
+                        }
+                    }
+                }
+                ti.push_back(1e9*seconds(t0, Clock::now())/(steps*points));
+                if (!std::isfinite(sink)) std::printf("# warning: not finite\n");
+
+                t0 = Clock::now();
+                for (int t = 0; t < steps; ++t) sys.spreadForces();
+                ts.push_back(1e9*seconds(t0, Clock::now())/(steps*points));
+
+                t0 = Clock::now();
+                for (int t = 0; t < steps; ++t) sys.advance();
+                tc.push_back(1e9*seconds(t0, Clock::now())/(steps*points));
+
+                t0 = Clock::now();
+                for (int t = 0; t < steps; ++t) fluid.step();
+                tl.push_back(1e9*seconds(t0, Clock::now())/(steps*points));
+            }
+            std::printf
+            (
+                "membrane threads %d cells %d points %.0f lattice %d forcesNs %.1f"
+                " interpolateNs %.1f spreadNs %.1f coupledNs %.1f fluidNsPerPoint %.1f\n",
+                nt, nc, points, n, median(tf), median(ti), median(ts), median(tc), median(tl)
+            );
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
