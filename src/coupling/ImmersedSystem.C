@@ -19,12 +19,7 @@ ImmersedSystem::ImmersedSystem(lbm::LbmSolver& fluid)
     nextId_(0),
     contact_(nullptr),
     stamp_(0)
-{
-    for (lbm::Block& B : fluid_.lattice().blocks())
-    {
-        if (!B.hasForce()) B.enableForce();
-    }
-}
+{}
 
 
 void ImmersedSystem::updateStencils(std::size_t c)
@@ -88,6 +83,12 @@ membrane::Cell& ImmersedSystem::addCell
     const Vec3& v0
 )
 {
+    // The per-node force density, from the first cell on: a lattice
+    // without cells streams 24 bytes per node less
+    for (lbm::Block& B : fluid_.lattice().blocks())
+    {
+        if (!B.hasForce()) B.enableForce();
+    }
     fluid_.prepareStep();
     cells_.emplace_back(nextId_++, type, x0, v0);
     stencils_.emplace_back();

@@ -108,6 +108,12 @@ inline void streamStore(double* p, const simdDouble& v)
 {
     _mm512_stream_pd(p, reinterpret_cast<const __m512d&>(v));
 }
+//- Lanes set in mask only (the ends of a row), through the cache
+inline void maskedStore(double* p, const simdDouble& v, const unsigned mask)
+{
+    _mm512_mask_storeu_pd(p, __mmask8(mask), reinterpret_cast<const __m512d&>(v));
+}
+#define RBC_LBM_MASKED_STORE 1
 #else
 constexpr int simdWidth = 4;
 typedef double simdDouble __attribute__((vector_size(32)));
@@ -128,7 +134,7 @@ inline simdDouble loadU(const double* p)
 //- simdWidth nodes from i on, d[q] + i aligned: all nodes are computed,
 //  fluid nodes stored, solid ones reset to rest equilibrium w_q (only the
 //  boundary fills write, and read, solid nodes)
-template<class Model, bool withForce>
+template<class Model, bool withForce, bool masked = false>
 inline void streamCollideVector
 (
     const Model& model,
@@ -139,7 +145,8 @@ inline void streamCollideVector
     const double* __restrict Fy,
     const double* __restrict Fz,
     const double g0, const double g1, const double g2,
-    const int i
+    const int i,
+    const unsigned mask = 0
 )
 {
     using L = D3Q19;
@@ -184,6 +191,13 @@ inline void streamCollideVector
         [&](const int q, const V& v)
         {
             const V rest = V{} + L::w[q];
+#ifdef RBC_LBM_MASKED_STORE
+            if (masked)
+            {
+                maskedStore(d[q] + i, fluid ? v : rest, mask);
+                return;
+            }
+#endif
             streamStore(d[q] + i, fluid ? v : rest);
         }
     );
@@ -232,6 +246,39 @@ inline void streamCollideFullRow
             withForce ? Fz + a : nullptr, g0, g1, g2, b - a
         );
     };
+#ifdef RBC_LBM_MASKED_STORE
+    // The ends of the row as vectors too, storing only the row's lanes
+    // (lanes outside it read neighbouring rows, inside the allocation)
+    if (i0 > 0)
+    {
+        unsigned mask = 0;
+        for (int l = simdWidth - i0; l < simdWidth; ++l)
+        {
+            if (i0 - simdWidth + l < nx) mask |= 1u << l;
+        }
+        streamCollideVector<Model, withForce, true>
+        (
+            model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i0 - simdWidth, mask
+        );
+    }
+    int i = i0;
+    for (; i + simdWidth <= nx; i += simdWidth)
+    {
+        streamCollideVector<Model, withForce>
+        (
+            model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i
+        );
+    }
+    if (i < nx)
+    {
+        const unsigned mask = (1u << (nx - i)) - 1;
+        streamCollideVector<Model, withForce, true>
+        (
+            model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i, mask
+        );
+    }
+    (void)scalarPart;
+#else
     scalarPart(0, std::min(i0, nx));
     int i = i0;
     for (; i + simdWidth <= nx; i += simdWidth)
@@ -242,6 +289,7 @@ inline void streamCollideFullRow
         );
     }
     scalarPart(std::max(i, i0), nx);
+#endif
 #else
     streamCollideRow<Model, withForce>(model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, nx);
 #endif

@@ -27,7 +27,8 @@ Block::Block(const std::array<int, 3>& origin, const std::array<int, 3>& n)
     nNodes_(paddedNodes(std::size_t(N_[0])*N_[1]*N_[2])),
     flag_(nNodes_, SOLID),
     boundaryId_(nNodes_, -1),
-    cur_(0)
+    cur_(0),
+    shift_{0, 256}
 {
     for (int q = 0; q < D3Q19::Q; ++q)
     {
@@ -38,7 +39,7 @@ Block::Block(const std::array<int, 3>& origin, const std::array<int, 3>& n)
     }
     for (auto& f : f_)
     {
-        f.assign(D3Q19::Q*nNodes_, 0.0);
+        f.assign(D3Q19::Q*nNodes_ + 256, 0.0);
     }
 }
 

@@ -78,6 +78,12 @@ private:
     std::vector<double, AlignedAllocator<double>> f_[2];
     int cur_;
 
+    //- Start of each copy in its storage (doubles): the second copy is
+    //  shifted by half a page, so that a node's slot in the two copies
+    //  does not share its 4 KiB page offset (loads of one copy would wait
+    //  on stores to the other: 4K aliasing)
+    std::size_t shift_[2];
+
     //- Per-node force (lattice units), SoA x,y,z; empty when unused
     std::vector<double> force_;
 
@@ -134,11 +140,11 @@ public:
         }
 
         //- Current populations (post-collision of the last step)
-        double* f() { return f_[cur_].data(); }
-        const double* f() const { return f_[cur_].data(); }
+        double* f() { return f_[cur_].data() + shift_[cur_]; }
+        const double* f() const { return f_[cur_].data() + shift_[cur_]; }
 
         //- The other copy (destination of the next step)
-        double* fNext() { return f_[1 - cur_].data(); }
+        double* fNext() { return f_[1 - cur_].data() + shift_[1 - cur_]; }
 
         void swap() { cur_ = 1 - cur_; }
 
