@@ -69,7 +69,7 @@ t += ["", "### Cases (`rbcLbmFoam`)", "",
 for r in case:
     name = r.get("case", "")
     if "MLUPS" in r:
-        t.append(f"| walled duct 96³ | {r['threads']} | {r['MLUPS']} MLUPS (solver log) |")
+        t.append(f"| walled duct 96³ | {r['threads']} | {float(r['MLUPS']):.1f} MLUPS (solver log) |")
     else:
         t.append(f"| rbcConstriction (4 µm gap, {r.get('steps')} steps) | {r['threads']} | "
                  f"{r.get('stepsPerSecond')} steps/s, {r.get('clockTime')} s to solution |")

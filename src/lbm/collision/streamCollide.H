@@ -206,8 +206,8 @@ inline void streamCollideVector
 #endif
 
 
-//- A whole row: scalar lanes up to the first cache-line boundary of the
-//  destination, SIMD lanes, scalar remainder
+//- A whole row: SIMD lanes from the first cache-line boundary of the
+//  destination, the two ends as masked vectors (AVX-512) or scalar lanes
 template<class Model, bool withForce>
 inline void streamCollideFullRow
 (
@@ -223,7 +223,6 @@ inline void streamCollideFullRow
 )
 {
 #if defined(__AVX512F__) || defined(__AVX__)
-    constexpr int Q = D3Q19::Q;
     int i0 = 0;
     while
     (
@@ -233,19 +232,6 @@ inline void streamCollideFullRow
     {
         ++i0;
     }
-    auto scalarPart = [&](const int a, const int b)
-    {
-        if (b <= a) return;
-        const double* sa[Q];
-        double* da[Q];
-        for (int q = 0; q < Q; ++q) { sa[q] = s[q] + a; da[q] = d[q] + a; }
-        streamCollideRow<Model, withForce>
-        (
-            model, sa, da, fl + a,
-            withForce ? Fx + a : nullptr, withForce ? Fy + a : nullptr,
-            withForce ? Fz + a : nullptr, g0, g1, g2, b - a
-        );
-    };
 #ifdef RBC_LBM_MASKED_STORE
     // The ends of the row as vectors too, storing only the row's lanes
     // (lanes outside it read neighbouring rows, inside the allocation)
@@ -277,8 +263,22 @@ inline void streamCollideFullRow
             model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i, mask
         );
     }
-    (void)scalarPart;
 #else
+    // AVX without masked stores: the ends of the row as scalar lanes
+    constexpr int Q = D3Q19::Q;
+    auto scalarPart = [&](const int a, const int b)
+    {
+        if (b <= a) return;
+        const double* sa[Q];
+        double* da[Q];
+        for (int q = 0; q < Q; ++q) { sa[q] = s[q] + a; da[q] = d[q] + a; }
+        streamCollideRow<Model, withForce>
+        (
+            model, sa, da, fl + a,
+            withForce ? Fx + a : nullptr, withForce ? Fy + a : nullptr,
+            withForce ? Fz + a : nullptr, g0, g1, g2, b - a
+        );
+    };
     scalarPart(0, std::min(i0, nx));
     int i = i0;
     for (; i + simdWidth <= nx; i += simdWidth)
