@@ -22,22 +22,12 @@
 #include <vector>
 
 using namespace rbc::lbm;
-using Clock = std::chrono::steady_clock;
+#include "benchCommon.H"
+
+using namespace rbcBench;
 
 namespace
 {
-
-double seconds(Clock::time_point a, Clock::time_point b)
-{
-    return std::chrono::duration<double>(b - a).count();
-}
-
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n/2] : 0.5*(v[n/2 - 1] + v[n/2]);
-}
 
 // STREAM triad a = b + s c over 3 x 2^25 doubles (768 MB), first touch in
 // parallel as the lattice is
@@ -106,14 +96,8 @@ int main(int argc, char* argv[])
     std::vector<int> sizes;
     for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
     if (sizes.empty()) sizes = {64, 128, 256};
-    const int reps = std::getenv("RBC_BENCH_REPS") ? std::atoi(std::getenv("RBC_BENCH_REPS")) : 5;
-    std::vector<int> threads{1, 2};
-    if (const char* t = std::getenv("RBC_BENCH_THREADS"))
-    {
-        threads.clear();
-        std::istringstream is(t);
-        for (int x; is >> x; ) threads.push_back(x);
-    }
+    const int reps = repetitions();
+    const std::vector<int> threads = threadCounts();
     const double bytes = 2.0*19*sizeof(double);     // read + write per update
 
     std::printf("# rbcBenchLbm: reps %d, bytes per update %.0f (double)\n", reps, bytes);

@@ -32,22 +32,12 @@
 #include <vector>
 
 using namespace rbc;
-using Clock = std::chrono::steady_clock;
+#include "benchCommon.H"
+
+using namespace rbcBench;
 
 namespace
 {
-
-double seconds(Clock::time_point a, Clock::time_point b)
-{
-    return std::chrono::duration<double>(b - a).count();
-}
-
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n/2] : 0.5*(v[n/2 - 1] + v[n/2]);
-}
 
 }
 
@@ -56,14 +46,8 @@ int main(int argc, char* argv[])
     std::vector<int> counts;
     for (int i = 1; i < argc; ++i) counts.push_back(std::atoi(argv[i]));
     if (counts.empty()) counts = {1, 100, 1000};
-    const int reps = std::getenv("RBC_BENCH_REPS") ? std::atoi(std::getenv("RBC_BENCH_REPS")) : 5;
-    std::vector<int> threads{1, 2};
-    if (const char* t = std::getenv("RBC_BENCH_THREADS"))
-    {
-        threads.clear();
-        std::istringstream is(t);
-        for (int x; is >> x; ) threads.push_back(x);
-    }
+    const int reps = repetitions();
+    const std::vector<int> threads = threadCounts();
 
     // Red cell of radius 3.91 lattice units (dx = 1 um), 400 points
     membrane::CellType rbcType("RBC", membrane::evansFung(3.91, 400), 1.0, 1.17);
