@@ -36,11 +36,6 @@ using namespace rbc;
 
 using namespace rbcBench;
 
-namespace
-{
-
-}
-
 int main(int argc, char* argv[])
 {
     std::vector<int> counts;
