@@ -36,8 +36,19 @@ class bending : public MembraneForce
     //- Modulus (force)
     double kb_;
 
-    //- Rest dihedral angle of each hinge (rad)
-    std::vector<double> theta0_;
+    //- Rest dihedral angle of each hinge (rad), and the cosine and sine of
+    //  its normal angle phi0 = pi - theta0
+    std::vector<double> theta0_, cos0_, sin0_;
+
+    //- atan(t): the odd series to t^13 for |t| <= 0.2 (error below
+    //  0.2^15/15 = 2e-12 rad), std::atan beyond
+    static double atanSmall(const double t)
+    {
+        if (std::abs(t) > 0.2) return std::atan(t);
+        const double t2 = t*t;
+        return t*(1 + t2*(-1.0/3 + t2*(1.0/5 + t2*(-1.0/7 + t2*(1.0/9
+             + t2*(-1.0/11 + t2*(1.0/13)))))));
+    }
 
 public:
 
@@ -49,6 +60,8 @@ public:
         for (const Hinge& h : m.hinges())
         {
             theta0_.push_back(dihedralAngle(m.points(), h));
+            cos0_.push_back(std::cos(M_PI - theta0_.back()));
+            sin0_.push_back(std::sin(M_PI - theta0_.back()));
         }
     }
 
@@ -70,11 +83,18 @@ public:
             const double h1 = a1/le;
             const double h2 = a2/le;
 
-            // dihedralAngle(x, h), from the normals at hand
-            const double theta =
-                M_PI - std::atan2(m1.cross(m2).dot(e)/le, m1.dot(m2));
-            const double s =
-                -kb_*(theta - theta0_[i])/theta0_[i]*0.5*(h1 + h2);
+            // theta - theta0 = -(phi - phi0), phi = atan2(S, C) the angle
+            // of dihedralAngle(x, h) between the normals at hand: rotated
+            // by -phi0, the deviation is a small angle (exactly zero at
+            // rest) and needs no atan2 unless the hinge bends far
+            const double S = m1.cross(m2).dot(e)/le;
+            const double C = m1.dot(m2);
+            const double X = C*cos0_[i] + S*sin0_[i];
+            const double Y = S*cos0_[i] - C*sin0_[i];
+            const double dev =
+                (X > 0 && std::abs(Y) <= 0.2*X)
+              ? atanSmall(Y/X) : std::atan2(Y, X);
+            const double s = kb_*dev/theta0_[i]*0.5*(h1 + h2);
 
             const Vec3 gc = m1/(a1*h1);     // n1/h1
             const Vec3 gd = m2/(a2*h2);     // n2/h2
