@@ -23,6 +23,7 @@ void BoundaryCondition::addLink
     std::size_t source
 )
 {
+    ++linksVersion_;
     auto it = ghostValue_.find(valueGhost);
     links_.push_back
     (

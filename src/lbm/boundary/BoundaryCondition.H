@@ -75,6 +75,10 @@ protected:
 
     std::vector<BoundaryLink> links_;
 
+    //- Changes with every change of the links (for conditions that index
+    //  them)
+    std::size_t linksVersion_ = 0;
+
 public:
 
     using Factory =
@@ -99,7 +103,7 @@ public:
         ghostValue_[ghost] = v;
     }
 
-    void clearLinks() { links_.clear(); }
+    void clearLinks() { links_.clear(); ++linksVersion_; }
 
     //- Add the link from fluid node `node` along q; its value is that of
     //  ghost node `valueGhost` (the solid node or, for an edge reached

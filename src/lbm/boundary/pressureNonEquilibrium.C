@@ -17,6 +17,8 @@ Description
 \*---------------------------------------------------------------------------*/
 #include "BoundaryCondition.H"
 
+#include <unordered_map>
+
 namespace rbc
 {
 namespace lbm
@@ -24,6 +26,30 @@ namespace lbm
 
 class pressureNonEquilibrium : public BoundaryCondition
 {
+    // The moments of each source node once per fill (a node is the source
+    // of up to 5 links): the distinct sources, each link's entry, and the
+    // moments (rho, u) of the last fill
+
+        mutable std::vector<std::size_t> sources_;
+        mutable std::vector<int> linkSource_;
+        mutable std::vector<std::array<double, 4>> moments_;
+        mutable std::size_t indexedVersion_ = std::size_t(-1);
+
+    void indexSources() const
+    {
+        std::unordered_map<std::size_t, int> at;
+        sources_.clear();
+        linkSource_.resize(links_.size());
+        for (std::size_t m = 0; m < links_.size(); ++m)
+        {
+            const auto it = at.emplace(links_[m].source, int(sources_.size()));
+            if (it.second) sources_.push_back(links_[m].source);
+            linkSource_[m] = it.first->second;
+        }
+        moments_.resize(sources_.size());
+        indexedVersion_ = linksVersion_;
+    }
+
 public:
 
     using BoundaryCondition::BoundaryCondition;
@@ -37,20 +63,31 @@ public:
         using L = D3Q19;
         const std::size_t nn = b.nNodes();
         double* f = b.f();
+        if (indexedVersion_ != linksVersion_) indexSources();
+
+        const long ns = long(sources_.size());
+        #pragma omp parallel for schedule(static)
+        for (long s = 0; s < ns; ++s)
+        {
+            double rho;
+            std::array<double, 3> u;
+            nodeMoments(b, sources_[s], g, rho, u);
+            moments_[s] = {rho, u[0], u[1], u[2]};
+        }
+
         const long n = long(links_.size());
         #pragma omp parallel for schedule(static)
         for (long m = 0; m < n; ++m)
         {
             const BoundaryLink& l = links_[m];
             const int o = L::opp[l.q];
-            double rho;
-            std::array<double, 3> u;
-            nodeMoments(b, l.source, g, rho, u);
+            const std::array<double, 4>& mo = moments_[linkSource_[m]];
+            const double rho = mo[0];
             const double rhoY = 2.0*l.value[0] - rho;
             const std::size_t y = l.node + b.offset(l.q);
             f[o*nn + y] =
-                L::equilibrium(o, rhoY, u[0], u[1], u[2])
-              + f[o*nn + l.source] - L::equilibrium(o, rho, u[0], u[1], u[2]);
+                L::equilibrium(o, rhoY, mo[1], mo[2], mo[3])
+              + f[o*nn + l.source] - L::equilibrium(o, rho, mo[1], mo[2], mo[3]);
         }
     }
 };
