@@ -5,7 +5,8 @@
 //   env: RBC_BENCH_REPS (default 5), RBC_BENCH_THREADS ("1 2")
 //
 // For each thread count: the triad bandwidth (median of the repetitions,
-// 24 bytes per element as STREAM counts it), then for each size and
+// 24 bytes per element as STREAM counts it; with plain stores, and with
+// streaming stores as the kernel's: the roofline), then for each size and
 // collision model the median MLUPS of the kernel alone and of the whole
 // solver step (halo exchange included), and the fraction of the roofline
 // bandwidth/bytesPerUpdate. Lines are "key value" pairs for bench/run.
@@ -13,6 +14,9 @@
 #include "LbmSolver.H"
 
 #include <omp.h>
+#if defined(__AVX512F__) || defined(__AVX__)
+#include <immintrin.h>
+#endif
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -30,8 +34,11 @@ namespace
 {
 
 // STREAM triad a = b + s c over 3 x 2^25 doubles (768 MB), first touch in
-// parallel as the lattice is
-double triad(int reps)
+// parallel as the lattice is. Counted as STREAM does, 24 bytes per element.
+// Plain stores move 32 (the written line is read first: write-allocate);
+// with streaming (non-temporal) stores, as the lattice kernel writes, the
+// 24 bytes are all the traffic: that variant is the roofline.
+double triad(int reps, bool streaming)
 {
     const std::size_t n = std::size_t(1) << 25;
     double* a = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
@@ -43,8 +50,40 @@ double triad(int reps)
     for (int r = 0; r < reps + 1; ++r)
     {
         const auto t0 = Clock::now();
-        #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + 3.0*c[i];
+        if (streaming)
+        {
+#if defined(__AVX512F__)
+            #pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < n; i += 8)
+            {
+                const __m512d v = _mm512_fmadd_pd
+                (
+                    _mm512_set1_pd(3.0), _mm512_load_pd(c + i), _mm512_load_pd(b + i)
+                );
+                _mm512_stream_pd(a + i, v);
+            }
+            _mm_sfence();
+#elif defined(__AVX__)
+            #pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < n; i += 4)
+            {
+                const __m256d v = _mm256_add_pd
+                (
+                    _mm256_load_pd(b + i), _mm256_mul_pd(_mm256_set1_pd(3.0), _mm256_load_pd(c + i))
+                );
+                _mm256_stream_pd(a + i, v);
+            }
+            _mm_sfence();
+#else
+            #pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + 3.0*c[i];
+#endif
+        }
+        else
+        {
+            #pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + 3.0*c[i];
+        }
         const double t = seconds(t0, Clock::now());
         if (r > 0) bw.push_back(3.0*8.0*n/t/1e9);
     }
@@ -104,15 +143,20 @@ int main(int argc, char* argv[])
     for (const int nt : threads)
     {
         omp_set_num_threads(nt);
-        const double bw = triad(reps);
-        std::printf("triad threads %d GBs %.2f rooflineMLUPS %.1f\n", nt, bw, bw*1e3/bytes);
+        const double plain = triad(reps, false);
+        const double bw = triad(reps, true);
+        std::printf
+        (
+            "triad threads %d GBs %.2f streamingGBs %.2f rooflineMLUPS %.1f\n",
+            nt, plain, bw, bw*1e3/bytes
+        );
         std::fflush(stdout);
         for (const int n : sizes)
         for (const char* model : {"BGK", "TRT"})
         {
             const Result r = lbm(n, model, reps);
             // the triad again right after, the machine is shared
-            const double bw2 = triad(std::max(1, reps/2));
+            const double bw2 = triad(std::max(1, reps/2), true);
             const double roof = 0.5*(bw + bw2)*1e3/bytes;
             std::printf
             (

@@ -44,16 +44,18 @@ def machine():
 lbm = rows("lbm.txt")
 t = ["<!-- tables -->",
      f"Measured {datetime.date.today()} on {machine()}.",
-     "Medians of the repetitions; the triad is measured in the same run (before, and",
-     "again after each lattice size: the roofline uses their mean).", ""]
+     "Medians of the repetitions. The roofline is the triad with streaming stores",
+     "(as the kernel writes; STREAM's plain-store triad also reads every written",
+     "line), measured in the same run before and again after each lattice size.", ""]
 t += ["### Lattice (`rbcBenchLbm`)", "",
-      "| threads | triad GB/s | n³ | model | kernel MLUPS | solver MLUPS | roofline MLUPS | kernel / roofline | solver / roofline |",
-      "|---|---|---|---|---|---|---|---|---|"]
+      "| threads | triad GB/s (plain stores) | triad GB/s (streaming stores) | n³ | model | kernel MLUPS | solver MLUPS | roofline MLUPS | kernel / roofline | solver / roofline |",
+      "|---|---|---|---|---|---|---|---|---|---|"]
 triad = {r["threads"]: r["GBs"] for r in lbm if r["kind"] == "triad"}
+triadS = {r["threads"]: r.get("streamingGBs", "") for r in lbm if r["kind"] == "triad"}
 for r in lbm:
     if r["kind"] != "lbm":
         continue
-    t.append(f"| {r['threads']} | {triad.get(r['threads'], '')} | {r['n']} | {r['model']} | "
+    t.append(f"| {r['threads']} | {triad.get(r['threads'], '')} | {triadS.get(r['threads'], '')} | {r['n']} | {r['model']} | "
              f"{r['kernelMLUPS']} | {r['solverMLUPS']} | {r['rooflineMLUPS']} | "
              f"{float(r['kernelFraction']):.0%} | {float(r['solverFraction']):.0%} |")
 mem = rows("membrane.txt")

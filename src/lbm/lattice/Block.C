@@ -23,7 +23,7 @@ Block::Block(const std::array<int, 3>& origin, const std::array<int, 3>& n)
 :
     origin_(origin),
     n_(n),
-    N_{n[0] + 2*halo, n[1] + 2*halo, n[2] + 2*halo},
+    N_{((n[0] + 2*halo + xPad + 7)/8)*8, n[1] + 2*halo, n[2] + 2*halo},
     nNodes_(paddedNodes(std::size_t(N_[0])*N_[1]*N_[2])),
     flag_(nNodes_, SOLID),
     boundaryId_(nNodes_, -1),

@@ -65,6 +65,11 @@ public:
 
     static constexpr int halo = 1;
 
+    //- Unused nodes before the low x halo of every row, so that node
+    //  i = 0 of each row starts a cache line (the kernel's vectors are then
+    //  all aligned; rows are padded to a multiple of 8 nodes)
+    static constexpr int xPad = 7;
+
 private:
 
     std::array<int, 3> origin_;   //!< global index of first interior node
@@ -108,13 +113,13 @@ public:
         {
             return
                 (std::size_t(k + halo)*N_[1] + std::size_t(j + halo))*N_[0]
-              + std::size_t(i + halo);
+              + std::size_t(i + halo + xPad);
         }
 
         //- Local coordinates from node index
         std::array<int, 3> coords(std::size_t idx) const
         {
-            const int i = int(idx % N_[0]);
+            const int i = int(idx % N_[0]) - xPad;
             const int j = int((idx/N_[0]) % N_[1]);
             const int k = int(idx/(std::size_t(N_[0])*N_[1]));
             return {i - halo, j - halo, k - halo};
