@@ -2,12 +2,11 @@
 # badCellInput.sh <kind> <case> <work dir>: break the cells of a copy of a
 # case (sphereDrag) in one way and check that rbcLbmFoam stops with a
 # non-zero status and a clear message naming the problem
-[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+source "$(dirname "$0")/caseCopy.sh" || exit 1
 kind=$1; src=$2; work=$3
 # shellcheck source=expectFatal.sh
 source "$(dirname "$0")/expectFatal.sh"
-rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
-cd "$work" || exit 1
+case_copy "$src" "$work"
 ./Allclean > /dev/null 2>&1
 set_entry() { foamDictionary -entry "$2" -set "$3" "$1" > /dev/null || exit 1; }
 foamDictionary -entry endTime -set 1e-7 system/controlDict > /dev/null

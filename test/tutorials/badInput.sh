@@ -2,13 +2,11 @@
 # badInput.sh <kind> <case> <work dir>: break a copy of a case in one way
 # and check that rbcLbmFoam stops with a non-zero status and a clear
 # message (never a crash, a hang or a silent NaN)
-# the project environment (OpenFOAM tools, rbcLbmFoam), also outside ./Alltest
-[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+source "$(dirname "$0")/caseCopy.sh" || exit 1
 kind=$1; src=$2; work=$3
 # shellcheck source=expectFatal.sh
 source "$(dirname "$0")/expectFatal.sh"
-rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
-cd "$work" || exit 1
+case_copy "$src" "$work"
 rm -rf [0-9]*.[0-9]* pimpleFoam log.*
 set_entry() { foamDictionary -entry "$2" -set "$3" "$1" > /dev/null || exit 1; }
 

@@ -5,11 +5,10 @@
 # its front cap may enter the mouth, 0.76 um for a rigid sphere), it comes
 # to rest (below 2% of the 5 mm/s inlet velocity), its volume holds within
 # 1%, and no point enters a wall at any step
-[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
 src=$1; work=$2
-rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
-cd "$work"
+case_copy "$src" "$work"
 ./Allclean > /dev/null
 cat > constant/cellTypes/bead <<'TYPE'
 FoamFile { version 2.0; format ascii; class dictionary; object bead; }

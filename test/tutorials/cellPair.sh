@@ -9,11 +9,10 @@
 # apart (50 nm). Released, they separate: the closest approach grows by
 # 10% or more (the repulsion and the cells' elastic recoil; nothing acts
 # beyond the cutoff in fluid at rest, so they stop within it).
-[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
 src=$1; work=$2
-rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
-cd "$work"
+case_copy "$src" "$work"
 ./Allclean > /dev/null
 cat > constant/cellProperties <<'CELLS'
 FoamFile { version 2.0; format ascii; class dictionary; object cellProperties; }

@@ -2,7 +2,7 @@
 # postRow.sh <tutorials dir> <work dir>: the postRow tutorial (it takes its
 # case files from ../micropost, so both are copied), then its output read
 # by foamToVTK
-[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
 tut=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"

@@ -2,11 +2,10 @@
 # rbcConstriction.sh <tutorial dir> <work dir>: a red cell through a 4 um
 # gap (thicker than the cell's 2.5 um, narrower than its 7.8 um diameter):
 # it must pass, keep its volume within 2%, and no point may enter a wall
-[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
 src=$1; work=$2
-rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
-cd "$work"
+case_copy "$src" "$work"
 ./Allclean > /dev/null
 ./Allrun
 grep -q "^passed 1" postProcessing/passage.summary || { echo "the cell did not pass"; exit 1; }

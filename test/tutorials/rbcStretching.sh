@@ -2,11 +2,10 @@
 # rbcStretching.sh <tutorial dir> <work dir>: the stretching tutorial (its
 # Allrun fails unless rbcStretch -check and rbcCalibrate -check pass), then
 # the outputs a user opens
-[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
 src=$1; work=$2
-rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
-cd "$work"
+case_copy "$src" "$work"
 ./Allclean > /dev/null
 ./Allrun
 for f in postProcessing/stretching/membrane.dat postProcessing/stretching/fluid.dat \

@@ -1,12 +1,10 @@
 #!/bin/bash
 # runTutorial.sh <tutorial dir> <work dir>: run a tutorial's Allrun on a
 # copy and check that its results open with foamToVTK
-# the project environment (OpenFOAM tools, rbcLbmFoam), also outside ./Alltest
-[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
 src=$1; work=$2
-rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
-cd "$work"
+case_copy "$src" "$work"
 ./Allrun
 last=$(foamListTimes -latestTime 2>/dev/null | tail -1)
 [ -n "$last" ] && [ -f "$last/U" ] && [ -f "$last/p" ] \

@@ -2,11 +2,10 @@
 # sphereDrag.sh <tutorial dir> <work dir>: the sphereDrag tutorial (its
 # Allrun fails unless rbcDragCalibrate -check passes), then the outputs a
 # user opens: the membrane series and the Table 1 analogue with 7 shapes
-[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
 src=$1; work=$2
-rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$src" "$work"
-cd "$work"
+case_copy "$src" "$work"
 ./Allclean > /dev/null
 ./Allrun
 n=$(grep -c 'DataSet' membranes.pvd)

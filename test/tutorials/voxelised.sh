@@ -4,7 +4,7 @@
 # latticeSpacing 1 um gives the same lattice as the uniform 48 x 16 x 16
 # mesh: the same fluid nodes and boundary links, and its cells
 # (interpolated at their centres) the same bulk velocity within 1%.
-[ -n "${RBC_PROJECT_DIR:-}" ] || source "$(dirname "$0")/../../etc/bashrc" || exit 1
+source "$(dirname "$0")/caseCopy.sh" || exit 1
 src=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
 for v in uniform graded

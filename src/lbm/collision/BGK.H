@@ -21,6 +21,8 @@ namespace lbm
 {
 
 class BGK
+:
+    public InPlaceCollision<BGK>
 {
     double omega_;
 
@@ -31,22 +33,12 @@ public:
         omega_(1.0/CollisionModel::option(o, "tau"))
     {}
 
-    //- T: double, or a vector of doubles (the kernel's SIMD lanes)
-    template<class T>
-    inline void collide
-    (
-        T* f,
-        const T rho,
-        const T* u,
-        const T* F
-    ) const
-    {
-        collide(f, rho, u, F, [f](const int q, const T& v) { f[q] = v; });
-    }
+    //- In place: collide(f, rho, u, F) (InPlaceCollision)
+    using InPlaceCollision<BGK>::collide;
 
-    //- The same, handing each post-collision population to out(q, value)
-    //  as soon as it is final (the kernel stores it at once, which keeps
-    //  fewer values live)
+    //- Each post-collision population handed to out(q, value) as soon as
+    //  it is final (the kernel stores it at once, which keeps fewer values
+    //  live); T: double or a vector of doubles
     template<class T, class Out>
     inline void collide
     (

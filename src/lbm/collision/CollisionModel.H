@@ -105,6 +105,25 @@ public:
         static double option(const Options& opts, const std::string& key);
 };
 
+//- In-place form of a model's collision, for the models (BGK, TRT) that
+//  define collide(f, rho, u, F, out) handing each post-collision
+//  population to out(q, value): collide(f, rho, u, F) overwrites f.
+//  T: double, or a vector of doubles (the kernel's SIMD lanes).
+template<class Model>
+struct InPlaceCollision
+{
+    template<class T>
+    inline void collide(T* f, const T rho, const T* u, const T* F) const
+    {
+        static_cast<const Model&>(*this).collide
+        (
+            static_cast<const T*>(f), rho, u, F,
+            [f](const int q, const T& v) { f[q] = v; }
+        );
+    }
+};
+
+
 } // End namespace lbm
 } // End namespace rbc
 

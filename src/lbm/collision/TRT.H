@@ -27,6 +27,8 @@ namespace lbm
 {
 
 class TRT
+:
+    public InPlaceCollision<TRT>
 {
     double omegaP_;
     double omegaM_;
@@ -52,22 +54,12 @@ public:
     double omegaPlus() const { return omegaP_; }
     double omegaMinus() const { return omegaM_; }
 
-    //- T: double, or a vector of doubles (the kernel's SIMD lanes)
-    template<class T>
-    inline void collide
-    (
-        T* f,
-        const T rho,
-        const T* u,
-        const T* F
-    ) const
-    {
-        collide(f, rho, u, F, [f](const int q, const T& v) { f[q] = v; });
-    }
+    //- In place: collide(f, rho, u, F) (InPlaceCollision)
+    using InPlaceCollision<TRT>::collide;
 
-    //- The same, handing each post-collision population to out(q, value)
-    //  as soon as it is final (the kernel stores it at once, which keeps
-    //  fewer values live)
+    //- Each post-collision population handed to out(q, value) as soon as
+    //  it is final (the kernel stores it at once, which keeps fewer values
+    //  live); T: double or a vector of doubles
     template<class T, class Out>
     inline void collide
     (
