@@ -100,11 +100,25 @@ void Lattice::buildHaloCopies()
             }
             if (!hc)
             {
-                haloCopies_.push_back(HaloCopy{bi, sb, {}, {}});
+                haloCopies_.push_back(HaloCopy{bi, sb, {}, {}, {}, {}});
                 hc = &haloCopies_.back();
             }
             hc->dst.push_back(B.index(i, j, k));
             hc->src.push_back(sidx);
+            for (int q = 0; q < D3Q19::Q; ++q)
+            {
+                if
+                (
+                   !B.isHalo
+                    (
+                        i + D3Q19::cx[q], j + D3Q19::cy[q], k + D3Q19::cz[q]
+                    )
+                )
+                {
+                    hc->dstQ[q].push_back(B.index(i, j, k));
+                    hc->srcQ[q].push_back(sidx);
+                }
+            }
         }
     }
 }
@@ -178,14 +192,19 @@ void Lattice::exchangeHalos()
         const std::size_t nd = D.nNodes();
         const std::size_t ns = S.nNodes();
         const std::size_t m = c.dst.size();
-        #pragma omp parallel for schedule(static) if(m > 4096)
-        for (int q = 0; q < D3Q19::Q; ++q)
+        // Only the populations an interior node pulls (the others are
+        // never read: halo nodes are not collided)
+        #pragma omp parallel for schedule(dynamic) if(m > 4096)
+        for (int q = 1; q < D3Q19::Q; ++q)
         {
             double* d = fd + q*nd;
             const double* s = fs + q*ns;
-            for (std::size_t p = 0; p < m; ++p)
+            const std::size_t* dq = c.dstQ[q].data();
+            const std::size_t* sq = c.srcQ[q].data();
+            const std::size_t mq = c.dstQ[q].size();
+            for (std::size_t p = 0; p < mq; ++p)
             {
-                d[c.dst[p]] = s[c.src[p]];
+                d[dq[p]] = s[sq[p]];
             }
         }
         if (D.hasForce() && S.hasForce())

@@ -37,6 +37,11 @@ public:
         int srcBlock;
         std::vector<std::size_t> dst;
         std::vector<std::size_t> src;
+        //- Per direction, the (dst, src) pairs whose population q is
+        //  pulled by an interior node (dst + e_q inside the block): 5 of
+        //  the 19 on a face, fewer on edges and corners
+        std::array<std::vector<std::size_t>, D3Q19::Q> dstQ;
+        std::array<std::vector<std::size_t>, D3Q19::Q> srcQ;
     };
 
 private:

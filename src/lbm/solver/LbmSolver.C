@@ -111,6 +111,17 @@ std::size_t LbmSolver::buildLinks()
                         if (flag[z] == FLUID) { source = z; break; }
                     }
                 }
+                // A source in the periodic halo: its image inside (the
+                // halo exchange copies only the populations the kernel
+                // pulls, the boundaries read all of the source's)
+                const auto cs = B.coords(source);
+                if (B.isHalo(cs[0], cs[1], cs[2]))
+                {
+                    const auto o = B.origin();
+                    const auto w =
+                        lattice_.wrap({o[0] + cs[0], o[1] + cs[1], o[2] + cs[2]});
+                    source = B.index(w[0] - o[0], w[1] - o[1], w[2] - o[2]);
+                }
             }
             boundaries_[bid]->addLink(x, q, valueNode, source);
             ++nLinks;
