@@ -5,7 +5,7 @@
 
 Everything between '<!-- tables -->' and '<!-- end tables -->' is replaced;
 the rest of the file (what was tried, what did not work) is kept."""
-import os, platform, subprocess, sys, datetime
+import os, platform, statistics, subprocess, sys, datetime
 
 res, md = sys.argv[1], sys.argv[2]
 
@@ -71,7 +71,11 @@ t += ["", "### Cases (`rbcLbmFoam`)", "",
 for r in case:
     name = r.get("case", "")
     if "MLUPS" in r:
-        t.append(f"| walled duct 96³ | {r['threads']} | {float(r['MLUPS']):.1f} MLUPS (solver log) |")
+        roof = [float(x["rooflineMLUPS"]) for x in lbm
+                if x["kind"] == "triad" and x["threads"] == r["threads"]]
+        frac = f", {float(r['MLUPS'])/statistics.median(roof):.0%} of the roofline" if roof else ""
+        t.append(f"| walled duct 96³, {r.get('write', 'ascii')} write | {r['threads']} | "
+                 f"{float(r['MLUPS']):.1f} MLUPS (solver log){frac} |")
     else:
         t.append(f"| rbcConstriction (4 µm gap, {r.get('steps')} steps) | {r['threads']} | "
                  f"{r.get('stepsPerSecond')} steps/s, {r.get('clockTime')} s to solution |")

@@ -36,6 +36,21 @@ void BoundaryCondition::addLink
 }
 
 
+void BoundaryCondition::fillCopies(Block& b) const
+{
+    double* f = b.f();
+    const std::size_t* from = copyFrom_.data();
+    const std::size_t* to = copyTo_.data();
+    const double* add = copyAdd_.data();
+    const long n = long(copyTo_.size());
+    #pragma omp parallel for schedule(static) if(n > 2048)
+    for (long m = 0; m < n; ++m)
+    {
+        f[to[m]] = f[from[m]] + add[m];
+    }
+}
+
+
 std::array<double, 3> BoundaryCondition::force(const Block& b) const
 {
     // Momentum exchange: per link the wall receives e_q (f*_q(x) + f_opp(y)),

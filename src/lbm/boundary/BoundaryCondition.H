@@ -34,6 +34,7 @@ SourceFiles
 
 #include "Block.H"
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <map>
@@ -78,6 +79,23 @@ protected:
     //- Changes with every change of the links (for conditions that index
     //  them)
     std::size_t linksVersion_ = 0;
+
+    // The links as flat copies f[to] = f[from] + add (population indices
+    // into the block's current copy), sorted by `to`: bounce-back kinds
+    // fill through these, streaming through memory a direction at a time
+
+        mutable std::vector<std::size_t> copyFrom_, copyTo_;
+        mutable std::vector<double> copyAdd_;
+        mutable std::size_t copiesVersion_ = std::size_t(-1);
+        mutable std::size_t copiesNodes_ = 0;
+
+    //- (Re)build the copies if the links or the block changed; add(link)
+    //  is the term added to the reflected population
+    template<class AddFn>
+    void buildCopies(const Block& b, AddFn add) const;
+
+    //- f[to] = f[from] + add over the copies
+    void fillCopies(Block& b) const;
 
 public:
 
@@ -149,6 +167,38 @@ void nodeMoments
     double& rho,
     std::array<double, 3>& u
 );
+
+template<class AddFn>
+void BoundaryCondition::buildCopies(const Block& b, AddFn add) const
+{
+    const std::size_t nn = b.nNodes();
+    if (copiesVersion_ == linksVersion_ && copiesNodes_ == nn) return;
+    const std::size_t n = links_.size();
+    std::vector<std::size_t> order(n), to(n);
+    for (std::size_t m = 0; m < n; ++m)
+    {
+        const BoundaryLink& l = links_[m];
+        order[m] = m;
+        to[m] = D3Q19::opp[l.q]*nn + l.node + b.offset(l.q);
+    }
+    std::sort
+    (
+        order.begin(), order.end(),
+        [&](std::size_t a, std::size_t c) { return to[a] < to[c]; }
+    );
+    copyFrom_.resize(n);
+    copyTo_.resize(n);
+    copyAdd_.resize(n);
+    for (std::size_t m = 0; m < n; ++m)
+    {
+        const BoundaryLink& l = links_[order[m]];
+        copyFrom_[m] = l.q*nn + l.node;
+        copyTo_[m] = to[order[m]];
+        copyAdd_[m] = add(l);
+    }
+    copiesVersion_ = linksVersion_;
+    copiesNodes_ = nn;
+}
 
 } // End namespace lbm
 } // End namespace rbc

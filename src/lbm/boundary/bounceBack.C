@@ -25,16 +25,8 @@ public:
 
     void fill(Block& b, const std::array<double, 3>&) const override
     {
-        const std::size_t nn = b.nNodes();
-        double* f = b.f();
-        const long n = long(links_.size());
-        #pragma omp parallel for schedule(static)
-        for (long m = 0; m < n; ++m)
-        {
-            const BoundaryLink& l = links_[m];
-            const std::size_t y = l.node + b.offset(l.q);
-            f[D3Q19::opp[l.q]*nn + y] = f[l.q*nn + l.node];
-        }
+        buildCopies(b, [](const BoundaryLink&) { return 0.0; });
+        fillCopies(b);
     }
 };
 

@@ -17,6 +17,7 @@ Description
 \*---------------------------------------------------------------------------*/
 #include "BoundaryCondition.H"
 
+#include <algorithm>
 #include <unordered_map>
 
 namespace rbc
@@ -33,6 +34,7 @@ class pressureNonEquilibrium : public BoundaryCondition
         mutable std::vector<std::size_t> sources_;
         mutable std::vector<int> linkSource_;
         mutable std::vector<std::array<double, 4>> moments_;
+        mutable std::vector<std::size_t> order_;
         mutable std::size_t indexedVersion_ = std::size_t(-1);
 
     void indexSources() const
@@ -47,6 +49,19 @@ class pressureNonEquilibrium : public BoundaryCondition
             linkSource_[m] = it.first->second;
         }
         moments_.resize(sources_.size());
+        // Links in direction order (constant strides again, see fill)
+        order_.resize(links_.size());
+        for (std::size_t m = 0; m < links_.size(); ++m) order_[m] = m;
+        std::sort
+        (
+            order_.begin(), order_.end(),
+            [this](std::size_t a, std::size_t c)
+            {
+                return
+                    links_[a].q < links_[c].q
+                 || (links_[a].q == links_[c].q && links_[a].node < links_[c].node);
+            }
+        );
         indexedVersion_ = linksVersion_;
     }
 
@@ -65,20 +80,55 @@ public:
         double* f = b.f();
         if (indexedVersion_ != linksVersion_) indexSources();
 
+        // The moments (as nodeMoments) a direction at a time: the sources
+        // of a plane normal to x lie a row apart in every direction's
+        // array, a constant stride that the prefetchers follow, where the
+        // 19 arrays of one node at a time are 19 cache misses
         const long ns = long(sources_.size());
-        #pragma omp parallel for schedule(static)
-        for (long s = 0; s < ns; ++s)
+        const double* force = b.hasForce() ? b.force().data() : nullptr;
+        // One region; each thread keeps the same static share of the
+        // sources in every loop (same count, same schedule), so the loops
+        // need no barrier between them
+        std::array<double, 4>* mom = moments_.data();
+        const std::size_t* src = sources_.data();
+        #pragma omp parallel
         {
-            double rho;
-            std::array<double, 3> u;
-            nodeMoments(b, sources_[s], g, rho, u);
-            moments_[s] = {rho, u[0], u[1], u[2]};
+            #pragma omp for schedule(static) nowait
+            for (long s = 0; s < ns; ++s)
+            {
+                mom[s] = {0, 0, 0, 0};
+            }
+            for (int q = 0; q < L::Q; ++q)
+            {
+                const double* fq = f + q*nn;
+                const double cx = L::cx[q], cy = L::cy[q], cz = L::cz[q];
+                #pragma omp for schedule(static) nowait
+                for (long s = 0; s < ns; ++s)
+                {
+                    const double v = fq[src[s]];
+                    mom[s][0] += v;
+                    mom[s][1] += cx*v;
+                    mom[s][2] += cy*v;
+                    mom[s][3] += cz*v;
+                }
+            }
+            #pragma omp for schedule(static)
+            for (long s = 0; s < ns; ++s)
+            {
+                for (int a = 0; a < 3; ++a)
+                {
+                    const double F =
+                        g[a] + (force ? force[a*nn + src[s]] : 0.0);
+                    mom[s][1 + a] = (mom[s][1 + a] - 0.5*F)/mom[s][0];
+                }
+            }
         }
 
         const long n = long(links_.size());
         #pragma omp parallel for schedule(static)
-        for (long m = 0; m < n; ++m)
+        for (long k = 0; k < n; ++k)
         {
+            const std::size_t m = order_[k];
             const BoundaryLink& l = links_[m];
             const int o = L::opp[l.q];
             const std::array<double, 4>& mo = moments_[linkSource_[m]];

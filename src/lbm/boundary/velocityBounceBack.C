@@ -29,19 +29,19 @@ public:
     void fill(Block& b, const std::array<double, 3>&) const override
     {
         using L = D3Q19;
-        const std::size_t nn = b.nNodes();
-        double* f = b.f();
-        const long n = long(links_.size());
-        #pragma omp parallel for schedule(static)
-        for (long m = 0; m < n; ++m)
-        {
-            const BoundaryLink& l = links_[m];
-            const int q = l.q;
-            const std::size_t y = l.node + b.offset(q);
-            const double eu =
-                L::cx[q]*l.value[0] + L::cy[q]*l.value[1] + L::cz[q]*l.value[2];
-            f[L::opp[q]*nn + y] = f[q*nn + l.node] - 6.0*L::w[q]*eu;
-        }
+        buildCopies
+        (
+            b,
+            [](const BoundaryLink& l)
+            {
+                const int q = l.q;
+                const double eu =
+                    L::cx[q]*l.value[0] + L::cy[q]*l.value[1]
+                  + L::cz[q]*l.value[2];
+                return -6.0*L::w[q]*eu;
+            }
+        );
+        fillCopies(b);
     }
 };
 

@@ -27,6 +27,9 @@ Description
 #include <vector>
 #include <cstdlib>
 #include <new>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace rbc
 {
@@ -49,9 +52,17 @@ struct AlignedAllocator
     template<class U> AlignedAllocator(const AlignedAllocator<U>&) {}
     T* allocate(std::size_t n)
     {
-        const std::size_t bytes = ((n*sizeof(T) + 63)/64)*64;
-        void* p = std::aligned_alloc(64, bytes);
+        // Large arrays on 2 MiB boundaries and, on Linux, marked for
+        // transparent huge pages: the kernel's 19 streams and the
+        // boundaries' strided accesses then miss the TLB far less
+        constexpr std::size_t huge = std::size_t(2) << 20;
+        const std::size_t align = n*sizeof(T) >= 2*huge ? huge : 64;
+        const std::size_t bytes = ((n*sizeof(T) + align - 1)/align)*align;
+        void* p = std::aligned_alloc(align, bytes);
         if (!p) throw std::bad_alloc();
+        #ifdef MADV_HUGEPAGE
+        if (align == huge) madvise(p, bytes, MADV_HUGEPAGE);
+        #endif
         return static_cast<T*>(p);
     }
     void deallocate(T* p, std::size_t) { std::free(p); }

@@ -1,6 +1,8 @@
 #include "LbmSolver.H"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -220,6 +222,85 @@ LbmSolver::Health LbmSolver::checkHealth
     Health h{true, std::numeric_limits<double>::max(), 0, 0, {0, 0, 0}, ""};
     const Block& B = lattice_.blocks()[0];
     const auto& n = B.n();
+
+    // Fast pass, a row at a time (vectorised over the row, rows shared by
+    // the threads): the density range and the largest |u|^2, plus a sum
+    // that is not finite if any node is not. Only a failing lattice goes
+    // on to the serial pass below, which names the first bad node.
+    {
+        using L = D3Q19;
+        const std::size_t nn = B.nNodes();
+        const double* f = B.f();
+        const double* force = B.hasForce() ? B.force().data() : nullptr;
+        const std::uint8_t* flag = B.flags().data();
+        const int nx = n[0];
+        const long nRows = long(n[1])*n[2];
+        double rhoMin = std::numeric_limits<double>::max();
+        double rhoMax = -rhoMin, u2Max = 0, sum = 0;
+        #pragma omp parallel reduction(min: rhoMin) \
+            reduction(max: rhoMax, u2Max) reduction(+: sum)
+        {
+            std::vector<double> r(nx), mx(nx), my(nx), mz(nx);
+            #pragma omp for schedule(static)
+            for (long row = 0; row < nRows; ++row)
+            {
+                const std::size_t x0 =
+                    B.index(0, int(row % n[1]), int(row/n[1]));
+                for (int i = 0; i < nx; ++i)
+                {
+                    r[i] = f[x0 + i];
+                    mx[i] = -0.5*g_[0];
+                    my[i] = -0.5*g_[1];
+                    mz[i] = -0.5*g_[2];
+                }
+                if (force)
+                {
+                    for (int i = 0; i < nx; ++i)
+                    {
+                        mx[i] -= 0.5*force[x0 + i];
+                        my[i] -= 0.5*force[nn + x0 + i];
+                        mz[i] -= 0.5*force[2*nn + x0 + i];
+                    }
+                }
+                for (int q = 1; q < L::Q; ++q)
+                {
+                    const double* fq = f + q*nn + x0;
+                    const double cx = L::cx[q], cy = L::cy[q], cz = L::cz[q];
+                    #pragma omp simd
+                    for (int i = 0; i < nx; ++i)
+                    {
+                        r[i] += fq[i];
+                        mx[i] += cx*fq[i];
+                        my[i] += cy*fq[i];
+                        mz[i] += cz*fq[i];
+                    }
+                }
+                for (int i = 0; i < nx; ++i)
+                {
+                    if (flag[x0 + i] != FLUID) continue;
+                    const double u2 =
+                        (mx[i]*mx[i] + my[i]*my[i] + mz[i]*mz[i])/(r[i]*r[i]);
+                    sum += r[i] + u2;
+                    rhoMin = std::min(rhoMin, r[i]);
+                    rhoMax = std::max(rhoMax, r[i]);
+                    u2Max = std::max(u2Max, u2);
+                }
+            }
+        }
+        if
+        (
+            std::isfinite(sum)
+         && rhoMin >= rhoLow && rhoMax <= rhoHigh
+         && u2Max <= uLimit*uLimit
+        )
+        {
+            h.rhoMin = rhoMin;
+            h.rhoMax = rhoMax;
+            h.uMax = std::sqrt(u2Max);
+            return h;
+        }
+    }
+
     for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
     for (int i = 0; i < n[0]; ++i)

@@ -530,7 +530,10 @@ void Foam::lbmFluid::updateFields()
     checkHealth();
     vectorField& U = U_.primitiveFieldRef();
     scalarField& p = p_.primitiveFieldRef();
-    forAll(U, celli)
+    (void)mesh_.C();    // built here, not by the threads below
+    const label nCells = U.size();
+    #pragma omp parallel for schedule(static)
+    for (label celli = 0; celli < nCells; ++celli)
     {
         scalar rho;
         vector u;
@@ -550,6 +553,7 @@ void Foam::lbmFluid::report(bool force)
     const scalar since =
         std::chrono::duration<scalar>(now - lastReport_).count();
     if (!force && since < reportInterval_) return;
+    if (steps_ == stepsAtLastReport_) return;  // nothing new since the last
 
     const scalar rate = (steps_ - stepsAtLastReport_)/max(since, SMALL);
     const scalar mlups = rate*lmesh_.lattice().nFluid()/1e6;
