@@ -4,12 +4,14 @@
 //   rbcBenchLbm [sizes...]      (default 64 128 256; cubes, periodic)
 //   env: RBC_BENCH_REPS (default 5), RBC_BENCH_THREADS ("1 2")
 //
-// For each thread count: the triad bandwidth (median of the repetitions,
+// First the validation error of each storage (Poiseuille, below). For
+// each thread count: the triad bandwidth (median of the repetitions,
 // 24 bytes per element as STREAM counts it; with plain stores, and with
 // streaming stores as the kernel's: the roofline), then for each size and
 // collision model the median MLUPS of the kernel alone and of the whole
-// solver step (halo exchange included), and the fraction of the roofline
-// bandwidth/bytesPerUpdate. Lines are "key value" pairs for bench/run.
+// solver step (halo exchange included), in double and single storage,
+// and the fraction of the roofline bandwidth/bytesPerUpdate (304 bytes in
+// double, 152 in single). Lines are "key value" pairs for bench/run.
 #include "Lattice.H"
 #include "LbmSolver.H"
 
@@ -19,6 +21,7 @@
 #endif
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -95,9 +98,9 @@ double triad(int reps, bool streaming)
 
 struct Result { double kernel, solver; };
 
-Result lbm(int n, const std::string& model, int reps)
+Result lbm(int n, const std::string& model, int reps, Storage storage)
 {
-    Lattice lat({n, n, n}, {true, true, true});
+    Lattice lat({n, n, n}, {true, true, true}, storage);
     LbmSolver s(lat, CollisionModel::New(model, {{"tau", 0.8}}));
     lat.setAllFluid();
     lat.finaliseGeometry();
@@ -128,6 +131,45 @@ Result lbm(int n, const std::string& model, int reps)
     return {median(k), median(w)};
 }
 
+
+// The validation error of a storage: body-force plane Poiseuille flow
+// between halfway bounce-back walls, H = 32, TRT with the magic 3/16
+// (exact in double), u_max 0.01, 40000 steps (40 diffusion times
+// H^2/(pi^2 nu)): relative L2 error against the parabola
+double poiseuilleL2(Storage storage)
+{
+    const int H = 32;
+    Lattice lat({1, H, 1}, {true, false, true}, storage);
+    const double tau = 0.8, nu = (tau - 0.5)/3.0;
+    LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", tau}, {"magic", 3.0/16.0}}));
+    const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
+    for (int k = -1; k <= 1; ++k)
+    for (int j = -1; j <= H; ++j)
+    for (int i = -1; i <= 1; ++i)
+    {
+        const bool fluid = j >= 0 && j < H;
+        lat.setFlag(i, j, k, fluid ? FLUID : SOLID);
+        if (!fluid) lat.setBoundaryId(i, j, k, wall);
+    }
+    lat.finaliseGeometry();
+    lat.initialise(1.0, {0, 0, 0});
+    s.buildLinks();
+    const double g = 8.0*nu*0.01/(H*H);
+    s.setBodyForce({g, 0, 0});
+    for (int t = 0; t < 40000; ++t) s.step();
+    double e = 0, n = 0;
+    for (int j = 0; j < H; ++j)
+    {
+        double rho;
+        std::array<double, 3> u;
+        s.moments(0, j, 0, rho, u);
+        const double y = j + 0.5, ua = g*y*(H - y)/(2.0*nu);
+        e += (u[0] - ua)*(u[0] - ua);
+        n += ua*ua;
+    }
+    return std::sqrt(e/n);
+}
+
 }
 
 int main(int argc, char* argv[])
@@ -137,9 +179,20 @@ int main(int argc, char* argv[])
     if (sizes.empty()) sizes = {64, 128, 256};
     const int reps = repetitions();
     const std::vector<int> threads = threadCounts();
-    const double bytes = 2.0*19*sizeof(double);     // read + write per update
+    const Storage storages[2] = {Storage::Double, Storage::Single};
+    const char* storageName[2] = {"double", "single"};
+    // read + write per update
+    const double bytesOf[2] = {2.0*19*sizeof(double), 2.0*19*sizeof(float)};
 
-    std::printf("# rbcBenchLbm: reps %d, bytes per update %.0f (double)\n", reps, bytes);
+    std::printf("# rbcBenchLbm: reps %d, bytes per update %.0f (double), %.0f (single)\n",
+                reps, bytesOf[0], bytesOf[1]);
+    // what the single storage costs in accuracy, next to its speed
+    for (int p = 0; p < 2; ++p)
+    {
+        std::printf("validation precision %s poiseuilleL2 %.3e\n",
+                    storageName[p], poiseuilleL2(storages[p]));
+    }
+    std::fflush(stdout);
     for (const int nt : threads)
     {
         omp_set_num_threads(nt);
@@ -148,22 +201,24 @@ int main(int argc, char* argv[])
         std::printf
         (
             "triad threads %d GBs %.2f streamingGBs %.2f rooflineMLUPS %.1f\n",
-            nt, plain, bw, bw*1e3/bytes
+            nt, plain, bw, bw*1e3/bytesOf[0]
         );
         std::fflush(stdout);
+        for (int p = 0; p < 2; ++p)
         for (const int n : sizes)
         for (const char* model : {"BGK", "TRT"})
         {
-            const Result r = lbm(n, model, reps);
+            const Result r = lbm(n, model, reps, storages[p]);
             // the triad again right after, the machine is shared
             const double bw2 = triad(std::max(1, reps/2), true);
-            const double roof = 0.5*(bw + bw2)*1e3/bytes;
+            const double roof = 0.5*(bw + bw2)*1e3/bytesOf[p];
             std::printf
             (
-                "lbm threads %d n %d model %s precision double kernelMLUPS %.1f"
+                "lbm threads %d n %d model %s precision %s kernelMLUPS %.1f"
                 " solverMLUPS %.1f rooflineMLUPS %.1f kernelFraction %.3f"
                 " solverFraction %.3f\n",
-                nt, n, model, r.kernel, r.solver, roof, r.kernel/roof, r.solver/roof
+                nt, n, model, storageName[p], r.kernel, r.solver, roof,
+                r.kernel/roof, r.solver/roof
             );
             std::fflush(stdout);
         }

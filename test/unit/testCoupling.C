@@ -51,8 +51,10 @@ void setVelocityField
             const Vec3 v = u(i + L::cx[q], j + L::cy[q], k + L::cz[q]);
             const double uu = v.squaredNorm();
             const double eu = L::cx[q]*v[0] + L::cy[q]*v[1] + L::cz[q]*v[2];
-            B.f()[q*B.nNodes() + B.index(i, j, k)] =
-                L::w[q]*(1 + 3*eu + 4.5*eu*eu - 1.5*uu);
+            B.populations<double>().set
+            (
+                q, B.index(i, j, k), L::w[q]*(1 + 3*eu + 4.5*eu*eu - 1.5*uu)
+            );
         }
     }
 }

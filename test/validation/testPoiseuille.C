@@ -20,9 +20,16 @@ struct Result
     long steps;
 };
 
-Result poiseuille(const std::string& model, double tau, double magic, int H)
+Result poiseuille
+(
+    const std::string& model,
+    double tau,
+    double magic,
+    int H,
+    Storage storage = Storage::Double
+)
 {
-    Lattice lat({1, H, 1}, {true, false, true});
+    Lattice lat({1, H, 1}, {true, false, true}, storage);
     Options o{{"tau", tau}};
     if (model == "TRT") o["magic"] = magic;
     LbmSolver s(lat, CollisionModel::New(model, o));
@@ -42,7 +49,12 @@ Result poiseuille(const std::string& model, double tau, double magic, int H)
         for (int j = 0; j < H; ++j) { s.moments(0, j, 0, rho, u); su += u[0]; }
         return su;
     };
-    Result r{0, 0, runToSteady(s, sumU, 1e-12)};
+    // single storage: steady to its own rounding (7 digits of f - w)
+    Result r
+    {
+        0, 0,
+        runToSteady(s, sumU, storage == Storage::Single ? 1e-9 : 1e-12)
+    };
 
     const double Lam = (model == "TRT") ? magic : (tau - 0.5)*(tau - 0.5);
     const double us = (16.0*Lam - 3.0)*g/(24.0*nu);
@@ -108,5 +120,26 @@ TEST(Poiseuille, SecondOrderConvergence)
         std::printf("H %d -> %d: L2 %.3e -> %.3e, order %.3f\n",
                     Hs[i], Hs[i + 1], err[i], err[i + 1], order);
         EXPECT_GE(order, 1.9);
+    }
+}
+
+TEST(Poiseuille, SingleStorageCost)
+{
+    // Populations stored in single precision as f - w_q (arithmetic in
+    // double): the stored values are of the order of u and the density
+    // deviation, so each store keeps about 7 digits of them, not of w_q.
+    // In a steady state the roundings repeat at every step and act as a
+    // small systematic source over the diffusion time H^2/nu: the error
+    // grows like H^2 (measured 4.0e-6 at H 16 and 1.6e-5 at H 32 with
+    // u_max 0.01; the double error is below 1e-8). Asserted: L2 below
+    // 1e-5 (H/16)^2, 2.5 times the measured values.
+    for (int H : {16, 32})
+    {
+        const Result d = poiseuille("TRT", 0.8, 3.0/16.0, H);
+        const Result f = poiseuille("TRT", 0.8, 3.0/16.0, H, Storage::Single);
+        std::printf("TRT 3/16 tau 0.80 H %d: L2 double %.3e, single %.3e\n",
+                    H, d.l2, f.l2);
+        EXPECT_LT(d.l2, 1e-8);
+        EXPECT_LT(f.l2, 1e-5*(H/16.0)*(H/16.0));
     }
 }

@@ -2,6 +2,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace rbc
 {
@@ -38,16 +39,25 @@ void BoundaryCondition::addLink
 
 void BoundaryCondition::fillCopies(Block& b) const
 {
-    double* f = b.f();
+    // Stored values copied as they are: the stored shift w_q is the same
+    // for q and opp(q)
     const std::size_t* from = copyFrom_.data();
     const std::size_t* to = copyTo_.data();
     const double* add = copyAdd_.data();
     const long n = long(copyTo_.size());
-    #pragma omp parallel for schedule(static) if(n > 2048)
-    for (long m = 0; m < n; ++m)
-    {
-        f[to[m]] = f[from[m]] + add[m];
-    }
+    b.visit
+    (
+        [&](auto fv)
+        {
+            auto* f = fv.p;
+            using T = std::remove_pointer_t<decltype(f)>;
+            #pragma omp parallel for schedule(static) if(n > 2048)
+            for (long m = 0; m < n; ++m)
+            {
+                f[to[m]] = T(f[from[m]] + add[m]);
+            }
+        }
+    );
 }
 
 
@@ -60,18 +70,22 @@ std::array<double, 3> BoundaryCondition::force(const Block& b) const
     // (a post ending on the channel walls) it would add the reference
     // pressure times the patch's projected area.
     using L = D3Q19;
-    const std::size_t nn = b.nNodes();
-    const double* f = b.f();
     std::array<double, 3> F{0, 0, 0};
-    for (const BoundaryLink& l : links_)
-    {
-        const int q = l.q;
-        const std::size_t y = l.node + b.offset(q);
-        const double m = f[q*nn + l.node] + f[L::opp[q]*nn + y] - 2*L::w[q];
-        F[0] += L::cx[q]*m;
-        F[1] += L::cy[q]*m;
-        F[2] += L::cz[q]*m;
-    }
+    b.visit
+    (
+        [&](auto f)
+        {
+            for (const BoundaryLink& l : links_)
+            {
+                const int q = l.q;
+                const std::size_t y = l.node + b.offset(q);
+                const double m = f(q, l.node) + f(L::opp[q], y) - 2*L::w[q];
+                F[0] += L::cx[q]*m;
+                F[1] += L::cy[q]*m;
+                F[2] += L::cz[q]*m;
+            }
+        }
+    );
     return F;
 }
 
@@ -120,17 +134,22 @@ void nodeMoments
 {
     using L = D3Q19;
     const std::size_t nn = b.nNodes();
-    const double* f = b.f();
     rho = 0;
     double m[3] = {0, 0, 0};
-    for (int q = 0; q < L::Q; ++q)
-    {
-        const double fq = f[q*nn + idx];
-        rho += fq;
-        m[0] += L::cx[q]*fq;
-        m[1] += L::cy[q]*fq;
-        m[2] += L::cz[q]*fq;
-    }
+    b.visit
+    (
+        [&](auto f)
+        {
+            for (int q = 0; q < L::Q; ++q)
+            {
+                const double fq = f(q, idx);
+                rho += fq;
+                m[0] += L::cx[q]*fq;
+                m[1] += L::cy[q]*fq;
+                m[2] += L::cz[q]*fq;
+            }
+        }
+    );
     double F[3] = {g[0], g[1], g[2]};
     if (b.hasForce())
     {

@@ -75,10 +75,21 @@ public:
 
     void fill(Block& b, const std::array<double, 3>& g) const override
     {
-        using L = D3Q19;
         const std::size_t nn = b.nNodes();
-        double* f = b.f();
         if (indexedVersion_ != linksVersion_) indexSources();
+        b.visit([&](auto f) { fillWith(b, f, nn, g); });
+    }
+
+    template<class Pops>
+    void fillWith
+    (
+        Block& b,
+        const Pops& f,
+        const std::size_t nn,
+        const std::array<double, 3>& g
+    ) const
+    {
+        using L = D3Q19;
 
         // The moments (as nodeMoments) a direction at a time: the sources
         // of a plane normal to x lie a row apart in every direction's
@@ -100,12 +111,13 @@ public:
             }
             for (int q = 0; q < L::Q; ++q)
             {
-                const double* fq = f + q*nn;
+                const auto* fq = f.raw(q);
+                const double wq = L::w[q];
                 const double cx = L::cx[q], cy = L::cy[q], cz = L::cz[q];
                 #pragma omp for schedule(static) nowait
                 for (long s = 0; s < ns; ++s)
                 {
-                    const double v = fq[src[s]];
+                    const double v = fq[src[s]] + wq;
                     mom[s][0] += v;
                     mom[s][1] += cx*v;
                     mom[s][2] += cy*v;
@@ -135,9 +147,12 @@ public:
             const double rho = mo[0];
             const double rhoY = 2.0*l.value[0] - rho;
             const std::size_t y = l.node + b.offset(l.q);
-            f[o*nn + y] =
+            f.set
+            (
+                o, y,
                 L::equilibrium(o, rhoY, mo[1], mo[2], mo[3])
-              + f[o*nn + l.source] - L::equilibrium(o, rho, mo[1], mo[2], mo[3]);
+              + f(o, l.source) - L::equilibrium(o, rho, mo[1], mo[2], mo[3])
+            );
         }
     }
 };

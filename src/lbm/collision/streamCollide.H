@@ -20,6 +20,7 @@ Description
 #include <cstdint>
 #include <cstring>
 #include <algorithm>
+#include <type_traits>
 #if defined(__AVX512F__) || defined(__AVX__)
 #include <immintrin.h>
 #endif
@@ -33,12 +34,12 @@ namespace lbm
 //  of the i loop vectorised (omp simd), stores masked to fluid nodes (a
 //  solid node keeps its populations: only boundary fills write them).
 //  Solid lanes are computed with rho = 1 so that nothing traps.
-template<class Model, bool withForce>
+template<class Model, bool withForce, class T>
 inline void streamCollideRow
 (
     const Model& model,
-    const double* const* __restrict s,
-    double* const* __restrict d,
+    const T* const* __restrict s,
+    T* const* __restrict d,
     const std::uint8_t* __restrict fl,
     const double* __restrict Fx,
     const double* __restrict Fy,
@@ -54,7 +55,7 @@ inline void streamCollideRow
     {
         double f[Q];
         #pragma GCC unroll 19
-        for (int q = 0; q < Q; ++q) f[q] = s[q][i];
+        for (int q = 0; q < Q; ++q) f[q] = double(s[q][i]) + L::w[q];
 
         double F[3] = {g0, g1, g2};
         if (withForce)
@@ -88,7 +89,7 @@ inline void streamCollideRow
         if (fluid)
         {
             #pragma GCC unroll 19
-            for (int q = 0; q < Q; ++q) d[q][i] = f[q];
+            for (int q = 0; q < Q; ++q) d[q][i] = T(f[q] - L::w[q]);
         }
     }
 }
@@ -99,11 +100,16 @@ inline void streamCollideRow
 //- SIMD lanes of the build machine (GCC vector extensions) and their
 //  non-temporal store: populations are written once per step and not read
 //  again before the next, so streaming them past the cache saves the
-//  write-allocate read (a third of the traffic of an update)
+//  write-allocate read (a third of the traffic of an update). Every
+//  streaming store writes a whole cache line of one direction: 8 doubles,
+//  or in single storage 16 floats from two vectors of 8 lanes (the first
+//  half waits in a small buffer), since half-line streaming stores to 19
+//  lines at a time do not combine in the write buffers and go to memory
+//  as partial writes.
 #if defined(__AVX512F__)
 constexpr int simdWidth = 8;
 typedef double simdDouble __attribute__((vector_size(64)));
-typedef long simdMask __attribute__((vector_size(64)));
+typedef float simdFloat __attribute__((vector_size(32)));
 inline void streamStore(double* p, const simdDouble& v)
 {
     _mm512_stream_pd(p, reinterpret_cast<const __m512d&>(v));
@@ -113,16 +119,55 @@ inline void maskedStore(double* p, const simdDouble& v, const unsigned mask)
 {
     _mm512_mask_storeu_pd(p, __mmask8(mask), reinterpret_cast<const __m512d&>(v));
 }
+//- Two halves of a line of floats, streamed or (ends of a row) masked
+inline void storeLine
+(
+    float* p, const simdFloat& lo, const simdFloat& hi,
+    const bool masked, const unsigned mask
+)
+{
+    const __m512 v = _mm512_castpd_ps
+    (
+        _mm512_insertf64x4
+        (
+            _mm512_castpd256_pd512(_mm256_castps_pd(reinterpret_cast<const __m256&>(lo))),
+            _mm256_castps_pd(reinterpret_cast<const __m256&>(hi)),
+            1
+        )
+    );
+    if (masked) _mm512_mask_storeu_ps(p, __mmask16(mask), v);
+    else _mm512_stream_ps(p, v);
+}
 #define RBC_LBM_MASKED_STORE 1
 #else
 constexpr int simdWidth = 4;
 typedef double simdDouble __attribute__((vector_size(32)));
-typedef long simdMask __attribute__((vector_size(32)));
+typedef float simdFloat __attribute__((vector_size(16)));
 inline void streamStore(double* p, const simdDouble& v)
 {
     _mm256_stream_pd(p, reinterpret_cast<const __m256d&>(v));
 }
+inline void storeLine
+(
+    float* p, const simdFloat& lo, const simdFloat& hi,
+    const bool, const unsigned
+)
+{
+    _mm256_stream_ps
+    (
+        p,
+        _mm256_set_m128
+        (
+            reinterpret_cast<const __m128&>(hi), reinterpret_cast<const __m128&>(lo)
+        )
+    );
+}
 #endif
+
+//- Nodes per vector step of a row: one vector in double storage, two in
+//  single (a whole line of floats)
+template<class T>
+constexpr int lanesOf() { return std::is_same<T, float>::value ? 2*simdWidth : simdWidth; }
 
 inline simdDouble loadU(const double* p)
 {
@@ -131,22 +176,28 @@ inline simdDouble loadU(const double* p)
     return v;
 }
 
-//- simdWidth nodes from i on, d[q] + i aligned: all nodes are computed,
-//  fluid nodes stored, solid ones reset to rest equilibrium w_q (only the
-//  boundary fills write, and read, solid nodes)
-template<class Model, bool withForce, bool masked = false>
-inline void streamCollideVector
+inline simdDouble loadU(const float* p)
+{
+    simdFloat v;
+    std::memcpy(&v, p, sizeof v);
+    return __builtin_convertvector(v, simdDouble);
+}
+
+//- simdWidth nodes from i on: all nodes are computed and each stored
+//  value handed to store(q, f_q - w_q), solid lanes as the rest state 0
+//  (only the boundary fills write, and read, solid nodes)
+template<class Model, bool withForce, class T, class Store>
+inline void collideLanes
 (
     const Model& model,
-    const double* const* __restrict s,
-    double* const* __restrict d,
+    const T* const* __restrict s,
     const std::uint8_t* __restrict fl,
     const double* __restrict Fx,
     const double* __restrict Fy,
     const double* __restrict Fz,
     const double g0, const double g1, const double g2,
     const int i,
-    const unsigned mask = 0
+    Store&& store
 )
 {
     using L = D3Q19;
@@ -154,7 +205,7 @@ inline void streamCollideVector
     typedef simdDouble V;
     V f[Q];
     #pragma GCC unroll 19
-    for (int q = 0; q < Q; ++q) f[q] = loadU(s[q] + i);
+    for (int q = 0; q < Q; ++q) f[q] = loadU(s[q] + i) + L::w[q];
 
     V F[3] = {V{} + g0, V{} + g1, V{} + g2};
     if (withForce)
@@ -163,18 +214,34 @@ inline void streamCollideVector
         F[1] += loadU(Fy + i);
         F[2] += loadU(Fz + i);
     }
-    V rho = f[0], mx = V{}, my = V{}, mz = V{};
-    #pragma GCC unroll 19
-    for (int q = 1; q < Q; ++q)
+    // Moments from the sums and differences of opposite pairs (q, q+1),
+    // as balanced trees: 39 operations, at most 4 deep (a running sum
+    // over the 19 is 18 deep, and its latency, not the arithmetic, bounds
+    // the step once the populations are single)
+    static_assert
+    (
+        L::cx[1] == 1 && L::cy[3] == 1 && L::cz[5] == 1
+     && L::cx[7] == 1 && L::cy[7] == 1 && L::cx[9] == 1 && L::cy[9] == -1
+     && L::cx[11] == 1 && L::cz[11] == 1 && L::cx[13] == 1 && L::cz[13] == -1
+     && L::cy[15] == 1 && L::cz[15] == 1 && L::cy[17] == 1 && L::cz[17] == -1,
+        "D3Q19 ordering assumed by the moment trees"
+    );
+    V sp[Q], dm[Q];
+    #pragma GCC unroll 9
+    for (int q = 1; q < Q; q += 2)
     {
-        rho += f[q];
-        if (L::cx[q] > 0) mx += f[q]; else if (L::cx[q] < 0) mx -= f[q];
-        if (L::cy[q] > 0) my += f[q]; else if (L::cy[q] < 0) my -= f[q];
-        if (L::cz[q] > 0) mz += f[q]; else if (L::cz[q] < 0) mz -= f[q];
+        sp[q] = f[q] + f[q + 1];
+        dm[q] = f[q] - f[q + 1];
     }
+    V rho =
+        ((f[0] + sp[1]) + (sp[3] + sp[5]))
+      + (((sp[7] + sp[9]) + (sp[11] + sp[13])) + (sp[15] + sp[17]));
+    const V mx = ((dm[1] + dm[7]) + (dm[9] + dm[11])) + dm[13];
+    const V my = ((dm[3] + dm[7]) + (dm[15] + dm[17])) - dm[9];
+    const V mz = ((dm[5] + dm[11]) + dm[15]) - (dm[13] + dm[17]);
     V flags;
     for (int l = 0; l < simdWidth; ++l) flags[l] = fl[i + l];
-    const simdMask fluid = (flags == double(FLUID));
+    const auto fluid = (flags == double(FLUID));
     const V one = V{} + 1.0;
     rho = fluid ? rho : one;
     const V rinv = one/rho;
@@ -190,17 +257,70 @@ inline void streamCollideVector
         f, rho, u, F,
         [&](const int q, const V& v)
         {
-            const V rest = V{} + L::w[q];
-#ifdef RBC_LBM_MASKED_STORE
-            if (masked)
-            {
-                maskedStore(d[q] + i, fluid ? v : rest, mask);
-                return;
-            }
-#endif
-            streamStore(d[q] + i, fluid ? v : rest);
+            store(q, fluid ? v - L::w[q] : V{});
         }
     );
+}
+
+//- lanesOf<T>() nodes from i on, d[q] + i aligned to a line (or, masked,
+//  only the lanes set in mask stored, through the cache)
+template<class Model, bool withForce, bool masked = false, class T = double>
+inline void streamCollideVector
+(
+    const Model& model,
+    const T* const* __restrict s,
+    T* const* __restrict d,
+    const std::uint8_t* __restrict fl,
+    const double* __restrict Fx,
+    const double* __restrict Fy,
+    const double* __restrict Fz,
+    const double g0, const double g1, const double g2,
+    const int i,
+    const unsigned mask = 0
+)
+{
+    if constexpr (std::is_same<T, double>::value)
+    {
+        collideLanes<Model, withForce>
+        (
+            model, s, fl, Fx, Fy, Fz, g0, g1, g2, i,
+            [&](const int q, const simdDouble& sv)
+            {
+#ifdef RBC_LBM_MASKED_STORE
+                if (masked)
+                {
+                    maskedStore(d[q] + i, sv, mask);
+                    return;
+                }
+#endif
+                streamStore(d[q] + i, sv);
+            }
+        );
+    }
+    else
+    {
+        simdFloat lo[D3Q19::Q];
+        collideLanes<Model, withForce>
+        (
+            model, s, fl, Fx, Fy, Fz, g0, g1, g2, i,
+            [&](const int q, const simdDouble& sv)
+            {
+                lo[q] = __builtin_convertvector(sv, simdFloat);
+            }
+        );
+        collideLanes<Model, withForce>
+        (
+            model, s, fl, Fx, Fy, Fz, g0, g1, g2, i + simdWidth,
+            [&](const int q, const simdDouble& sv)
+            {
+                storeLine
+                (
+                    d[q] + i, lo[q], __builtin_convertvector(sv, simdFloat),
+                    masked, mask
+                );
+            }
+        );
+    }
 }
 
 #endif
@@ -208,12 +328,12 @@ inline void streamCollideVector
 
 //- A whole row: SIMD lanes from the first cache-line boundary of the
 //  destination, the two ends as masked vectors (AVX-512) or scalar lanes
-template<class Model, bool withForce>
+template<class Model, bool withForce, class T>
 inline void streamCollideFullRow
 (
     const Model& model,
-    const double* const* s,
-    double* const* d,
+    const T* const* s,
+    T* const* d,
     const std::uint8_t* fl,
     const double* Fx,
     const double* Fy,
@@ -223,11 +343,12 @@ inline void streamCollideFullRow
 )
 {
 #if defined(__AVX512F__) || defined(__AVX__)
+    constexpr int W = lanesOf<T>();
     int i0 = 0;
     while
     (
         i0 < nx
-     && reinterpret_cast<std::uintptr_t>(d[0] + i0) % (simdWidth*sizeof(double))
+     && reinterpret_cast<std::uintptr_t>(d[0] + i0) % (W*sizeof(T))
     )
     {
         ++i0;
@@ -238,19 +359,19 @@ inline void streamCollideFullRow
     if (i0 > 0)
     {
         unsigned mask = 0;
-        for (int l = simdWidth - i0; l < simdWidth; ++l)
+        for (int l = W - i0; l < W; ++l)
         {
-            if (i0 - simdWidth + l < nx) mask |= 1u << l;
+            if (i0 - W + l < nx) mask |= 1u << l;
         }
-        streamCollideVector<Model, withForce, true>
+        streamCollideVector<Model, withForce, true, T>
         (
-            model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i0 - simdWidth, mask
+            model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i0 - W, mask
         );
     }
     int i = i0;
-    for (; i + simdWidth <= nx; i += simdWidth)
+    for (; i + W <= nx; i += W)
     {
-        streamCollideVector<Model, withForce>
+        streamCollideVector<Model, withForce, false, T>
         (
             model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i
         );
@@ -258,7 +379,7 @@ inline void streamCollideFullRow
     if (i < nx)
     {
         const unsigned mask = (1u << (nx - i)) - 1;
-        streamCollideVector<Model, withForce, true>
+        streamCollideVector<Model, withForce, true, T>
         (
             model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i, mask
         );
@@ -269,10 +390,10 @@ inline void streamCollideFullRow
     auto scalarPart = [&](const int a, const int b)
     {
         if (b <= a) return;
-        const double* sa[Q];
-        double* da[Q];
+        const T* sa[Q];
+        T* da[Q];
         for (int q = 0; q < Q; ++q) { sa[q] = s[q] + a; da[q] = d[q] + a; }
-        streamCollideRow<Model, withForce>
+        streamCollideRow<Model, withForce, T>
         (
             model, sa, da, fl + a,
             withForce ? Fx + a : nullptr, withForce ? Fy + a : nullptr,
@@ -281,9 +402,9 @@ inline void streamCollideFullRow
     };
     scalarPart(0, std::min(i0, nx));
     int i = i0;
-    for (; i + simdWidth <= nx; i += simdWidth)
+    for (; i + W <= nx; i += W)
     {
-        streamCollideVector<Model, withForce>
+        streamCollideVector<Model, withForce, false, T>
         (
             model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i
         );
@@ -291,16 +412,18 @@ inline void streamCollideFullRow
     scalarPart(std::max(i, i0), nx);
 #endif
 #else
-    streamCollideRow<Model, withForce>(model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, nx);
+    streamCollideRow<Model, withForce, T>(model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, nx);
 #endif
 }
 
 
-template<class Model>
+template<class Model, class T>
 void streamCollideKernel
 (
     const Model& model,
     Block& B,
+    const T* src,
+    T* dst,
     const std::array<double, 3>& g
 )
 {
@@ -308,8 +431,6 @@ void streamCollideKernel
     constexpr int Q = L::Q;
 
     const std::size_t nn = B.nNodes();
-    const double* src = B.f();
-    double* dst = B.fNext();
     const std::uint8_t* flag = B.flags().data();
     const double* Fn = B.hasForce() ? B.force().data() : nullptr;
 
@@ -328,8 +449,8 @@ void streamCollideKernel
         for (int j = 0; j < ny; ++j)
         {
             const std::size_t row = B.index(0, j, k);
-            const double* s[Q];
-            double* d[Q];
+            const T* s[Q];
+            T* d[Q];
             for (int q = 0; q < Q; ++q)
             {
                 s[q] = src + q*nn + row - off[q];
@@ -337,7 +458,7 @@ void streamCollideKernel
             }
             if (Fn)
             {
-                streamCollideFullRow<Model, true>
+                streamCollideFullRow<Model, true, T>
                 (
                     model, s, d, flag + row,
                     Fn + row, Fn + nn + row, Fn + 2*nn + row,
@@ -346,7 +467,7 @@ void streamCollideKernel
             }
             else
             {
-                streamCollideFullRow<Model, false>
+                streamCollideFullRow<Model, false, T>
                 (
                     model, s, d, flag + row, nullptr, nullptr, nullptr,
                     g[0], g[1], g[2], nx
@@ -358,6 +479,25 @@ void streamCollideKernel
     _mm_sfence();   // the streamed stores are visible before the next step
 #endif
     }
+}
+
+
+//- The step on a block in its storage (double or single), then the swap
+template<class Model>
+void streamCollideKernel
+(
+    const Model& model,
+    Block& B,
+    const std::array<double, 3>& g
+)
+{
+    B.visitBoth
+    (
+        [&](auto cur, auto next)
+        {
+            streamCollideKernel(model, B, cur.p, next.p, g);
+        }
+    );
     B.swap();
 }
 

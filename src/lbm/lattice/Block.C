@@ -1,30 +1,56 @@
 #include "Block.H"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace rbc
 {
 namespace lbm
 {
 
-// The nodes padded to a multiple of 8 (whole cache lines per direction),
-// and further by whole lines so that the 19 direction arrays do not start
-// at the same offset in a 4 KiB page (4K aliasing of their streams): the
-// arrays' page offsets step by 9 cache lines
-std::size_t Block::paddedNodes(const std::size_t n)
+Storage storageFromName(const std::string& name)
 {
-    std::size_t p = ((n + 7)/8)*8;
-    while ((p*sizeof(double)) % 4096 != 9*64) p += 8;
+    if (name == "double") return Storage::Double;
+    if (name == "single") return Storage::Single;
+    throw std::invalid_argument
+    (
+        "unknown population storage '" + name + "', valid: double single"
+    );
+}
+
+
+// The nodes padded to whole cache lines per direction (8 doubles or 16
+// floats), and further by a line at a time so that the 19 direction
+// arrays do not start at the same offset in a 4 KiB page (4K aliasing of
+// their streams): the arrays' page offsets step by 9 cache lines
+std::size_t Block::paddedNodes(const std::size_t n, const std::size_t bytes)
+{
+    const std::size_t line = 64/bytes;
+    std::size_t p = ((n + line - 1)/line)*line;
+    while ((p*bytes) % 4096 != 9*64) p += line;
     return p;
 }
 
 
-Block::Block(const std::array<int, 3>& origin, const std::array<int, 3>& n)
+Block::Block
+(
+    const std::array<int, 3>& origin,
+    const std::array<int, 3>& n,
+    const Storage storage
+)
 :
     origin_(origin),
     n_(n),
     N_{((n[0] + 2*halo + xPad + 7)/8)*8, n[1] + 2*halo, n[2] + 2*halo},
-    nNodes_(paddedNodes(std::size_t(N_[0])*N_[1]*N_[2])),
+    storage_(storage),
+    nNodes_
+    (
+        paddedNodes
+        (
+            std::size_t(N_[0])*N_[1]*N_[2],
+            storage == Storage::Single ? sizeof(float) : sizeof(double)
+        )
+    ),
     flag_(nNodes_, SOLID),
     boundaryId_(nNodes_, -1),
     cur_(0),
@@ -37,9 +63,17 @@ Block::Block(const std::array<int, 3>& origin, const std::array<int, 3>& n)
           + std::ptrdiff_t(D3Q19::cy[q])*N_[0]
           + std::ptrdiff_t(D3Q19::cz[q])*N_[0]*N_[1];
     }
-    for (auto& f : f_)
+    // Stored as f - w: zero is the fluid at rest
+    for (int c = 0; c < 2; ++c)
     {
-        f.assign(D3Q19::Q*nNodes_ + 256, 0.0);
+        if (storage_ == Storage::Single)
+        {
+            fs_[c].assign(D3Q19::Q*nNodes_ + 256, 0.0f);
+        }
+        else
+        {
+            fd_[c].assign(D3Q19::Q*nNodes_ + 256, 0.0);
+        }
     }
 }
 
@@ -73,7 +107,8 @@ std::size_t Block::nFluid() const
 double Block::bytesPerNode() const
 {
     return
-        2.0*D3Q19::Q*sizeof(double)
+        2.0*D3Q19::Q
+       *(storage_ == Storage::Single ? sizeof(float) : sizeof(double))
       + sizeof(std::uint8_t) + sizeof(std::int16_t)
       + (force_.empty() ? 0.0 : 3.0*sizeof(double));
 }

@@ -27,6 +27,9 @@ Description
 #include <vector>
 #include <cstdlib>
 #include <new>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
@@ -70,6 +73,41 @@ struct AlignedAllocator
     template<class U> bool operator!=(const AlignedAllocator<U>&) const { return false; }
 };
 
+//- Storage type of the populations (the arithmetic is double either way)
+enum class Storage { Double, Single };
+
+//- Storage from its name: "double" or "single" (throws on anything else)
+Storage storageFromName(const std::string& name);
+
+//- The populations of one copy, stored as their deviation from the rest
+//  state, f_q - w_q, in T (double or float): the stored values are of the
+//  order of the velocity and density deviation, so single storage keeps
+//  about 7 digits of them, not of w_q. Every read and write of
+//  populations outside the kernel goes through this view. The shift is
+//  invariant under bounce-back (w_q = w_opp(q)) and cancels in the
+//  non-equilibrium extrapolation, so copies of stored values stay valid.
+template<class T>
+struct Populations
+{
+    T* p;
+    std::size_t nn;
+
+    //- f_q at node idx
+    double operator()(const int q, const std::size_t idx) const
+    {
+        return double(p[q*nn + idx]) + D3Q19::w[q];
+    }
+
+    //- Set f_q at node idx
+    void set(const int q, const std::size_t idx, const double v) const
+    {
+        p[q*nn + idx] = T(v - D3Q19::w[q]);
+    }
+
+    //- The stored array of direction q
+    T* raw(const int q) const { return p + q*nn; }
+};
+
 class Block
 {
 public:
@@ -77,8 +115,9 @@ public:
     static constexpr int halo = 1;
 
     //- Unused nodes before the low x halo of every row, so that node
-    //  i = 0 of each row starts a cache line (the kernel's vectors are then
-    //  all aligned; rows are padded to a multiple of 8 nodes)
+    //  i = 0 of each row starts a cache line in double storage (the
+    //  kernel's vectors are then all aligned; rows are padded to a
+    //  multiple of 8 nodes)
     static constexpr int xPad = 7;
 
 private:
@@ -86,16 +125,20 @@ private:
     std::array<int, 3> origin_;   //!< global index of first interior node
     std::array<int, 3> n_;        //!< interior nodes per direction
     std::array<int, 3> N_;        //!< nodes per direction with halo
+    Storage storage_;
     std::size_t nNodes_;
     std::array<std::ptrdiff_t, D3Q19::Q> offset_;
 
     std::vector<std::uint8_t> flag_;
     std::vector<std::int16_t> boundaryId_;
-    std::vector<double, AlignedAllocator<double>> f_[2];
+
+    //- The two copies, in double or in single storage (one pair empty)
+    std::vector<double, AlignedAllocator<double>> fd_[2];
+    std::vector<float, AlignedAllocator<float>> fs_[2];
     int cur_;
 
-    //- Start of each copy in its storage (doubles): the second copy is
-    //  shifted by half a page, so that a node's slot in the two copies
+    //- Start of each copy in its storage (elements): the second copy is
+    //  shifted by 256 elements, so that a node's slot in the two copies
     //  does not share its 4 KiB page offset (loads of one copy would wait
     //  on stores to the other: 4K aliasing)
     std::size_t shift_[2];
@@ -103,17 +146,26 @@ private:
     //- Per-node force (lattice units), SoA x,y,z; empty when unused
     std::vector<double> force_;
 
-    static std::size_t paddedNodes(const std::size_t n);
+    static std::size_t paddedNodes(const std::size_t n, const std::size_t bytes);
+
+    template<class T> T* copy(const int c);
+    template<class T> const T* copy(const int c) const;
 
 public:
 
-    Block(const std::array<int, 3>& origin, const std::array<int, 3>& n);
+    Block
+    (
+        const std::array<int, 3>& origin,
+        const std::array<int, 3>& n,
+        const Storage storage = Storage::Double
+    );
 
     // Access
 
         const std::array<int, 3>& origin() const { return origin_; }
         const std::array<int, 3>& n() const { return n_; }
         const std::array<int, 3>& N() const { return N_; }
+        Storage storage() const { return storage_; }
         //- Nodes of the storage: the nodes with halo, padded to a multiple
         //  of 8 (the padding is solid) so that every direction's array
         //  starts on a cache line
@@ -155,12 +207,51 @@ public:
             return boundaryId_;
         }
 
-        //- Current populations (post-collision of the last step)
-        double* f() { return f_[cur_].data() + shift_[cur_]; }
-        const double* f() const { return f_[cur_].data() + shift_[cur_]; }
+        //- Call fn with the current populations (post-collision of the
+        //  last step) as Populations<double> or Populations<float>
+        template<class Fn> decltype(auto) visit(Fn&& fn)
+        {
+            if (storage_ == Storage::Single)
+            {
+                return fn(Populations<float>{copy<float>(cur_), nNodes_});
+            }
+            return fn(Populations<double>{copy<double>(cur_), nNodes_});
+        }
+        template<class Fn> decltype(auto) visit(Fn&& fn) const
+        {
+            if (storage_ == Storage::Single)
+            {
+                return fn
+                (
+                    Populations<const float>{copy<float>(cur_), nNodes_}
+                );
+            }
+            return fn(Populations<const double>{copy<double>(cur_), nNodes_});
+        }
 
-        //- The other copy (destination of the next step)
-        double* fNext() { return f_[1 - cur_].data() + shift_[1 - cur_]; }
+        //- Call fn with the current and the other copy (the destination
+        //  of the next step)
+        template<class Fn> decltype(auto) visitBoth(Fn&& fn)
+        {
+            if (storage_ == Storage::Single)
+            {
+                return fn
+                (
+                    Populations<float>{copy<float>(cur_), nNodes_},
+                    Populations<float>{copy<float>(1 - cur_), nNodes_}
+                );
+            }
+            return fn
+            (
+                Populations<double>{copy<double>(cur_), nNodes_},
+                Populations<double>{copy<double>(1 - cur_), nNodes_}
+            );
+        }
+
+        //- The current populations in storage T (which must be the
+        //  block's: throws otherwise)
+        template<class T> Populations<T> populations();
+        template<class T> Populations<const T> populations() const;
 
         void swap() { cur_ = 1 - cur_; }
 
@@ -179,6 +270,44 @@ public:
         //- Bytes held per node (populations, flags, ids, forces)
         double bytesPerNode() const;
 };
+
+
+template<> inline double* Block::copy<double>(const int c)
+{
+    return fd_[c].data() + shift_[c];
+}
+template<> inline float* Block::copy<float>(const int c)
+{
+    return fs_[c].data() + shift_[c];
+}
+template<> inline const double* Block::copy<double>(const int c) const
+{
+    return fd_[c].data() + shift_[c];
+}
+template<> inline const float* Block::copy<float>(const int c) const
+{
+    return fs_[c].data() + shift_[c];
+}
+
+template<class T>
+Populations<T> Block::populations()
+{
+    if ((storage_ == Storage::Single) != std::is_same<T, float>::value)
+    {
+        throw std::logic_error("Block: populations of the wrong storage type");
+    }
+    return Populations<T>{copy<T>(cur_), nNodes_};
+}
+
+template<class T>
+Populations<const T> Block::populations() const
+{
+    if ((storage_ == Storage::Single) != std::is_same<T, float>::value)
+    {
+        throw std::logic_error("Block: populations of the wrong storage type");
+    }
+    return Populations<const T>{copy<T>(cur_), nNodes_};
+}
 
 } // End namespace lbm
 } // End namespace rbc

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace rbc
 {
@@ -11,7 +12,8 @@ namespace lbm
 Lattice::Lattice
 (
     const std::array<int, 3>& n,
-    const std::array<bool, 3>& periodic
+    const std::array<bool, 3>& periodic,
+    const Storage storage
 )
 :
     n_(n),
@@ -28,7 +30,7 @@ Lattice::Lattice
             );
         }
     }
-    blocks_.emplace_back(std::array<int, 3>{0, 0, 0}, n);
+    blocks_.emplace_back(std::array<int, 3>{0, 0, 0}, n, storage);
     buildHaloCopies();
 }
 
@@ -187,26 +189,33 @@ void Lattice::exchangeHalos()
     {
         Block& D = blocks_[c.dstBlock];
         const Block& S = blocks_[c.srcBlock];
-        double* fd = D.f();
-        const double* fs = S.f();
-        const std::size_t nd = D.nNodes();
-        const std::size_t ns = S.nNodes();
         const std::size_t m = c.dst.size();
         // Only the populations an interior node pulls (the others are
-        // never read: halo nodes are not collided)
-        #pragma omp parallel for schedule(dynamic) if(m > 4096)
-        for (int q = 1; q < D3Q19::Q; ++q)
-        {
-            double* d = fd + q*nd;
-            const double* s = fs + q*ns;
-            const std::size_t* dq = c.dstQ[q].data();
-            const std::size_t* sq = c.srcQ[q].data();
-            const std::size_t mq = c.dstQ[q].size();
-            for (std::size_t p = 0; p < mq; ++p)
+        // never read: halo nodes are not collided); stored values are
+        // copied as they are
+        D.visit
+        (
+            [&](auto fd)
             {
-                d[dq[p]] = s[sq[p]];
+                using T = std::remove_pointer_t<decltype(fd.p)>;
+                const auto fs = S.template populations<T>();
+                #pragma omp parallel for schedule(dynamic) if(m > 4096)
+                for (int q = 1; q < D3Q19::Q; ++q)
+                {
+                    T* d = fd.raw(q);
+                    const T* s = fs.raw(q);
+                    const std::size_t* dq = c.dstQ[q].data();
+                    const std::size_t* sq = c.srcQ[q].data();
+                    const std::size_t mq = c.dstQ[q].size();
+                    for (std::size_t p = 0; p < mq; ++p)
+                    {
+                        d[dq[p]] = s[sq[p]];
+                    }
+                }
             }
-        }
+        );
+        const std::size_t nd = D.nNodes();
+        const std::size_t ns = S.nNodes();
         if (D.hasForce() && S.hasForce())
         {
             for (int a = 0; a < 3; ++a)
@@ -223,21 +232,28 @@ void Lattice::exchangeHalos()
 
 void Lattice::initialise(double rho, const std::array<double, 3>& u)
 {
+    double feq[D3Q19::Q];
+    for (int q = 0; q < D3Q19::Q; ++q)
+    {
+        feq[q] = D3Q19::equilibrium(q, rho, u[0], u[1], u[2]);
+    }
     for (Block& B : blocks_)
     {
         const std::size_t nn = B.nNodes();
-        for (int s = 0; s < 2; ++s)
-        {
-            double* f = (s == 0 ? B.f() : B.fNext());
-            for (std::size_t idx = 0; idx < nn; ++idx)
+        B.visitBoth
+        (
+            [&](auto f0, auto f1)
             {
                 for (int q = 0; q < D3Q19::Q; ++q)
                 {
-                    f[q*nn + idx] =
-                        D3Q19::equilibrium(q, rho, u[0], u[1], u[2]);
+                    for (std::size_t idx = 0; idx < nn; ++idx)
+                    {
+                        f0.set(q, idx, feq[q]);
+                        f1.set(q, idx, feq[q]);
+                    }
                 }
             }
-        }
+        );
     }
 }
 
@@ -262,7 +278,13 @@ double Lattice::totalMass() const
         {
             const std::size_t idx = B.index(i, j, k);
             if (B.flags()[idx] != FLUID) continue;
-            for (int q = 0; q < D3Q19::Q; ++q) m += B.f()[q*nn + idx];
+            B.visit
+            (
+                [&](auto f)
+                {
+                    for (int q = 0; q < D3Q19::Q; ++q) m += f(q, idx);
+                }
+            );
         }
     }
     return m;
@@ -281,13 +303,19 @@ std::array<double, 3> Lattice::totalMomentum() const
         {
             const std::size_t idx = B.index(i, j, k);
             if (B.flags()[idx] != FLUID) continue;
-            for (int q = 0; q < D3Q19::Q; ++q)
-            {
-                const double fq = B.f()[q*nn + idx];
-                p[0] += D3Q19::cx[q]*fq;
-                p[1] += D3Q19::cy[q]*fq;
-                p[2] += D3Q19::cz[q]*fq;
-            }
+            B.visit
+            (
+                [&](auto f)
+                {
+                    for (int q = 0; q < D3Q19::Q; ++q)
+                    {
+                        const double fq = f(q, idx);
+                        p[0] += D3Q19::cx[q]*fq;
+                        p[1] += D3Q19::cy[q]*fq;
+                        p[2] += D3Q19::cz[q]*fq;
+                    }
+                }
+            );
         }
     }
     return p;

@@ -61,10 +61,12 @@ public:
     Lattice
     (
         const std::array<int, 3>& n,
-        const std::array<bool, 3>& periodic = {false, false, false}
+        const std::array<bool, 3>& periodic = {false, false, false},
+        const Storage storage = Storage::Double
     );
 
     const std::array<int, 3>& n() const { return n_; }
+    Storage storage() const { return blocks_[0].storage(); }
     const std::array<bool, 3>& periodic() const { return periodic_; }
 
     std::vector<Block>& blocks() { return blocks_; }

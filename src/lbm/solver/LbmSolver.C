@@ -166,18 +166,22 @@ void LbmSolver::streamedMoments
 {
     using L = D3Q19;
     const Block& B = lattice_.blocks()[0];
-    const std::size_t nn = B.nNodes();
-    const double* f = B.f();
     rho = 0;
     m = {0, 0, 0};
-    for (int q = 0; q < L::Q; ++q)
-    {
-        const double fq = f[q*nn + idx - B.offset(q)];
-        rho += fq;
-        m[0] += L::cx[q]*fq;
-        m[1] += L::cy[q]*fq;
-        m[2] += L::cz[q]*fq;
-    }
+    B.visit
+    (
+        [&](auto f)
+        {
+            for (int q = 0; q < L::Q; ++q)
+            {
+                const double fq = f(q, idx - B.offset(q));
+                rho += fq;
+                m[0] += L::cx[q]*fq;
+                m[1] += L::cy[q]*fq;
+                m[2] += L::cz[q]*fq;
+            }
+        }
+    );
 }
 
 
@@ -230,15 +234,17 @@ LbmSolver::Health LbmSolver::checkHealth
     {
         using L = D3Q19;
         const std::size_t nn = B.nNodes();
-        const double* f = B.f();
         const double* force = B.hasForce() ? B.force().data() : nullptr;
         const std::uint8_t* flag = B.flags().data();
         const int nx = n[0];
         const long nRows = long(n[1])*n[2];
         double rhoMin = std::numeric_limits<double>::max();
         double rhoMax = -rhoMin, u2Max = 0, sum = 0;
-        #pragma omp parallel reduction(min: rhoMin) \
-            reduction(max: rhoMax, u2Max) reduction(+: sum)
+        B.visit([&](auto fv) {
+        const auto* f = fv.p;
+        double rMin = rhoMin, rMax = rhoMax, uMax2 = 0, total = 0;
+        #pragma omp parallel reduction(min: rMin) \
+            reduction(max: rMax, uMax2) reduction(+: total)
         {
             std::vector<double> r(nx), mx(nx), my(nx), mz(nx);
             #pragma omp for schedule(static)
@@ -248,7 +254,7 @@ LbmSolver::Health LbmSolver::checkHealth
                     B.index(0, int(row % n[1]), int(row/n[1]));
                 for (int i = 0; i < nx; ++i)
                 {
-                    r[i] = f[x0 + i];
+                    r[i] = f[x0 + i] + L::w[0];
                     mx[i] = -0.5*g_[0];
                     my[i] = -0.5*g_[1];
                     mz[i] = -0.5*g_[2];
@@ -264,15 +270,17 @@ LbmSolver::Health LbmSolver::checkHealth
                 }
                 for (int q = 1; q < L::Q; ++q)
                 {
-                    const double* fq = f + q*nn + x0;
+                    const auto* fq = f + q*nn + x0;
                     const double cx = L::cx[q], cy = L::cy[q], cz = L::cz[q];
+                    const double wq = L::w[q];
                     #pragma omp simd
                     for (int i = 0; i < nx; ++i)
                     {
-                        r[i] += fq[i];
-                        mx[i] += cx*fq[i];
-                        my[i] += cy*fq[i];
-                        mz[i] += cz*fq[i];
+                        const double v = fq[i];
+                        r[i] += v + wq;
+                        mx[i] += cx*v;    // sum_q w_q e_q = 0
+                        my[i] += cy*v;
+                        mz[i] += cz*v;
                     }
                 }
                 for (int i = 0; i < nx; ++i)
@@ -280,13 +288,15 @@ LbmSolver::Health LbmSolver::checkHealth
                     if (flag[x0 + i] != FLUID) continue;
                     const double u2 =
                         (mx[i]*mx[i] + my[i]*my[i] + mz[i]*mz[i])/(r[i]*r[i]);
-                    sum += r[i] + u2;
-                    rhoMin = std::min(rhoMin, r[i]);
-                    rhoMax = std::max(rhoMax, r[i]);
-                    u2Max = std::max(u2Max, u2);
+                    total += r[i] + u2;
+                    rMin = std::min(rMin, r[i]);
+                    rMax = std::max(rMax, r[i]);
+                    uMax2 = std::max(uMax2, u2);
                 }
             }
         }
+        rhoMin = rMin; rhoMax = rMax; u2Max = uMax2; sum = total;
+        });
         if
         (
             std::isfinite(sum)

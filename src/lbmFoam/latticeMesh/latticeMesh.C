@@ -41,6 +41,20 @@ bool Foam::latticeMesh::checkUniform(word& why)
 }
 
 
+rbc::lbm::Storage Foam::latticeMesh::storage(const dictionary& dict) const
+{
+    const word w = dict.getOrDefault<word>("storage", "double");
+    if (w != "double" && w != "single")
+    {
+        FatalIOErrorInFunction(dict)
+            << "storage '" << w << "' unknown: the populations are stored"
+            << " in 'double' (default) or 'single' (half the memory and"
+            << " bandwidth, arithmetic in double)." << exit(FatalIOError);
+    }
+    return rbc::lbm::storageFromName(w);
+}
+
+
 std::array<bool, 3> Foam::latticeMesh::periodicDirections
 (
     const dictionary& dict
@@ -88,7 +102,10 @@ void Foam::latticeMesh::buildFromCells(const dictionary& dict)
     const std::array<bool, 3> periodic = periodicDirections(dict);
     lattice_.reset
     (
-        new rbc::lbm::Lattice({int(n_.x()), int(n_.y()), int(n_.z())}, periodic)
+        new rbc::lbm::Lattice
+        (
+            {int(n_.x()), int(n_.y()), int(n_.z())}, periodic, storage(dict)
+        )
     );
 
     // Fluid nodes: the cells
@@ -209,7 +226,10 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
     const std::array<bool, 3> periodic = periodicDirections(dict);
     lattice_.reset
     (
-        new Lattice({int(n_.x()), int(n_.y()), int(n_.z())}, periodic)
+        new Lattice
+        (
+            {int(n_.x()), int(n_.y()), int(n_.z())}, periodic, storage(dict)
+        )
     );
 
     meshSearch ms(mesh_);

@@ -73,6 +73,9 @@ class latticeMesh
     bool checkUniform(word& why);
 
     //- Periodic directions from cyclic patches
+    //- Population storage from the dictionary's 'storage' entry
+    rbc::lbm::Storage storage(const dictionary& dict) const;
+
     std::array<bool, 3> periodicDirections(const dictionary& dict) const;
 
     //- Uniform hex mesh: cells are nodes, faces lie halfway

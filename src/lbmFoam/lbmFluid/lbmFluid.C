@@ -118,20 +118,25 @@ void Foam::lbmFluid::initialise()
     Block& B = lmesh_.lattice().blocks()[0];
     const std::size_t nn = B.nNodes();
     const List<Vector<label>>& cn = lmesh_.cellNode();
-    for (int s = 0; s < 2; ++s)
-    {
-        double* f = (s == 0 ? B.f() : B.fNext());
-        forAll(cn, celli)
+    B.visitBoth
+    (
+        [&](auto f0, auto f1)
         {
-            const std::size_t idx = lmesh_.nodeIndex(cn[celli]);
-            const scalar rho = units_.pToRho(p_[celli]);
-            const vector u = units_.uToLattice(U_[celli]);
-            for (int q = 0; q < D3Q19::Q; ++q)
+            forAll(cn, celli)
             {
-                f[q*nn + idx] = D3Q19::equilibrium(q, rho, u.x(), u.y(), u.z());
+                const std::size_t idx = lmesh_.nodeIndex(cn[celli]);
+                const scalar rho = units_.pToRho(p_[celli]);
+                const vector u = units_.uToLattice(U_[celli]);
+                for (int q = 0; q < D3Q19::Q; ++q)
+                {
+                    const double feq =
+                        D3Q19::equilibrium(q, rho, u.x(), u.y(), u.z());
+                    f0.set(q, idx, feq);
+                    f1.set(q, idx, feq);
+                }
             }
         }
-    }
+    );
 }
 
 
@@ -354,7 +359,10 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
     if (model == "TRT") Info<< " (magic " << magic << ")";
     Info<< ", tau " << tau << ", dx " << units_.dx() << " m, dt "
         << units_.dt() << " s, nu_lb " << units_.nuToLattice(nu_.value())
-        << nl;
+        << ", "
+        << (lmesh_.lattice().storage() == rbc::lbm::Storage::Single
+            ? "single" : "double")
+        << " storage" << nl;
     if (mag(g) > 0)
     {
         Info<< "    body force " << bodyForce_.value() << " m/s2 = " << g

@@ -20,6 +20,8 @@ Usage
     \verbatim
     collisionModel  TRT;            // TRT or BGK
     magic           0.1875;         // TRT magic parameter (default 3/16)
+    storage         double;         // populations stored in double or single
+                                    // (arithmetic in double either way)
     rho             [1 -3 0 0 0 0 0] 1025;   // fluid density (forces)
     bodyForce       [0 1 -2 0 0 0 0] (0 0 0); // force per mass, e.g. -grad p
     checkInterval   100;            // steps between divergence checks
@@ -37,6 +39,7 @@ Usage
     |----------------|----------|---------|--------|
     | collisionModel | no       | TRT     |        |
     | magic          | no       | 0.1875  |        |
+    | storage        | no       | double  | double or single |
     | rho            | no       | 1000    | kg/m3  |
     | bodyForce      | no       | (0 0 0) | m/s2   |
     | checkInterval  | no       | 100     | steps  |
