@@ -4,12 +4,13 @@
 //   rbcBenchLbm [sizes...]      (default 64 128 256; cubes, periodic)
 //   env: RBC_BENCH_REPS (default 5), RBC_BENCH_THREADS ("1 2")
 //
-// First the validation error of each storage (Poiseuille, below). For
+// First the validation error of each variant (Poiseuille, below). For
 // each thread count: the triad bandwidth (median of the repetitions,
 // 24 bytes per element as STREAM counts it; with plain stores, and with
 // streaming stores as the kernel's: the roofline), then for each size and
 // collision model the median MLUPS of the kernel alone and of the whole
 // solver step (halo exchange included), in double and single storage,
+// with two copies (A-B) and with one (AA pattern, TRT),
 // and the fraction of the roofline bandwidth/bytesPerUpdate (304 bytes in
 // double, 152 in single). Lines are "key value" pairs for bench/run.
 #include "Lattice.H"
@@ -98,9 +99,12 @@ double triad(int reps, bool streaming)
 
 struct Result { double kernel, solver; };
 
-Result lbm(int n, const std::string& model, int reps, Storage storage)
+Result lbm
+(
+    int n, const std::string& model, int reps, Storage storage, Scheme scheme
+)
 {
-    Lattice lat({n, n, n}, {true, true, true}, storage);
+    Lattice lat({n, n, n}, {true, true, true}, storage, scheme);
     LbmSolver s(lat, CollisionModel::New(model, {{"tau", 0.8}}));
     lat.setAllFluid();
     lat.finaliseGeometry();
@@ -136,10 +140,10 @@ Result lbm(int n, const std::string& model, int reps, Storage storage)
 // between halfway bounce-back walls, H = 32, TRT with the magic 3/16
 // (exact in double), u_max 0.01, 40000 steps (40 diffusion times
 // H^2/(pi^2 nu)): relative L2 error against the parabola
-double poiseuilleL2(Storage storage)
+double poiseuilleL2(Storage storage, Scheme scheme)
 {
     const int H = 32;
-    Lattice lat({1, H, 1}, {true, false, true}, storage);
+    Lattice lat({1, H, 1}, {true, false, true}, storage, scheme);
     const double tau = 0.8, nu = (tau - 0.5)/3.0;
     LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", tau}, {"magic", 3.0/16.0}}));
     const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
@@ -186,11 +190,15 @@ int main(int argc, char* argv[])
 
     std::printf("# rbcBenchLbm: reps %d, bytes per update %.0f (double), %.0f (single)\n",
                 reps, bytesOf[0], bytesOf[1]);
-    // what the single storage costs in accuracy, next to its speed
+    // what the variants cost in accuracy, next to their speed
+    const Scheme schemes[2] = {Scheme::AB, Scheme::AA};
+    const char* schemeName[2] = {"AB", "AA"};
+    for (int c = 0; c < 2; ++c)
     for (int p = 0; p < 2; ++p)
     {
-        std::printf("validation precision %s poiseuilleL2 %.3e\n",
-                    storageName[p], poiseuilleL2(storages[p]));
+        std::printf("validation scheme %s precision %s poiseuilleL2 %.3e\n",
+                    schemeName[c], storageName[p],
+                    poiseuilleL2(storages[p], schemes[c]));
     }
     std::fflush(stdout);
     for (const int nt : threads)
@@ -204,21 +212,24 @@ int main(int argc, char* argv[])
             nt, plain, bw, bw*1e3/bytesOf[0]
         );
         std::fflush(stdout);
+        // A-B in both storages with both models; AA (TRT) in both
+        for (int c = 0; c < 2; ++c)
         for (int p = 0; p < 2; ++p)
         for (const int n : sizes)
         for (const char* model : {"BGK", "TRT"})
         {
-            const Result r = lbm(n, model, reps, storages[p]);
+            if (c == 1 && std::string(model) == "BGK") continue;
+            const Result r = lbm(n, model, reps, storages[p], schemes[c]);
             // the triad again right after, the machine is shared
             const double bw2 = triad(std::max(1, reps/2), true);
             const double roof = 0.5*(bw + bw2)*1e3/bytesOf[p];
             std::printf
             (
-                "lbm threads %d n %d model %s precision %s kernelMLUPS %.1f"
-                " solverMLUPS %.1f rooflineMLUPS %.1f kernelFraction %.3f"
-                " solverFraction %.3f\n",
-                nt, n, model, storageName[p], r.kernel, r.solver, roof,
-                r.kernel/roof, r.solver/roof
+                "lbm threads %d n %d model %s scheme %s precision %s"
+                " kernelMLUPS %.1f solverMLUPS %.1f rooflineMLUPS %.1f"
+                " kernelFraction %.3f solverFraction %.3f\n",
+                nt, n, model, schemeName[c], storageName[p], r.kernel,
+                r.solver, roof, r.kernel/roof, r.solver/roof
             );
             std::fflush(stdout);
         }

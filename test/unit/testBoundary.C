@@ -382,3 +382,97 @@ TEST(Boundary, SingleStorageFollowsDouble)
     std::printf("single vs double storage: max |du| %.3e of U 1e-3\n", d/1e-3);
     EXPECT_LT(d, 1e-5*1e-3);
 }
+
+namespace
+{
+
+// A developing channel with every boundary kind (velocity inlet, the
+// given pressure outlet, bounce-back walls), periodic in z (two nodes
+// deep), a body force and a per-node force: the velocity and density of
+// every node after `steps` steps
+std::vector<double> channelState
+(
+    Storage st, Scheme sc, const char* outlet, int steps
+)
+{
+    const int nx = 20, ny = 7, nz = 2;
+    Lattice lat({nx, ny, nz}, {false, false, true}, st, sc);
+    LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.7}}));
+    const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
+    const int in = s.addBoundary(BoundaryCondition::New("velocityBounceBack", "inlet"));
+    const int out = s.addBoundary(BoundaryCondition::New(outlet, "outlet"));
+    s.boundary(in).setUniformValue({2e-3, 1e-4, 0});
+    s.boundary(out).setUniformValue({1.0, 0, 0});
+    for (int k = -1; k <= nz; ++k)
+    for (int j = -1; j <= ny; ++j)
+    for (int i = -1; i <= nx; ++i)
+    {
+        const bool inside = i >= 0 && j >= 0 && i < nx && j < ny;
+        const bool kIn = k >= 0 && k < nz;
+        // a one-node post inside: a solid node surrounded by fluid
+        const bool post = i == 8 && j == 3;
+        lat.setFlag(i, j, k, inside && kIn && !post ? FLUID : SOLID);
+        if (inside && !post) continue;
+        const bool endX = i < 0 || i >= nx, side = j < 0 || j >= ny;
+        if (endX && side) continue;
+        lat.setBoundaryId(i, j, k, side || post ? wall : (i < 0 ? in : out));
+    }
+    lat.finaliseGeometry();
+    lat.initialise(1.0, {0, 0, 0});
+    s.buildLinks();
+    s.setBodyForce({1e-7, 0, 0});
+    Block& B = lat.blocks()[0];
+    B.enableForce();
+    for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+    {
+        B.force()[B.index(i, j, k)] = 1e-7*std::sin(0.3*i + j);
+        B.force()[B.nNodes() + B.index(i, j, k)] = 1e-7*std::cos(0.2*j + k);
+    }
+    for (int t = 0; t < steps; ++t) s.step();
+    s.prepareStep();    // the streamed moments read the halo and ghosts
+    std::vector<double> r;
+    for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+    {
+        if (lat.flag(i, j, k) != FLUID) continue;
+        double rho, rs;
+        std::array<double, 3> u, m;
+        s.moments(i, j, k, rho, u);
+        s.streamedMoments(B.index(i, j, k), rs, m);
+        r.insert(r.end(), {rho, u[0], u[1], u[2], rs, m[0], m[1], m[2]});
+    }
+    r.push_back(lat.totalMass());
+    return r;
+}
+
+}
+
+TEST(Boundary, AAPatternEqualsAB)
+{
+    // The AA pattern (one copy, in place) is the same algorithm as the
+    // two-copy pull: every population meets the same arithmetic in the
+    // same order, so the states agree to the last bit, after an even and
+    // after an odd number of steps (the two layouts of the AA slots), in
+    // double and in single storage, with both pressure outlets; the
+    // post-collision and the streamed moments are compared.
+    for (const Storage st : {Storage::Double, Storage::Single})
+    for (const char* outlet : {"pressureNonEquilibrium", "pressureAntiBounceBack"})
+    for (const int steps : {600, 601})
+    {
+        const auto ab = channelState(st, Scheme::AB, outlet, steps);
+        const auto aa = channelState(st, Scheme::AA, outlet, steps);
+        ASSERT_EQ(ab.size(), aa.size());
+        double d = 0;
+        for (std::size_t m = 0; m < ab.size(); ++m)
+        {
+            d = std::max(d, std::abs(ab[m] - aa[m]));
+        }
+        EXPECT_EQ(d, 0.0)
+            << outlet << (st == Storage::Single ? " single" : " double")
+            << " after " << steps << " steps";
+        EXPECT_GT(std::abs(ab[1]), 1e-4);   // the flow is going
+    }
+}

@@ -41,10 +41,11 @@ void BoundaryCondition::fillCopies(Block& b) const
 {
     // Stored values copied as they are: the stored shift w_q is the same
     // for q and opp(q)
-    const std::size_t* from = copyFrom_.data();
-    const std::size_t* to = copyTo_.data();
-    const double* add = copyAdd_.data();
-    const long n = long(copyTo_.size());
+    const Copies& c = copies_[b.layout()];
+    const std::size_t* from = c.from.data();
+    const std::size_t* to = c.to.data();
+    const double* add = c.add.data();
+    const long n = long(c.to.size());
     b.visit
     (
         [&](auto fv)

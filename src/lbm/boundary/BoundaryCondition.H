@@ -84,10 +84,16 @@ protected:
     // into the block's current copy), sorted by `to`: bounce-back kinds
     // fill through these, streaming through memory a direction at a time
 
-        mutable std::vector<std::size_t> copyFrom_, copyTo_;
-        mutable std::vector<double> copyAdd_;
-        mutable std::size_t copiesVersion_ = std::size_t(-1);
-        mutable std::size_t copiesNodes_ = 0;
+        struct Copies
+        {
+            std::vector<std::size_t> from, to;
+            std::vector<double> add;
+            std::size_t version = std::size_t(-1);
+            std::size_t nodes = 0;
+        };
+        //- One set per layout of the block (A-B, AA before an even and
+        //  before an odd step: the slots differ)
+        mutable Copies copies_[3];
 
     //- (Re)build the copies if the links or the block changed; add(link)
     //  is the term added to the reflected population
@@ -172,32 +178,39 @@ template<class AddFn>
 void BoundaryCondition::buildCopies(const Block& b, AddFn add) const
 {
     const std::size_t nn = b.nNodes();
-    if (copiesVersion_ == linksVersion_ && copiesNodes_ == nn) return;
+    Copies& c = copies_[b.layout()];
+    if (c.version == linksVersion_ && c.nodes == nn) return;
+    // the view's slots: from = post-collision q of the fluid node, to =
+    // the population opp(q) the ghost sends back
+    const auto base = b.visit([](auto f) { return f.base; });
     const std::size_t n = links_.size();
     std::vector<std::size_t> order(n), to(n);
     for (std::size_t m = 0; m < n; ++m)
     {
         const BoundaryLink& l = links_[m];
         order[m] = m;
-        to[m] = D3Q19::opp[l.q]*nn + l.node + b.offset(l.q);
+        to[m] = std::size_t
+        (
+            base[D3Q19::opp[l.q]] + std::ptrdiff_t(l.node + b.offset(l.q))
+        );
     }
     std::sort
     (
         order.begin(), order.end(),
-        [&](std::size_t a, std::size_t c) { return to[a] < to[c]; }
+        [&](std::size_t a, std::size_t d) { return to[a] < to[d]; }
     );
-    copyFrom_.resize(n);
-    copyTo_.resize(n);
-    copyAdd_.resize(n);
+    c.from.resize(n);
+    c.to.resize(n);
+    c.add.resize(n);
     for (std::size_t m = 0; m < n; ++m)
     {
         const BoundaryLink& l = links_[order[m]];
-        copyFrom_[m] = l.q*nn + l.node;
-        copyTo_[m] = to[order[m]];
-        copyAdd_[m] = add(l);
+        c.from[m] = std::size_t(base[l.q] + std::ptrdiff_t(l.node));
+        c.to[m] = to[order[m]];
+        c.add[m] = add(l);
     }
-    copiesVersion_ = linksVersion_;
-    copiesNodes_ = nn;
+    c.version = linksVersion_;
+    c.nodes = nn;
 }
 
 } // End namespace lbm

@@ -38,8 +38,8 @@ template<class Model, bool withForce, class T>
 inline void streamCollideRow
 (
     const Model& model,
-    const T* const* __restrict s,
-    T* const* __restrict d,
+    const T* const* s,
+    T* const* d,
     const std::uint8_t* __restrict fl,
     const double* __restrict Fx,
     const double* __restrict Fy,
@@ -139,6 +139,20 @@ inline void storeLine
     else _mm512_stream_ps(p, v);
 }
 #define RBC_LBM_MASKED_STORE 1
+//- AA: lanes set in mask stored through the cache, unaligned
+inline void storeLanes(double* p, const simdDouble& v, const unsigned mask)
+{
+    _mm512_mask_storeu_pd(p, __mmask8(mask), reinterpret_cast<const __m512d&>(v));
+}
+inline void storeLanes(float* p, const simdDouble& v, const unsigned mask)
+{
+    const simdFloat h = __builtin_convertvector(v, simdFloat);
+#if defined(__AVX512VL__)
+    _mm256_mask_storeu_ps(p, __mmask8(mask), reinterpret_cast<const __m256&>(h));
+#else
+    for (int l = 0; l < simdWidth; ++l) if (mask & (1u << l)) p[l] = h[l];
+#endif
+}
 #else
 constexpr int simdWidth = 4;
 typedef double simdDouble __attribute__((vector_size(32)));
@@ -160,6 +174,31 @@ inline void storeLine
         (
             reinterpret_cast<const __m128&>(hi), reinterpret_cast<const __m128&>(lo)
         )
+    );
+}
+#endif
+
+#if !defined(__AVX512F__)
+//- AA: lanes set in mask stored through the cache, unaligned
+inline void storeLanes(double* p, const simdDouble& v, const unsigned mask)
+{
+    typedef long long M __attribute__((vector_size(32)));
+    M m;
+    for (int l = 0; l < simdWidth; ++l) m[l] = (mask >> l) & 1 ? -1 : 0;
+    _mm256_maskstore_pd
+    (
+        p, reinterpret_cast<const __m256i&>(m), reinterpret_cast<const __m256d&>(v)
+    );
+}
+inline void storeLanes(float* p, const simdDouble& v, const unsigned mask)
+{
+    typedef int M __attribute__((vector_size(16)));
+    M m;
+    for (int l = 0; l < simdWidth; ++l) m[l] = (mask >> l) & 1 ? -1 : 0;
+    const simdFloat h = __builtin_convertvector(v, simdFloat);
+    _mm_maskstore_ps
+    (
+        p, reinterpret_cast<const __m128i&>(m), reinterpret_cast<const __m128&>(h)
     );
 }
 #endif
@@ -190,7 +229,7 @@ template<class Model, bool withForce, class T, class Store>
 inline void collideLanes
 (
     const Model& model,
-    const T* const* __restrict s,
+    const T* const* s,
     const std::uint8_t* __restrict fl,
     const double* __restrict Fx,
     const double* __restrict Fy,
@@ -268,8 +307,8 @@ template<class Model, bool withForce, bool masked = false, class T = double>
 inline void streamCollideVector
 (
     const Model& model,
-    const T* const* __restrict s,
-    T* const* __restrict d,
+    const T* const* s,
+    T* const* d,
     const std::uint8_t* __restrict fl,
     const double* __restrict Fx,
     const double* __restrict Fy,
@@ -417,6 +456,52 @@ inline void streamCollideFullRow
 }
 
 
+//- A whole row of the AA pattern: s[q] + i and d[q] + i are node i's
+//  read and write slots (the same set of slots, so in place). Vectors
+//  from i = 0, fluid lanes stored through the cache (the lines were just
+//  read), solid lanes not at all.
+template<class Model, bool withForce, class T>
+inline void streamCollideRowAA
+(
+    const Model& model,
+    const T* const* s,
+    T* const* d,
+    const std::uint8_t* fl,
+    const double* Fx,
+    const double* Fy,
+    const double* Fz,
+    const double g0, const double g1, const double g2,
+    const int nx
+)
+{
+#if defined(__AVX512F__) || defined(__AVX__)
+    for (int i = 0; i < nx; i += simdWidth)
+    {
+        unsigned mask = 0;
+        for (int l = 0; l < simdWidth; ++l)
+        {
+            mask |= unsigned(i + l < nx && fl[i + l] == FLUID) << l;
+        }
+        if (!mask) continue;
+        collideLanes<Model, withForce>
+        (
+            model, s, fl, Fx, Fy, Fz, g0, g1, g2, i,
+            [&](const int q, const simdDouble& sv)
+            {
+                storeLanes(d[q] + i, sv, mask);
+            }
+        );
+    }
+#else
+    streamCollideRow<Model, withForce, T>(model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, nx);
+#endif
+}
+
+
+//- The step over the rows; aa: 0 (A-B: stream-collide src -> dst with
+//  streaming stores), 1 (AA even step, dst == src: each node's own slots,
+//  written to the opposite directions), 2 (AA odd step: read from the
+//  neighbours' opposite slots, written to the neighbours)
 template<class Model, class T>
 void streamCollideKernel
 (
@@ -424,7 +509,8 @@ void streamCollideKernel
     Block& B,
     const T* src,
     T* dst,
-    const std::array<double, 3>& g
+    const std::array<double, 3>& g,
+    const int aa = 0
 )
 {
     using L = D3Q19;
@@ -453,24 +539,57 @@ void streamCollideKernel
             T* d[Q];
             for (int q = 0; q < Q; ++q)
             {
-                s[q] = src + q*nn + row - off[q];
-                d[q] = dst + q*nn + row;
+                const int o = L::opp[q];
+                if (aa == 0)
+                {
+                    s[q] = src + q*nn + row - off[q];
+                    d[q] = dst + q*nn + row;
+                }
+                else if (aa == 1)
+                {
+                    s[q] = src + q*nn + row;
+                    d[q] = dst + o*nn + row;
+                }
+                else
+                {
+                    s[q] = src + o*nn + row - off[q];
+                    d[q] = dst + q*nn + row + off[q];
+                }
             }
-            if (Fn)
+            const double* fx = Fn ? Fn + row : nullptr;
+            const double* fy = Fn ? Fn + nn + row : nullptr;
+            const double* fz = Fn ? Fn + 2*nn + row : nullptr;
+            if (aa == 0)
             {
-                streamCollideFullRow<Model, true, T>
+                if (Fn)
+                {
+                    streamCollideFullRow<Model, true, T>
+                    (
+                        model, s, d, flag + row, fx, fy, fz,
+                        g[0], g[1], g[2], nx
+                    );
+                }
+                else
+                {
+                    streamCollideFullRow<Model, false, T>
+                    (
+                        model, s, d, flag + row, fx, fy, fz,
+                        g[0], g[1], g[2], nx
+                    );
+                }
+            }
+            else if (Fn)
+            {
+                streamCollideRowAA<Model, true, T>
                 (
-                    model, s, d, flag + row,
-                    Fn + row, Fn + nn + row, Fn + 2*nn + row,
-                    g[0], g[1], g[2], nx
+                    model, s, d, flag + row, fx, fy, fz, g[0], g[1], g[2], nx
                 );
             }
             else
             {
-                streamCollideFullRow<Model, false, T>
+                streamCollideRowAA<Model, false, T>
                 (
-                    model, s, d, flag + row, nullptr, nullptr, nullptr,
-                    g[0], g[1], g[2], nx
+                    model, s, d, flag + row, fx, fy, fz, g[0], g[1], g[2], nx
                 );
             }
         }
@@ -491,11 +610,12 @@ void streamCollideKernel
     const std::array<double, 3>& g
 )
 {
-    B.visitBoth
+    const int aa = B.scheme() == Scheme::AA ? 1 + B.parity() : 0;
+    B.visitStorage
     (
         [&](auto cur, auto next)
         {
-            streamCollideKernel(model, B, cur.p, next.p, g);
+            streamCollideKernel(model, B, cur.p, next.p, g, aa);
         }
     );
     B.swap();

@@ -8,6 +8,17 @@ namespace rbc
 namespace lbm
 {
 
+Scheme schemeFromName(const std::string& name)
+{
+    if (name == "AB") return Scheme::AB;
+    if (name == "AA") return Scheme::AA;
+    throw std::invalid_argument
+    (
+        "unknown propagation scheme '" + name + "', valid: AB AA"
+    );
+}
+
+
 Storage storageFromName(const std::string& name)
 {
     if (name == "double") return Storage::Double;
@@ -36,13 +47,16 @@ Block::Block
 (
     const std::array<int, 3>& origin,
     const std::array<int, 3>& n,
-    const Storage storage
+    const Storage storage,
+    const Scheme scheme
 )
 :
     origin_(origin),
     n_(n),
     N_{((n[0] + 2*halo + xPad + 7)/8)*8, n[1] + 2*halo, n[2] + 2*halo},
     storage_(storage),
+    scheme_(scheme),
+    parity_(0),
     nNodes_
     (
         paddedNodes
@@ -63,8 +77,8 @@ Block::Block
           + std::ptrdiff_t(D3Q19::cy[q])*N_[0]
           + std::ptrdiff_t(D3Q19::cz[q])*N_[0]*N_[1];
     }
-    // Stored as f - w: zero is the fluid at rest
-    for (int c = 0; c < 2; ++c)
+    // Stored as f - w: zero is the fluid at rest. AA: one copy.
+    for (int c = 0; c < (scheme_ == Scheme::AA ? 1 : 2); ++c)
     {
         if (storage_ == Storage::Single)
         {
@@ -75,6 +89,31 @@ Block::Block
             fd_[c].assign(D3Q19::Q*nNodes_ + 256, 0.0);
         }
     }
+}
+
+
+std::array<std::ptrdiff_t, D3Q19::Q> Block::plainBases() const
+{
+    std::array<std::ptrdiff_t, D3Q19::Q> b;
+    for (int q = 0; q < D3Q19::Q; ++q) b[q] = std::ptrdiff_t(q*nNodes_);
+    return b;
+}
+
+
+std::array<std::ptrdiff_t, D3Q19::Q> Block::bases() const
+{
+    std::array<std::ptrdiff_t, D3Q19::Q> b = plainBases();
+    if (scheme_ == Scheme::AA)
+    {
+        for (int q = 0; q < D3Q19::Q; ++q)
+        {
+            b[q] =
+                parity_ == 0
+              ? std::ptrdiff_t(q*nNodes_) + offset_[q]
+              : std::ptrdiff_t(D3Q19::opp[q]*nNodes_);
+        }
+    }
+    return b;
 }
 
 
@@ -107,7 +146,7 @@ std::size_t Block::nFluid() const
 double Block::bytesPerNode() const
 {
     return
-        2.0*D3Q19::Q
+        (scheme_ == Scheme::AA ? 1.0 : 2.0)*D3Q19::Q
        *(storage_ == Storage::Single ? sizeof(float) : sizeof(double))
       + sizeof(std::uint8_t) + sizeof(std::int16_t)
       + (force_.empty() ? 0.0 : 3.0*sizeof(double));

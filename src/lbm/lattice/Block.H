@@ -79,6 +79,17 @@ enum class Storage { Double, Single };
 //- Storage from its name: "double" or "single" (throws on anything else)
 Storage storageFromName(const std::string& name);
 
+//- Propagation scheme: two copies (fused pull, A-B), or one copy updated
+//  in place (the AA pattern, Bailey et al. 2009): an even step reads and
+//  writes a node's own slots (swapped to the opposite directions), an odd
+//  step reads the neighbours' slots and writes them back (pull and push).
+//  Each node touches only its own 19 slots either way, so the update is
+//  free of races and half the memory.
+enum class Scheme { AB, AA };
+
+//- Scheme from its name: "AB" or "AA" (throws on anything else)
+Scheme schemeFromName(const std::string& name);
+
 //- The populations of one copy, stored as their deviation from the rest
 //  state, f_q - w_q, in T (double or float): the stored values are of the
 //  order of the velocity and density deviation, so single storage keeps
@@ -86,26 +97,34 @@ Storage storageFromName(const std::string& name);
 //  populations outside the kernel goes through this view. The shift is
 //  invariant under bounce-back (w_q = w_opp(q)) and cancels in the
 //  non-equilibrium extrapolation, so copies of stored values stay valid.
+//
+//  The view addresses the post-collision population q of node x (for a
+//  ghost node: the population q it sends into the fluid) at
+//  p[base[q] + x], where the scheme and the step put it:
+//      A-B               slot q of x in the current copy
+//      AA, after an odd step (even next)    slot q of x + e_q
+//      AA, after an even step (odd next)    slot opp(q) of x
 template<class T>
 struct Populations
 {
     T* p;
-    std::size_t nn;
+    std::array<std::ptrdiff_t, D3Q19::Q> base;
 
     //- f_q at node idx
     double operator()(const int q, const std::size_t idx) const
     {
-        return double(p[q*nn + idx]) + D3Q19::w[q];
+        return double(p[base[q] + std::ptrdiff_t(idx)]) + D3Q19::w[q];
     }
 
     //- Set f_q at node idx
     void set(const int q, const std::size_t idx, const double v) const
     {
-        p[q*nn + idx] = T(v - D3Q19::w[q]);
+        p[base[q] + std::ptrdiff_t(idx)] = T(v - D3Q19::w[q]);
     }
 
-    //- The stored array of direction q
-    T* raw(const int q) const { return p + q*nn; }
+    //- Direction q's values, indexed by node: raw(q)[x] is the stored
+    //  post-collision f_q - w_q of node x
+    T* raw(const int q) const { return p + base[q]; }
 };
 
 class Block
@@ -126,6 +145,10 @@ private:
     std::array<int, 3> n_;        //!< interior nodes per direction
     std::array<int, 3> N_;        //!< nodes per direction with halo
     Storage storage_;
+    Scheme scheme_;
+    //- AA: 0 before an even step (as after an odd one, and at the start),
+    //  1 before an odd step
+    int parity_;
     std::size_t nNodes_;
     std::array<std::ptrdiff_t, D3Q19::Q> offset_;
 
@@ -151,13 +174,20 @@ private:
     template<class T> T* copy(const int c);
     template<class T> const T* copy(const int c) const;
 
+    //- Where the view finds each direction (Populations::base) now
+    std::array<std::ptrdiff_t, D3Q19::Q> bases() const;
+
+    //- The plain layout: direction q's array at q*nNodes
+    std::array<std::ptrdiff_t, D3Q19::Q> plainBases() const;
+
 public:
 
     Block
     (
         const std::array<int, 3>& origin,
         const std::array<int, 3>& n,
-        const Storage storage = Storage::Double
+        const Storage storage = Storage::Double,
+        const Scheme scheme = Scheme::AB
     );
 
     // Access
@@ -166,6 +196,12 @@ public:
         const std::array<int, 3>& n() const { return n_; }
         const std::array<int, 3>& N() const { return N_; }
         Storage storage() const { return storage_; }
+        Scheme scheme() const { return scheme_; }
+        //- AA: 0 before an even step, 1 before an odd one; A-B: 0
+        int parity() const { return parity_; }
+        //- The layout the views have now (0: A-B; AA: 1 + parity), for
+        //  the conditions that index it
+        int layout() const { return scheme_ == Scheme::AB ? 0 : 1 + parity_; }
         //- Nodes of the storage: the nodes with halo, padded to a multiple
         //  of 8 (the padding is solid) so that every direction's array
         //  starts on a cache line
@@ -213,9 +249,9 @@ public:
         {
             if (storage_ == Storage::Single)
             {
-                return fn(Populations<float>{copy<float>(cur_), nNodes_});
+                return fn(Populations<float>{copy<float>(cur_), bases()});
             }
-            return fn(Populations<double>{copy<double>(cur_), nNodes_});
+            return fn(Populations<double>{copy<double>(cur_), bases()});
         }
         template<class Fn> decltype(auto) visit(Fn&& fn) const
         {
@@ -223,28 +259,51 @@ public:
             {
                 return fn
                 (
-                    Populations<const float>{copy<float>(cur_), nNodes_}
+                    Populations<const float>{copy<float>(cur_), bases()}
                 );
             }
-            return fn(Populations<const double>{copy<double>(cur_), nNodes_});
+            return fn(Populations<const double>{copy<double>(cur_), bases()});
         }
 
-        //- Call fn with the current and the other copy (the destination
-        //  of the next step)
+        //- Call fn with the current populations and the destination of
+        //  the next step (A-B: the other copy; AA: the same view twice)
         template<class Fn> decltype(auto) visitBoth(Fn&& fn)
         {
+            const int other = scheme_ == Scheme::AA ? cur_ : 1 - cur_;
             if (storage_ == Storage::Single)
             {
                 return fn
                 (
-                    Populations<float>{copy<float>(cur_), nNodes_},
-                    Populations<float>{copy<float>(1 - cur_), nNodes_}
+                    Populations<float>{copy<float>(cur_), bases()},
+                    Populations<float>{copy<float>(other), bases()}
                 );
             }
             return fn
             (
-                Populations<double>{copy<double>(cur_), nNodes_},
-                Populations<double>{copy<double>(1 - cur_), nNodes_}
+                Populations<double>{copy<double>(cur_), bases()},
+                Populations<double>{copy<double>(other), bases()}
+            );
+        }
+
+        //- Call fn with the stored arrays in the plain layout (direction
+        //  q at q*nNodes: raw(q)[x] is slot q of node x) and the
+        //  destination copy (A-B) or the same (AA); for the kernel and for
+        //  a uniform initial state
+        template<class Fn> decltype(auto) visitStorage(Fn&& fn)
+        {
+            const int other = scheme_ == Scheme::AA ? cur_ : 1 - cur_;
+            if (storage_ == Storage::Single)
+            {
+                return fn
+                (
+                    Populations<float>{copy<float>(cur_), plainBases()},
+                    Populations<float>{copy<float>(other), plainBases()}
+                );
+            }
+            return fn
+            (
+                Populations<double>{copy<double>(cur_), plainBases()},
+                Populations<double>{copy<double>(other), plainBases()}
             );
         }
 
@@ -253,7 +312,15 @@ public:
         template<class T> Populations<T> populations();
         template<class T> Populations<const T> populations() const;
 
-        void swap() { cur_ = 1 - cur_; }
+        //- After a step: A-B swaps the copies, AA the parity
+        void swap()
+        {
+            if (scheme_ == Scheme::AA) parity_ = 1 - parity_;
+            else cur_ = 1 - cur_;
+        }
+
+        //- AA: back to the even parity (before a new uniform state)
+        void resetParity() { parity_ = 0; }
 
         bool hasForce() const { return !force_.empty(); }
         std::vector<double>& force() { return force_; }
@@ -296,7 +363,7 @@ Populations<T> Block::populations()
     {
         throw std::logic_error("Block: populations of the wrong storage type");
     }
-    return Populations<T>{copy<T>(cur_), nNodes_};
+    return Populations<T>{copy<T>(cur_), bases()};
 }
 
 template<class T>
@@ -306,7 +373,7 @@ Populations<const T> Block::populations() const
     {
         throw std::logic_error("Block: populations of the wrong storage type");
     }
-    return Populations<const T>{copy<T>(cur_), nNodes_};
+    return Populations<const T>{copy<T>(cur_), bases()};
 }
 
 } // End namespace lbm

@@ -13,7 +13,8 @@ Lattice::Lattice
 (
     const std::array<int, 3>& n,
     const std::array<bool, 3>& periodic,
-    const Storage storage
+    const Storage storage,
+    const Scheme scheme
 )
 :
     n_(n),
@@ -30,7 +31,7 @@ Lattice::Lattice
             );
         }
     }
-    blocks_.emplace_back(std::array<int, 3>{0, 0, 0}, n, storage);
+    blocks_.emplace_back(std::array<int, 3>{0, 0, 0}, n, storage, scheme);
     buildHaloCopies();
 }
 
@@ -240,7 +241,10 @@ void Lattice::initialise(double rho, const std::array<double, 3>& u)
     for (Block& B : blocks_)
     {
         const std::size_t nn = B.nNodes();
-        B.visitBoth
+        // uniform: every slot of direction q holds f_q, whatever the
+        // layout (AA starts before an even step)
+        B.resetParity();
+        B.visitStorage
         (
             [&](auto f0, auto f1)
             {

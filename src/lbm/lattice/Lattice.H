@@ -62,11 +62,13 @@ public:
     (
         const std::array<int, 3>& n,
         const std::array<bool, 3>& periodic = {false, false, false},
-        const Storage storage = Storage::Double
+        const Storage storage = Storage::Double,
+        const Scheme scheme = Scheme::AB
     );
 
     const std::array<int, 3>& n() const { return n_; }
     Storage storage() const { return blocks_[0].storage(); }
+    Scheme scheme() const { return blocks_[0].scheme(); }
     const std::array<bool, 3>& periodic() const { return periodic_; }
 
     std::vector<Block>& blocks() { return blocks_; }

@@ -241,7 +241,6 @@ LbmSolver::Health LbmSolver::checkHealth
         double rhoMin = std::numeric_limits<double>::max();
         double rhoMax = -rhoMin, u2Max = 0, sum = 0;
         B.visit([&](auto fv) {
-        const auto* f = fv.p;
         double rMin = rhoMin, rMax = rhoMax, uMax2 = 0, total = 0;
         #pragma omp parallel reduction(min: rMin) \
             reduction(max: rMax, uMax2) reduction(+: total)
@@ -254,7 +253,7 @@ LbmSolver::Health LbmSolver::checkHealth
                     B.index(0, int(row % n[1]), int(row/n[1]));
                 for (int i = 0; i < nx; ++i)
                 {
-                    r[i] = f[x0 + i] + L::w[0];
+                    r[i] = fv.raw(0)[x0 + i] + L::w[0];
                     mx[i] = -0.5*g_[0];
                     my[i] = -0.5*g_[1];
                     mz[i] = -0.5*g_[2];
@@ -270,7 +269,7 @@ LbmSolver::Health LbmSolver::checkHealth
                 }
                 for (int q = 1; q < L::Q; ++q)
                 {
-                    const auto* fq = f + q*nn + x0;
+                    const auto* fq = fv.raw(q) + x0;
                     const double cx = L::cx[q], cy = L::cy[q], cz = L::cz[q];
                     const double wq = L::w[q];
                     #pragma omp simd

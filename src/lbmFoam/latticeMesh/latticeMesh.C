@@ -55,6 +55,20 @@ rbc::lbm::Storage Foam::latticeMesh::storage(const dictionary& dict) const
 }
 
 
+rbc::lbm::Scheme Foam::latticeMesh::scheme(const dictionary& dict) const
+{
+    const word w = dict.getOrDefault<word>("scheme", "AB");
+    if (w != "AB" && w != "AA")
+    {
+        FatalIOErrorInFunction(dict)
+            << "scheme '" << w << "' unknown: the populations propagate by"
+            << " 'AB' (two copies, default) or 'AA' (one copy updated in"
+            << " place, half the memory)." << exit(FatalIOError);
+    }
+    return rbc::lbm::schemeFromName(w);
+}
+
+
 std::array<bool, 3> Foam::latticeMesh::periodicDirections
 (
     const dictionary& dict
@@ -104,7 +118,8 @@ void Foam::latticeMesh::buildFromCells(const dictionary& dict)
     (
         new rbc::lbm::Lattice
         (
-            {int(n_.x()), int(n_.y()), int(n_.z())}, periodic, storage(dict)
+            {int(n_.x()), int(n_.y()), int(n_.z())}, periodic, storage(dict),
+            scheme(dict)
         )
     );
 
@@ -228,7 +243,8 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
     (
         new Lattice
         (
-            {int(n_.x()), int(n_.y()), int(n_.z())}, periodic, storage(dict)
+            {int(n_.x()), int(n_.y()), int(n_.z())}, periodic, storage(dict),
+            scheme(dict)
         )
     );
 

@@ -76,6 +76,9 @@ class latticeMesh
     //- Population storage from the dictionary's 'storage' entry
     rbc::lbm::Storage storage(const dictionary& dict) const;
 
+    //- Propagation scheme from the dictionary's 'scheme' entry
+    rbc::lbm::Scheme scheme(const dictionary& dict) const;
+
     std::array<bool, 3> periodicDirections(const dictionary& dict) const;
 
     //- Uniform hex mesh: cells are nodes, faces lie halfway

@@ -362,7 +362,9 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
         << ", "
         << (lmesh_.lattice().storage() == rbc::lbm::Storage::Single
             ? "single" : "double")
-        << " storage" << nl;
+        << " storage, "
+        << (lmesh_.lattice().scheme() == rbc::lbm::Scheme::AA ? "AA" : "AB")
+        << " propagation" << nl;
     if (mag(g) > 0)
     {
         Info<< "    body force " << bodyForce_.value() << " m/s2 = " << g
