@@ -6,8 +6,10 @@
 //
 // First the validation error of each variant (Poiseuille, below). For
 // each thread count: the triad bandwidth (median of the repetitions,
-// 24 bytes per element as STREAM counts it; with plain stores, and with
-// streaming stores as the kernel's: the roofline), then for each size and
+// 24 bytes per element as STREAM counts it; with plain stores, with
+// streaming stores as the A-B kernel writes, and in place, a = a + s b,
+// as the AA kernel writes: the faster of the last two is the roofline),
+// then for each size and
 // collision model the median MLUPS of the kernel alone and of the whole
 // solver step (halo exchange included), in double and single storage,
 // with two copies (A-B) and with one (AA pattern, TRT),
@@ -42,6 +44,31 @@ namespace
 // Plain stores move 32 (the written line is read first: write-allocate);
 // with streaming (non-temporal) stores, as the lattice kernel writes, the
 // 24 bytes are all the traffic: that variant is the roofline.
+// The in-place update a = a + s b over 2 x 2^25 doubles, as the AA
+// pattern writes (each written line was just read: no write-allocate, no
+// separate write stream), counted 24 bytes per element as the triad
+double inPlaceTriad(int reps)
+{
+    const std::size_t n = std::size_t(1) << 25;
+    double* a = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
+    double* b = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) { a[i] = 0; b[i] = 1; }
+    std::vector<double> bw;
+    for (int r = 0; r < reps + 1; ++r)
+    {
+        const auto t0 = Clock::now();
+        #pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) a[i] += 3.0*b[i];
+        const double t = seconds(t0, Clock::now());
+        if (r > 0) bw.push_back(3.0*8.0*n/t/1e9);
+    }
+    volatile double sink = a[n/2];
+    (void)sink;
+    std::free(a); std::free(b);
+    return median(bw);
+}
+
 double triad(int reps, bool streaming)
 {
     const std::size_t n = std::size_t(1) << 25;
@@ -205,11 +232,15 @@ int main(int argc, char* argv[])
     {
         omp_set_num_threads(nt);
         const double plain = triad(reps, false);
-        const double bw = triad(reps, true);
+        const double streamed = triad(reps, true);
+        const double inPlace = inPlaceTriad(reps);
+        // the roofline: the fastest of the patterns the kernels write in
+        const double bw = std::max(streamed, inPlace);
         std::printf
         (
-            "triad threads %d GBs %.2f streamingGBs %.2f rooflineMLUPS %.1f\n",
-            nt, plain, bw, bw*1e3/bytesOf[0]
+            "triad threads %d GBs %.2f streamingGBs %.2f inPlaceGBs %.2f"
+            " rooflineMLUPS %.1f\n",
+            nt, plain, streamed, inPlace, bw*1e3/bytesOf[0]
         );
         std::fflush(stdout);
         // A-B in both storages with both models; AA (TRT) in both
@@ -221,7 +252,11 @@ int main(int argc, char* argv[])
             if (c == 1 && std::string(model) == "BGK") continue;
             const Result r = lbm(n, model, reps, storages[p], schemes[c]);
             // the triad again right after, the machine is shared
-            const double bw2 = triad(std::max(1, reps/2), true);
+            const double bw2 = std::max
+            (
+                triad(std::max(1, reps/2), true),
+                inPlaceTriad(std::max(1, reps/2))
+            );
             const double roof = 0.5*(bw + bw2)*1e3/bytesOf[p];
             std::printf
             (

@@ -18,7 +18,7 @@ set_tests_properties(tutorialChannel PROPERTIES LABELS tutorial TIMEOUT 900
 
 # Bad input: each must stop with a clear fatal error (message checked)
 foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
-        missingEntry unknownCollision diverging)
+        missingEntry unknownCollision unknownStorage unknownScheme diverging)
     add_test(NAME badInput_${kind}
         COMMAND bash ${T}/badInput.sh ${kind} ${TUT}/channel ${W}/bad_${kind})
     set_tests_properties(badInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300

@@ -35,6 +35,14 @@ unknownCollision)
     set_entry constant/lbmProperties collisionModel MRT
     expect="unknown collision model 'MRT', valid models: BGK TRT"
     ;;
+unknownStorage)
+    foamDictionary -entry storage -add half constant/lbmProperties > /dev/null || exit 1
+    expect="storage 'half' unknown: the populations are stored in 'double' \\(default\\) or 'single'"
+    ;;
+unknownScheme)
+    foamDictionary -entry scheme -add esotericTwist constant/lbmProperties > /dev/null || exit 1
+    expect="scheme 'esotericTwist' unknown: the populations propagate by 'AA'"
+    ;;
 diverging)        # tau = 0.5015 at lattice velocity 0.09 (Re about 2900 on
                   # 16 nodes): stable start, blows up within 100 steps
     set_entry constant/lbmProperties checkInterval 10

@@ -182,7 +182,7 @@ void BoundaryCondition::buildCopies(const Block& b, AddFn add) const
     if (c.version == linksVersion_ && c.nodes == nn) return;
     // the view's slots: from = post-collision q of the fluid node, to =
     // the population opp(q) the ghost sends back
-    const auto base = b.visit([](auto f) { return f.base; });
+    const std::ptrdiff_t* base = b.visit([](auto f) { return f.base; });
     const std::size_t n = links_.size();
     std::vector<std::size_t> order(n), to(n);
     for (std::size_t m = 0; m < n; ++m)

@@ -77,6 +77,12 @@ Block::Block
           + std::ptrdiff_t(D3Q19::cy[q])*N_[0]
           + std::ptrdiff_t(D3Q19::cz[q])*N_[0]*N_[1];
     }
+    for (int q = 0; q < D3Q19::Q; ++q)
+    {
+        base_[0][q] = std::ptrdiff_t(q*nNodes_);
+        base_[1][q] = std::ptrdiff_t(q*nNodes_) + offset_[q];
+        base_[2][q] = std::ptrdiff_t(D3Q19::opp[q]*nNodes_);
+    }
     // Stored as f - w: zero is the fluid at rest. AA: one copy.
     for (int c = 0; c < (scheme_ == Scheme::AA ? 1 : 2); ++c)
     {
@@ -89,31 +95,6 @@ Block::Block
             fd_[c].assign(D3Q19::Q*nNodes_ + 256, 0.0);
         }
     }
-}
-
-
-std::array<std::ptrdiff_t, D3Q19::Q> Block::plainBases() const
-{
-    std::array<std::ptrdiff_t, D3Q19::Q> b;
-    for (int q = 0; q < D3Q19::Q; ++q) b[q] = std::ptrdiff_t(q*nNodes_);
-    return b;
-}
-
-
-std::array<std::ptrdiff_t, D3Q19::Q> Block::bases() const
-{
-    std::array<std::ptrdiff_t, D3Q19::Q> b = plainBases();
-    if (scheme_ == Scheme::AA)
-    {
-        for (int q = 0; q < D3Q19::Q; ++q)
-        {
-            b[q] =
-                parity_ == 0
-              ? std::ptrdiff_t(q*nNodes_) + offset_[q]
-              : std::ptrdiff_t(D3Q19::opp[q]*nNodes_);
-        }
-    }
-    return b;
 }
 
 

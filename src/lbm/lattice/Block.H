@@ -108,7 +108,7 @@ template<class T>
 struct Populations
 {
     T* p;
-    std::array<std::ptrdiff_t, D3Q19::Q> base;
+    const std::ptrdiff_t* base;     //!< 19 entries, held by the block
 
     //- f_q at node idx
     double operator()(const int q, const std::size_t idx) const
@@ -174,11 +174,14 @@ private:
     template<class T> T* copy(const int c);
     template<class T> const T* copy(const int c) const;
 
-    //- Where the view finds each direction (Populations::base) now
-    std::array<std::ptrdiff_t, D3Q19::Q> bases() const;
+    //- Where the views find each direction (Populations::base) in each
+    //  layout: 0 plain (A-B: direction q's array at q*nNodes), 1 AA
+    //  before an even step, 2 AA before an odd step
+    std::array<std::ptrdiff_t, D3Q19::Q> base_[3];
 
-    //- The plain layout: direction q's array at q*nNodes
-    std::array<std::ptrdiff_t, D3Q19::Q> plainBases() const;
+    //- The bases of the current layout, and of the plain one
+    const std::ptrdiff_t* bases() const { return base_[layout()].data(); }
+    const std::ptrdiff_t* plainBases() const { return base_[0].data(); }
 
 public:
 

@@ -57,13 +57,13 @@ rbc::lbm::Storage Foam::latticeMesh::storage(const dictionary& dict) const
 
 rbc::lbm::Scheme Foam::latticeMesh::scheme(const dictionary& dict) const
 {
-    const word w = dict.getOrDefault<word>("scheme", "AB");
+    const word w = dict.getOrDefault<word>("scheme", "AA");
     if (w != "AB" && w != "AA")
     {
         FatalIOErrorInFunction(dict)
             << "scheme '" << w << "' unknown: the populations propagate by"
-            << " 'AB' (two copies, default) or 'AA' (one copy updated in"
-            << " place, half the memory)." << exit(FatalIOError);
+            << " 'AA' (one copy updated in place, half the memory; default)"
+            << " or 'AB' (two copies)." << exit(FatalIOError);
     }
     return rbc::lbm::schemeFromName(w);
 }

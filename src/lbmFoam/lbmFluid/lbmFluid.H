@@ -22,7 +22,7 @@ Usage
     magic           0.1875;         // TRT magic parameter (default 3/16)
     storage         double;         // populations stored in double or single
                                     // (arithmetic in double either way)
-    scheme          AB;             // AB (two copies) or AA (one, in place)
+    scheme          AA;             // AA (one copy, in place) or AB (two)
     rho             [1 -3 0 0 0 0 0] 1025;   // fluid density (forces)
     bodyForce       [0 1 -2 0 0 0 0] (0 0 0); // force per mass, e.g. -grad p
     checkInterval   100;            // steps between divergence checks
@@ -41,7 +41,7 @@ Usage
     | collisionModel | no       | TRT     |        |
     | magic          | no       | 0.1875  |        |
     | storage        | no       | double  | double or single |
-    | scheme         | no       | AB      | AB or AA |
+    | scheme         | no       | AA      | AA or AB |
     | rho            | no       | 1000    | kg/m3  |
     | bodyForce      | no       | (0 0 0) | m/s2   |
     | checkInterval  | no       | 100     | steps  |
