@@ -33,13 +33,12 @@ inline void addAreaForce
     Points& F
 )
 {
-    const Vec3 t = (x[T[0]] + x[T[1]] + x[T[2]])/3;
+    const Vec3 t = (x[T[0]] + x[T[1]] + x[T[2]])*(1.0/3);
     const Vec3 d0 = x[T[0]] - t;
     const Vec3 d1 = x[T[1]] - t;
     const Vec3 d2 = x[T[2]] - t;
-    const double rms =
-        std::sqrt((d0.squaredNorm() + d1.squaredNorm() + d2.squaredNorm())/3);
-    const double s = c/rms;
+    const double s =
+        c/std::sqrt((d0.squaredNorm() + d1.squaredNorm() + d2.squaredNorm())*(1.0/3));
     F[T[0]] += s*d0;
     F[T[1]] += s*d1;
     F[T[2]] += s*d2;

@@ -40,6 +40,9 @@ class bending : public MembraneForce
     //  its normal angle phi0 = pi - theta0
     std::vector<double> theta0_, cos0_, sin0_;
 
+    //- kb/theta0 of each hinge
+    std::vector<double> kbOverTheta0_;
+
     //- atan(t): the odd series to t^13 for |t| <= 0.2 (error below
     //  0.2^15/15 = 2e-12 rad), std::atan beyond
     static double atanSmall(const double t)
@@ -62,6 +65,7 @@ public:
             theta0_.push_back(dihedralAngle(m.points(), h));
             cos0_.push_back(std::cos(M_PI - theta0_.back()));
             sin0_.push_back(std::sin(M_PI - theta0_.back()));
+            kbOverTheta0_.push_back(kb_/theta0_.back());
         }
     }
 
@@ -69,37 +73,47 @@ public:
 
     void addForces(const Points& x, Points& F) const override
     {
+        // Per hinge three square roots and three divisions (Eigen's vector
+        // / scalar divides each component): reciprocals multiplied
         const auto& hinges = mesh_.hinges();
         for (std::size_t i = 0; i < hinges.size(); ++i)
         {
             const Hinge& h = hinges[i];
             const Vec3 e = x[h.b] - x[h.a];
+            const Vec3 ac = x[h.c] - x[h.a];
+            const Vec3 ad = x[h.d] - x[h.a];
             const double le2 = e.squaredNorm();
             const double le = std::sqrt(le2);
-            const Vec3 m1 = e.cross(x[h.c] - x[h.a]);     // 2 A1 n1
-            const Vec3 m2 = (-e).cross(x[h.d] - x[h.b]);  // 2 A2 n2
-            const double a1 = m1.norm();
-            const double a2 = m2.norm();
-            const double h1 = a1/le;
-            const double h2 = a2/le;
+            const Vec3 m1 = e.cross(ac);                  // 2 A1 n1
+            const Vec3 m2 = (x[h.d] - x[h.b]).cross(e);   // 2 A2 n2
+            const double q1 = m1.squaredNorm();
+            const double q2 = m2.squaredNorm();
+            const double a1 = std::sqrt(q1);
+            const double a2 = std::sqrt(q2);
+            // 1/(le2 q1 q2) gives 1/le2, 1/q1 and 1/q2 by products
+            const double r = 1/(le2*q1*q2);
+            const double invLe2 = r*q1*q2;
+            const double invQ1 = r*le2*q2;
+            const double invQ2 = r*le2*q1;
 
             // theta - theta0 = -(phi - phi0), phi = atan2(S, C) the angle
             // of dihedralAngle(x, h) between the normals at hand: rotated
             // by -phi0, the deviation is a small angle (exactly zero at
             // rest) and needs no atan2 unless the hinge bends far
-            const double S = m1.cross(m2).dot(e)/le;
+            const double S = m1.cross(m2).dot(e)*(le*invLe2);
             const double C = m1.dot(m2);
             const double X = C*cos0_[i] + S*sin0_[i];
             const double Y = S*cos0_[i] - C*sin0_[i];
             const double dev =
                 (X > 0 && std::abs(Y) <= 0.2*X)
               ? atanSmall(Y/X) : std::atan2(Y, X);
-            const double s = kb_*dev/theta0_[i]*0.5*(h1 + h2);
+            // h_k = a_k/le; grad_c theta = n1/h1 = m1 le/q1
+            const double s = kbOverTheta0_[i]*dev*0.5*(a1 + a2)*(le*invLe2);
 
-            const Vec3 gc = m1/(a1*h1);     // n1/h1
-            const Vec3 gd = m2/(a2*h2);     // n2/h2
-            const double al1 = (x[h.c] - x[h.a]).dot(e)/le2;
-            const double al2 = (x[h.d] - x[h.a]).dot(e)/le2;
+            const Vec3 gc = (le*invQ1)*m1;
+            const Vec3 gd = (le*invQ2)*m2;
+            const double al1 = ac.dot(e)*invLe2;
+            const double al2 = ad.dot(e)*invLe2;
 
             F[h.c] += s*gc;
             F[h.d] += s*gd;

@@ -27,8 +27,8 @@ class stretching : public MembraneForce
     //- Modulus (force)
     double ks_;
 
-    //- Rest length of each edge of the mesh
-    std::vector<double> L0_;
+    //- Inverse rest length of each edge of the mesh
+    std::vector<double> invL0_;
 
 public:
 
@@ -39,7 +39,7 @@ public:
     {
         for (const auto& e : m.edges())
         {
-            L0_.push_back((m.points()[e[1]] - m.points()[e[0]]).norm());
+            invL0_.push_back(1/(m.points()[e[1]] - m.points()[e[0]]).norm());
         }
     }
 
@@ -47,14 +47,15 @@ public:
 
     static double kappa(double lambda)
     {
-        // (lambda^0.5 + lambda^-2.5)/(lambda + lambda^-3), without pow
-        const double s = std::sqrt(lambda);
-        const double l3 = lambda*lambda*lambda;
-        return (s + 1/(lambda*lambda*s))/(lambda + 1/l3);
+        // (lambda^0.5 + lambda^-2.5)/(lambda + lambda^-3), both multiplied
+        // by lambda^3: sqrt(lambda) (lambda^3 + 1)/(lambda^4 + 1)
+        const double l2 = lambda*lambda;
+        return std::sqrt(lambda)*(l2*lambda + 1)/(l2*l2 + 1);
     }
 
     void addForces(const Points& x, Points& F) const override
     {
+        // one division and two square roots per edge (1/L0 held)
         const auto& edges = mesh_.edges();
         for (std::size_t e = 0; e < edges.size(); ++e)
         {
@@ -62,8 +63,8 @@ public:
             const int b = edges[e][1];
             const Vec3 d = x[b] - x[a];
             const double L = d.norm();
-            const double L0 = L0_[e];
-            const Vec3 f = ks_*kappa(L/L0)*(L - L0)/L0*(d/L);
+            const double lambda = L*invL0_[e];
+            const Vec3 f = (ks_*kappa(lambda)*(lambda - 1)/L)*d;
             F[a] += f;
             F[b] -= f;
         }
