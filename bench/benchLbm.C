@@ -7,8 +7,9 @@
 // First the validation error of each variant (Poiseuille, below). For
 // each thread count: the triad bandwidth (median of the repetitions,
 // 24 bytes per element as STREAM counts it; with plain stores, with
-// streaming stores as the A-B kernel writes, and in place, a = a + s b,
-// as the AA kernel writes: the faster of the last two is the roofline),
+// streaming stores as the A-B kernel writes; and the in-place scale
+// a = s a, 16 bytes per element, as the AA kernel reads and writes back
+// its lines: the faster of the last two is the roofline),
 // then for each size and
 // collision model the median MLUPS of the kernel alone and of the whole
 // solver step (halo exchange included), in double and single storage,
@@ -39,42 +40,47 @@ using namespace rbcBench;
 namespace
 {
 
+// The bandwidth arrays are allocated as the lattice's are (2 MiB aligned,
+// transparent huge pages), so that both see the same TLB behaviour
+double* hugeAlloc(std::size_t n) { return AlignedAllocator<double>().allocate(n); }
+void hugeFree(double* p, std::size_t n) { AlignedAllocator<double>().deallocate(p, n); }
+
 // STREAM triad a = b + s c over 3 x 2^25 doubles (768 MB), first touch in
 // parallel as the lattice is. Counted as STREAM does, 24 bytes per element.
 // Plain stores move 32 (the written line is read first: write-allocate);
 // with streaming (non-temporal) stores, as the lattice kernel writes, the
 // 24 bytes are all the traffic: that variant is the roofline.
-// The in-place update a = a + s b over 2 x 2^25 doubles, as the AA
-// pattern writes (each written line was just read: no write-allocate, no
-// separate write stream), counted 24 bytes per element as the triad
-double inPlaceTriad(int reps)
+// The in-place update a = s a over 2^26 doubles, the AA pattern's access
+// (every line read, then written back; no write-allocate, no separate
+// write stream), counted 16 bytes per element
+double inPlaceScale(int reps)
 {
-    const std::size_t n = std::size_t(1) << 25;
-    double* a = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
-    double* b = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
+    const std::size_t n = std::size_t(1) << 26;
+    double* a = hugeAlloc(n);
     #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) { a[i] = 0; b[i] = 1; }
+    for (std::size_t i = 0; i < n; ++i) a[i] = 1;
     std::vector<double> bw;
     for (int r = 0; r < reps + 1; ++r)
     {
+        const double s = (r % 2) ? 2.0 : 0.5;
         const auto t0 = Clock::now();
         #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) a[i] += 3.0*b[i];
+        for (std::size_t i = 0; i < n; ++i) a[i] *= s;
         const double t = seconds(t0, Clock::now());
-        if (r > 0) bw.push_back(3.0*8.0*n/t/1e9);
+        if (r > 0) bw.push_back(2.0*8.0*n/t/1e9);
     }
     volatile double sink = a[n/2];
     (void)sink;
-    std::free(a); std::free(b);
+    hugeFree(a, n);
     return median(bw);
 }
 
 double triad(int reps, bool streaming)
 {
     const std::size_t n = std::size_t(1) << 25;
-    double* a = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
-    double* b = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
-    double* c = static_cast<double*>(std::aligned_alloc(64, n*sizeof(double)));
+    double* a = hugeAlloc(n);
+    double* b = hugeAlloc(n);
+    double* c = hugeAlloc(n);
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) { a[i] = 0; b[i] = 1; c[i] = 2; }
     std::vector<double> bw;
@@ -120,7 +126,7 @@ double triad(int reps, bool streaming)
     }
     volatile double sink = a[n/2];
     (void)sink;
-    std::free(a); std::free(b); std::free(c);
+    hugeFree(a, n); hugeFree(b, n); hugeFree(c, n);
     return median(bw);
 }
 
@@ -233,7 +239,7 @@ int main(int argc, char* argv[])
         omp_set_num_threads(nt);
         const double plain = triad(reps, false);
         const double streamed = triad(reps, true);
-        const double inPlace = inPlaceTriad(reps);
+        const double inPlace = inPlaceScale(reps);
         // the roofline: the fastest of the patterns the kernels write in
         const double bw = std::max(streamed, inPlace);
         std::printf
@@ -255,7 +261,7 @@ int main(int argc, char* argv[])
             const double bw2 = std::max
             (
                 triad(std::max(1, reps/2), true),
-                inPlaceTriad(std::max(1, reps/2))
+                inPlaceScale(std::max(1, reps/2))
             );
             const double roof = 0.5*(bw + bw2)*1e3/bytesOf[p];
             std::printf

@@ -44,18 +44,29 @@ def machine():
 lbm = rows("lbm.txt")
 t = ["<!-- tables -->",
      f"Measured {datetime.date.today()} on {machine()}.",
-     "Medians of the repetitions. The roofline is the triad with streaming stores",
-     "(as the kernel writes; STREAM's plain-store triad also reads every written",
-     "line), measured in the same run before and again after each lattice size.", ""]
+     "Medians of the repetitions. The roofline is the faster of two bandwidths",
+     "measured in the same run before and again after each lattice size: the",
+     "triad with streaming stores (as the A-B kernel writes) and the in-place",
+     "scale a = s a (as the AA kernel reads and writes back its lines);",
+     "STREAM's plain-store triad, which also reads every written line, is",
+     "shown beside them. Bytes per update: 304 in double, 152 in single storage.", ""]
+val = [r for r in lbm if r["kind"] == "validation"]
+if val:
+    t += ["### Validation error of each variant (plane Poiseuille, H = 32, TRT magic 3/16)", "",
+          "| scheme | storage | relative L2 error |", "|---|---|---|"]
+    for r in val:
+        t.append(f"| {r.get('scheme', 'AB')} | {r['precision']} | {float(r['poiseuilleL2']):.2e} |")
+    t.append("")
 t += ["### Lattice (`rbcBenchLbm`)", "",
-      "| threads | triad GB/s (plain stores) | triad GB/s (streaming stores) | n³ | model | kernel MLUPS | solver MLUPS | roofline MLUPS | kernel / roofline | solver / roofline |",
-      "|---|---|---|---|---|---|---|---|---|---|"]
-triad = {r["threads"]: r["GBs"] for r in lbm if r["kind"] == "triad"}
-triadS = {r["threads"]: r.get("streamingGBs", "") for r in lbm if r["kind"] == "triad"}
+      "| threads | GB/s: triad plain / triad streaming / in-place scale | n³ | model | scheme | storage | kernel MLUPS | solver MLUPS | roofline MLUPS | kernel / roofline | solver / roofline |",
+      "|---|---|---|---|---|---|---|---|---|---|---|"]
+tri = {r["threads"]: f"{r['GBs']} / {r.get('streamingGBs', '')} / {r.get('inPlaceGBs', '')}"
+       for r in lbm if r["kind"] == "triad"}
 for r in lbm:
     if r["kind"] != "lbm":
         continue
-    t.append(f"| {r['threads']} | {triad.get(r['threads'], '')} | {triadS.get(r['threads'], '')} | {r['n']} | {r['model']} | "
+    t.append(f"| {r['threads']} | {tri.get(r['threads'], '')} | {r['n']} | {r['model']} | "
+             f"{r.get('scheme', 'AB')} | {r.get('precision', 'double')} | "
              f"{r['kernelMLUPS']} | {r['solverMLUPS']} | {r['rooflineMLUPS']} | "
              f"{float(r['kernelFraction']):.0%} | {float(r['solverFraction']):.0%} |")
 mem = rows("membrane.txt")
@@ -70,11 +81,15 @@ t += ["", "### Cases (`rbcLbmFoam`)", "",
       "| case | threads | result |", "|---|---|---|"]
 for r in case:
     name = r.get("case", "")
-    if "MLUPS" in r:
+    if "L2vsAAdouble" in r:
+        t.append(f"| channel, {r['scheme']} {r['storage']} against AA double | 2 | "
+                 f"velocity L2 difference {float(r['L2vsAAdouble']):.1e}, pressure drop {float(r['dpVsAAdouble']):.1e} |")
+    elif "MLUPS" in r:
         roof = [float(x["rooflineMLUPS"]) for x in lbm
                 if x["kind"] == "triad" and x["threads"] == r["threads"]]
-        frac = f", {float(r['MLUPS'])/statistics.median(roof):.0%} of the roofline" if roof else ""
-        t.append(f"| walled duct 96³, {r.get('write', 'ascii')} write | {r['threads']} | "
+        scale = 2.0 if r.get("storage") == "single" else 1.0   # 152 bytes, not 304
+        frac = f", {float(r['MLUPS'])/(scale*statistics.median(roof)):.0%} of the roofline" if roof else ""
+        t.append(f"| walled duct 96³, {r.get('scheme', 'AA')} {r.get('storage', 'double')}, {r.get('write', 'ascii')} write | {r['threads']} | "
                  f"{float(r['MLUPS']):.1f} MLUPS (solver log){frac} |")
     else:
         t.append(f"| rbcConstriction (4 µm gap, {r.get('steps')} steps) | {r['threads']} | "
