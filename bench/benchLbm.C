@@ -7,9 +7,9 @@
 // First the validation error of each variant (Poiseuille, below). For
 // each thread count: the triad bandwidth (median of the repetitions,
 // 24 bytes per element as STREAM counts it; with plain stores, with
-// streaming stores as the A-B kernel writes; and the in-place scale
-// a = s a, 16 bytes per element, as the AA kernel reads and writes back
-// its lines: the faster of the last two is the roofline),
+// streaming stores as the A-B kernel writes: the roofline; and the
+// in-place scale a = s a, 16 bytes per element, as the AA kernel reads
+// and writes back its lines, a second and stricter bound),
 // then for each size and
 // collision model the median MLUPS of the kernel alone and of the whole
 // solver step (halo exchange included), in double and single storage,
@@ -240,13 +240,12 @@ int main(int argc, char* argv[])
         const double plain = triad(reps, false);
         const double streamed = triad(reps, true);
         const double inPlace = inPlaceScale(reps);
-        // the roofline: the fastest of the patterns the kernels write in
-        const double bw = std::max(streamed, inPlace);
         std::printf
         (
             "triad threads %d GBs %.2f streamingGBs %.2f inPlaceGBs %.2f"
-            " rooflineMLUPS %.1f\n",
-            nt, plain, streamed, inPlace, bw*1e3/bytesOf[0]
+            " rooflineMLUPS %.1f inPlaceRooflineMLUPS %.1f\n",
+            nt, plain, streamed, inPlace, streamed*1e3/bytesOf[0],
+            inPlace*1e3/bytesOf[0]
         );
         std::fflush(stdout);
         // A-B in both storages with both models; AA (TRT) in both
@@ -257,20 +256,21 @@ int main(int argc, char* argv[])
         {
             if (c == 1 && std::string(model) == "BGK") continue;
             const Result r = lbm(n, model, reps, storages[p], schemes[c]);
-            // the triad again right after, the machine is shared
-            const double bw2 = std::max
-            (
-                triad(std::max(1, reps/2), true),
-                inPlaceScale(std::max(1, reps/2))
-            );
-            const double roof = 0.5*(bw + bw2)*1e3/bytesOf[p];
+            // the bandwidths again right after, the machine is shared
+            const int r2 = std::max(1, reps/2);
+            const double roof =
+                0.5*(streamed + triad(r2, true))*1e3/bytesOf[p];
+            const double roofIn =
+                0.5*(inPlace + inPlaceScale(r2))*1e3/bytesOf[p];
             std::printf
             (
                 "lbm threads %d n %d model %s scheme %s precision %s"
                 " kernelMLUPS %.1f solverMLUPS %.1f rooflineMLUPS %.1f"
-                " kernelFraction %.3f solverFraction %.3f\n",
+                " kernelFraction %.3f solverFraction %.3f"
+                " inPlaceRooflineMLUPS %.1f kernelFractionInPlace %.3f\n",
                 nt, n, model, schemeName[c], storageName[p], r.kernel,
-                r.solver, roof, r.kernel/roof, r.solver/roof
+                r.solver, roof, r.kernel/roof, r.solver/roof, roofIn,
+                r.kernel/roofIn
             );
             std::fflush(stdout);
         }

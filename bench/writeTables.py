@@ -44,12 +44,14 @@ def machine():
 lbm = rows("lbm.txt")
 t = ["<!-- tables -->",
      f"Measured {datetime.date.today()} on {machine()}.",
-     "Medians of the repetitions. The roofline is the faster of two bandwidths",
-     "measured in the same run before and again after each lattice size: the",
-     "triad with streaming stores (as the A-B kernel writes) and the in-place",
-     "scale a = s a (as the AA kernel reads and writes back its lines);",
-     "STREAM's plain-store triad, which also reads every written line, is",
-     "shown beside them. Bytes per update: 304 in double, 152 in single storage.", ""]
+     "Medians of the repetitions. The roofline is the STREAM-like triad with",
+     "streaming stores (as the A-B kernel writes), measured in the same run",
+     "before and again after each lattice size; STREAM's plain-store triad,",
+     "which also reads every written line, is shown beside it. The in-place",
+     "scale a = s a (every line read and written back, as the AA kernel does)",
+     "runs faster than any triad here; it is a second, stricter bound (last",
+     "column). Bytes per update: 304 in double, 152 in single storage. All",
+     "arrays on transparent huge pages.", ""]
 val = [r for r in lbm if r["kind"] == "validation"]
 if val:
     t += ["### Validation error of each variant (plane Poiseuille, H = 32, TRT magic 3/16)", "",
@@ -58,8 +60,8 @@ if val:
         t.append(f"| {r.get('scheme', 'AB')} | {r['precision']} | {float(r['poiseuilleL2']):.2e} |")
     t.append("")
 t += ["### Lattice (`rbcBenchLbm`)", "",
-      "| threads | GB/s: triad plain / triad streaming / in-place scale | n³ | model | scheme | storage | kernel MLUPS | solver MLUPS | roofline MLUPS | kernel / roofline | solver / roofline |",
-      "|---|---|---|---|---|---|---|---|---|---|---|"]
+      "| threads | GB/s: triad plain / triad streaming / in-place scale | n³ | model | scheme | storage | kernel MLUPS | solver MLUPS | roofline MLUPS | kernel / roofline | solver / roofline | kernel / in-place bound |",
+      "|---|---|---|---|---|---|---|---|---|---|---|---|"]
 tri = {r["threads"]: f"{r['GBs']} / {r.get('streamingGBs', '')} / {r.get('inPlaceGBs', '')}"
        for r in lbm if r["kind"] == "triad"}
 for r in lbm:
@@ -68,7 +70,8 @@ for r in lbm:
     t.append(f"| {r['threads']} | {tri.get(r['threads'], '')} | {r['n']} | {r['model']} | "
              f"{r.get('scheme', 'AB')} | {r.get('precision', 'double')} | "
              f"{r['kernelMLUPS']} | {r['solverMLUPS']} | {r['rooflineMLUPS']} | "
-             f"{float(r['kernelFraction']):.0%} | {float(r['solverFraction']):.0%} |")
+             f"{float(r['kernelFraction']):.0%} | {float(r['solverFraction']):.0%} | "
+             f"{float(r.get('kernelFractionInPlace', 'nan')):.0%} |")
 mem = rows("membrane.txt")
 t += ["", "### Membranes (`rbcBenchMembrane`, ns per point and step)", "",
       "| threads | cells | points | forces | interpolation | spreading | coupled update | fluid step of the same lattice, per point |",
