@@ -190,7 +190,15 @@ void ImmersedSystem::cacheNodeVelocities()
         std::fill(nodeStamp_.begin(), nodeStamp_.end(), 0);
         stamp_ = 1;
     }
-    touched_.clear();
+    // The touched nodes in memory order: their rows marked while the
+    // stencils are walked, the rows sorted, each row's stamps scanned.
+    // Neighbouring nodes then share the cache lines of the 19 direction
+    // arrays, where stencil order fetches up to 19 lines per node.
+    const std::size_t N0 = std::size_t(B.N()[0]);
+    const std::size_t nRows = (nn + N0 - 1)/N0;
+    if (rowStamp_.size() != nRows) rowStamp_.assign(nRows, 0);
+    if (stamp_ == 1) std::fill(rowStamp_.begin(), rowStamp_.end(), 0);
+    touchedRows_.clear();
     for (const std::vector<Stencil>& st : stencils_)
     {
         for (const Stencil& s : st)
@@ -201,29 +209,61 @@ void ImmersedSystem::cacheNodeVelocities()
                 if (s.w[c] != 0 && nodeStamp_[n] != stamp_)
                 {
                     nodeStamp_[n] = stamp_;
-                    touched_.push_back(n);
+                    const std::size_t r = n/N0;
+                    if (rowStamp_[r] != stamp_)
+                    {
+                        rowStamp_[r] = stamp_;
+                        touchedRows_.push_back(r);
+                    }
                 }
             }
         }
     }
+    std::sort(touchedRows_.begin(), touchedRows_.end());
+    touched_.clear();
+    for (const std::size_t r : touchedRows_)
+    {
+        const std::size_t end = std::min(nn, (r + 1)*N0);
+        for (std::size_t n = r*N0; n < end; ++n)
+        {
+            if (nodeStamp_[n] == stamp_) touched_.push_back(n);
+        }
+    }
+
     const auto& g = fluid_.bodyForce();
     const double* F = B.hasForce() ? B.force().data() : nullptr;
     const long m = long(touched_.size());
-    #pragma omp parallel for schedule(static)
-    for (long t = 0; t < m; ++t)
-    {
-        const std::size_t n = touched_[t];
-        double rho;
-        std::array<double, 3> mom;
-        fluid_.streamedMoments(n, rho, mom);
-        Vec3 u;
-        for (int a = 0; a < 3; ++a)
+    B.visit
+    (
+        [&](auto f)
         {
-            const double Fa = g[a] + (F ? F[a*nn + n] : 0);
-            u[a] = (mom[a] + 0.5*Fa)/rho;
+            using L = lbm::D3Q19;
+            std::ptrdiff_t off[L::Q];
+            for (int q = 0; q < L::Q; ++q) off[q] = B.offset(q);
+            #pragma omp parallel for schedule(static)
+            for (long t = 0; t < m; ++t)
+            {
+                // streamed moments, as LbmSolver::streamedMoments
+                const std::size_t n = touched_[t];
+                double rho = 0, mom[3] = {0, 0, 0};
+                for (int q = 0; q < L::Q; ++q)
+                {
+                    const double fq = f(q, n - off[q]);
+                    rho += fq;
+                    mom[0] += L::cx[q]*fq;
+                    mom[1] += L::cy[q]*fq;
+                    mom[2] += L::cz[q]*fq;
+                }
+                Vec3 u;
+                for (int a = 0; a < 3; ++a)
+                {
+                    const double Fa = g[a] + (F ? F[a*nn + n] : 0);
+                    u[a] = (mom[a] + 0.5*Fa)/rho;
+                }
+                nodeVelocity_[n] = u;
+            }
         }
-        nodeVelocity_[n] = u;
-    }
+    );
 }
 
 

@@ -94,6 +94,10 @@ class ImmersedSystem
         std::vector<std::uint32_t> nodeStamp_;
         std::uint32_t stamp_;
         std::vector<std::size_t> touched_;
+        //- Rows (of the block's x rows) holding touched nodes, and their
+        //  stamps: the touched nodes are visited in memory order
+        std::vector<std::uint32_t> rowStamp_;
+        std::vector<std::size_t> touchedRows_;
 
         //- Fill nodeVelocity_ for every node of every stencil
         void cacheNodeVelocities();
