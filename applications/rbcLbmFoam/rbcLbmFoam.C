@@ -71,8 +71,20 @@ int main(int argc, char *argv[])
         runTime.write();
 
         fluid.report();
+
+        if (cells.stopRequested())
+        {
+            // the passage is decided: keep this state and end the run
+            fluid.updateFields();
+            cells.write();
+            runTime.writeAndEnd();
+            Info<< "Run ended at time " << runTime.timeName()
+                << " (passage decided), state written" << nl << endl;
+            break;
+        }
     }
 
+    cells.finish();
     fluid.report(true);
 
     Info<< "Mean speed " << fluid.MLUPS() << " MLUPS over "

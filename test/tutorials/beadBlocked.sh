@@ -32,6 +32,7 @@ cells { bead0 { type bead; position (9e-6 6e-6 5e-6); } }
 flowDirection       (1 0 0);
 statisticsInterval  50;
 contact { walls { bead { strength 1e-12; cutoff 0.5e-6; exponent 2; } } }
+passage { cell bead0; gap (20e-6 30e-6); blockedSpeed 1e-4; blockedTime 5e-4; }
 CELLS
 foamDictionary -entry endTime -set 0.004 system/controlDict > /dev/null
 ./makeMesh 4 > /dev/null
@@ -50,4 +51,12 @@ awk '!/^#/ { if (!n++) V0 = $10; last = $0; lx = $4 + 0.5*$12 } END {
     if (v > 0.02*5e-3) { print "the bead is still moving"; exit 1 }
     d = f[10]/V0 - 1; if (d < 0) d = -d; if (d > 0.01) { print "volume not held"; exit 1 }
 }' "$stats"
+# the passage monitor calls it blocked and ends the run before endTime
+outcome=postProcessing/passage/0/outcome
+[ "$(foamDictionary -entry outcome -value $outcome)" = blocked ] \
+    || { echo "passage monitor: not blocked"; cat $outcome; exit 1; }
+tb=$(foamDictionary -entry time -value $outcome)
+awk -v t="$tb" 'BEGIN { exit !(t < 0.004) }' || { echo "run not stopped at the outcome ($tb s)"; exit 1; }
+grep -q "passage decided" log.rbcLbmFoam || { echo "no early end logged"; exit 1; }
+echo "passage monitor: blocked at $tb s, run ended there"
 echo "beadBlocked: stopped in front of the gap, no wall crossing"

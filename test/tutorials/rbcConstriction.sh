@@ -13,4 +13,14 @@ awk '$1 == "dV" { exit !($2 < 0.02) }' postProcessing/passage.summary \
     || { echo "volume changed by more than 2%"; exit 1; }
 if grep -q "inside walls" log.rbcLbmFoam; then echo "points entered a wall"; exit 1; fi
 grep -q "left through the outlet" log.rbcLbmFoam || { echo "no outlet removal logged"; exit 1; }
+# the passage monitor agrees with ./analyse: passed, the same transit time
+# (both from the centroid at the statistics interval, 50 steps = 5 us)
+outcome=postProcessing/passage/0/outcome
+[ "$(foamDictionary -entry outcome -value $outcome)" = passed ] \
+    || { echo "passage monitor: not passed"; cat $outcome; exit 1; }
+tm=$(foamDictionary -entry transitTime -value $outcome)
+ta=$(awk '$1 == "transit" { print $2 }' postProcessing/passage.summary)
+awk -v a="$tm" -v b="$ta" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 1e-5) }' \
+    || { echo "passage monitor transit $tm s, analyse $ta s"; exit 1; }
+echo "passage monitor: passed, transit $tm s (analyse $ta s)"
 echo "rbcConstriction: passed the gap, volume held, no wall crossing"

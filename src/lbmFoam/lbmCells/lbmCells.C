@@ -53,6 +53,7 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
     }
 
     const dictionary& cd = dict.subDict("cells");
+    std::map<word, std::pair<int, word>> placed;    // name -> id, type
     for (const entry& e : cd)
     {
         if (!e.isDict()) continue;
@@ -65,6 +66,7 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
             c.getOrDefault<vector>("velocity", Zero),
             c.name()
         );
+        placed[e.keyword()] = {cell.id, c.get<word>("type")};
         const vector F = c.getOrDefault<vector>("force", Zero);
         cell.cellForce = mb::Vec3(F.x(), F.y(), F.z())/forceToSI();
         if (c.found("forceUntil"))
@@ -100,6 +102,19 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
                 );
             }
         }
+    }
+    if (dict.found("passage"))
+    {
+        const dictionary& pd = dict.subDict("passage");
+        passage_.reset(new passageMonitor(pd, runTime_, flowDirection_));
+        const auto it = placed.find(passage_->cellName());
+        if (it == placed.end())
+        {
+            FatalIOErrorInFunction(pd)
+                << "cell " << passage_->cellName() << " is not one of the"
+                << " cells placed in " << cd.name() << exit(FatalIOError);
+        }
+        passage_->setCell(it->second.first, it->second.second);
     }
     if (dict.found("contact")) readContact(dict.subDict("contact"));
     if (dict.found("outlet")) readOutlet(dict.subDict("outlet"));
@@ -514,6 +529,7 @@ void Foam::lbmCells::advance()
     {
         const label inside = checkPenetration();
         if (statistics_.valid()) writeStatistics();
+        if (passage_) samplePassage();
         if (system_->cells().size() > 1)
         {
             if (!contactStatistics_.valid())
@@ -535,6 +551,22 @@ void Foam::lbmCells::advance()
                 << inside << endl;
         }
     }
+}
+
+
+void Foam::lbmCells::samplePassage()
+{
+    for (const mb::Cell& c : system_->cells())
+    {
+        if (c.id != passage_->cellId()) continue;
+        std::vector<point> pts;
+        pts.reserve(c.size());
+        for (const mb::Vec3& p : c.x) pts.push_back(toSI(p));
+        const mb::Vec3 v = velocityToSI()*c.meanVelocity();
+        passage_->sample(pts, toSI(c.centroid()), vector(v[0], v[1], v[2]));
+        return;
+    }
+    passage_->cellRemoved();
 }
 
 

@@ -58,6 +58,15 @@ Usage
         }
     }
 
+    passage                         // optional: follow one cell through a
+    {                               // gap (passageMonitor.H)
+        cell            rbc0;
+        gap             (20e-6 30e-6);  // along flowDirection (m)
+        blockedSpeed    2.5e-5;         // m/s
+        blockedTime     5e-4;           // s
+        stopAtOutcome   yes;
+    }
+
     outlet                          // optional: remove cells leaving
     {
         direction   (1 0 0);        // a cell whose centroid passes
@@ -91,6 +100,7 @@ SourceFiles
 #include "OFstream.H"
 #include "wallDistance.H"
 #include "contact.H"
+#include "passageMonitor.H"
 
 #include <map>
 #include <memory>
@@ -138,6 +148,9 @@ class lbmCells
         //- Points found inside another cell, over the run
         label penetrations_;
 
+        //- Optional: the passage of one cell through a gap
+        std::unique_ptr<passageMonitor> passage_;
+
         //- postProcessing/cells/<t>/contact.dat: closest approach of
         //  points of different cells, points inside other cells
         autoPtr<OFstream> contactStatistics_;
@@ -152,6 +165,9 @@ class lbmCells
 
     //- Cells past the outlet: removed (and placed again if asked)
     void checkOutlet();
+
+    //- Sample the cell the passage monitor follows
+    void samplePassage();
 
     void readCells(const IOdictionary& dict);
 
@@ -172,6 +188,18 @@ public:
     lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase = true);
 
     bool empty() const { return !system_ || system_->cells().empty(); }
+
+    //- The passage monitor decided and asks the run to stop
+    bool stopRequested() const
+    {
+        return passage_ && passage_->stopRequested();
+    }
+
+    //- At the end of the run: the passage outcome (if monitored)
+    void finish()
+    {
+        if (passage_) passage_->finish();
+    }
 
     rbc::coupling::ImmersedSystem& system() { return *system_; }
 

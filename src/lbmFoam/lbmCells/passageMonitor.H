@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: OpenFOAM adapter
+
+Class
+    Foam::passageMonitor
+
+Description
+    Follows one cell through a gap and decides the outcome of the passage,
+    the primitive of a gap study (issue 7):
+    - passed: the centroid leaves the gap region (beyond its far end along
+      the flow direction) within the run;
+    - blocked: the cell's leading point has reached the gap entrance and
+      the centroid moves slower than blockedSpeed (along the flow) for
+      blockedTime without the centroid leaving the gap region;
+    - inconclusive: the run ends first (the reason says where the cell is
+      and how fast it moves), or the cell was removed before an outcome.
+    It also measures the transit time (centroid from the gap entrance to
+    its exit) and the largest elongation (extent along the flow over the
+    extent at the start). Once decided it can stop the run (stopAtOutcome,
+    default yes), so that a study spends no time after the answer.
+
+    Written: postProcessing/passage/<startTime>/passage.dat (time,
+    centroid and leading point along the flow, speed, elongation; every
+    statisticsInterval) and postProcessing/passage/<startTime>/outcome, a
+    dictionary (foamDictionary -entry outcome -value ... reads it).
+
+Usage
+    constant/cellProperties:
+    \verbatim
+    passage
+    {
+        cell            rbc0;           // the cell followed
+        gap             (20e-6 30e-6);  // gap region along flowDirection (m)
+        blockedSpeed    2.5e-5;         // m/s, centroid along the flow
+        blockedTime     5e-4;           // s below blockedSpeed: blocked
+        stopAtOutcome   yes;            // end the run once decided
+    }
+    \endverbatim
+
+SourceFiles
+    passageMonitor.C
+
+\*---------------------------------------------------------------------------*/
+#ifndef passageMonitor_H
+#define passageMonitor_H
+
+#include "dictionary.H"
+#include "OFstream.H"
+#include "Time.H"
+#include "autoPtr.H"
+#include "point.H"
+
+#include <vector>
+
+namespace Foam
+{
+
+class passageMonitor
+{
+public:
+
+    enum class Outcome { none, passed, blocked, inconclusive };
+
+private:
+
+    const Time& runTime_;
+    word cellName_;
+    int cellId_;
+    word typeName_;
+    vector dir_;
+    scalar gapStart_, gapEnd_;
+    scalar blockedSpeed_, blockedTime_;
+    bool stopAtOutcome_;
+
+    // State
+
+        scalar restExtent_;
+        scalar tEnter_;
+        scalar tSlow_;
+        scalar maxElongation_;
+        scalar lastS_, lastSpeed_;
+        Outcome outcome_;
+        string reason_;
+        scalar tOutcome_;
+
+    autoPtr<OFstream> series_;
+
+    void decide(const Outcome o, const string& reason);
+
+public:
+
+    //- From the passage dictionary; the flow direction is cellProperties'
+    passageMonitor
+    (
+        const dictionary& dict,
+        const Time& runTime,
+        const vector& flowDirection
+    );
+
+    const word& cellName() const { return cellName_; }
+
+    //- Set once the followed cell is placed
+    void setCell(const int id, const word& type)
+    {
+        cellId_ = id;
+        typeName_ = type;
+    }
+
+    int cellId() const { return cellId_; }
+
+    //- Sample the cell: points and centroid in SI (m), mean velocity (m/s)
+    void sample
+    (
+        const std::vector<point>& points,
+        const point& centroid,
+        const vector& velocity
+    );
+
+    //- The followed cell left the system (outlet) before an outcome
+    void cellRemoved();
+
+    //- At the end of the run: inconclusive if still undecided; writes the
+    //  outcome file
+    void finish();
+
+    Outcome outcome() const { return outcome_; }
+
+    bool stopRequested() const
+    {
+        return stopAtOutcome_ && outcome_ != Outcome::none;
+    }
+
+    static const char* name(const Outcome o);
+};
+
+} // End namespace Foam
+
+#endif
