@@ -86,6 +86,10 @@ add_test(NAME tutorialBeadBlocked
     COMMAND bash ${T}/beadBlocked.sh ${TUT}/rbcConstriction ${W}/beadBlocked)
 add_test(NAME tutorialCellPair
     COMMAND bash ${T}/cellPair.sh ${TUT}/rbcConstriction ${W}/cellPair)
-set_tests_properties(tutorialBeadBlocked tutorialCellPair PROPERTIES LABELS tutorial
+# One gap of 8 um in a 20 x 20 um channel, cells of the library: the red
+# cell passes, the 15 um tumour cell is blocked (passage monitor)
+add_test(NAME tutorialGapWindow
+    COMMAND bash ${T}/gapWindow.sh ${TUT}/rbcConstriction ${W}/gapWindow)
+set_tests_properties(tutorialBeadBlocked tutorialCellPair tutorialGapWindow PROPERTIES LABELS tutorial
     TIMEOUT 600 ENVIRONMENT "${RBC_TEST_ENV}")
 

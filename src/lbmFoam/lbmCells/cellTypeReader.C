@@ -2,6 +2,8 @@
 #include "meshGenerators.H"
 #include "surfaceReaders.H"
 #include "membraneVtk.H"
+#include "IFstream.H"
+#include "OSspecific.H"
 
 #include <cmath>
 
@@ -18,6 +20,13 @@ Foam::cellUnits Foam::cellUnits::New(const dictionary& dict)
 }
 
 
+Foam::fileName Foam::cellTypeLibrary()
+{
+    const fileName root = getEnv("RBC_PROJECT_DIR");
+    return root.empty() ? fileName() : root/"etc"/"cellTypes";
+}
+
+
 Foam::IOdictionary Foam::readCellTypeDict(const Time& runTime, const word& name)
 {
     IOobject io
@@ -29,12 +38,28 @@ Foam::IOdictionary Foam::readCellTypeDict(const Time& runTime, const word& name)
         IOobject::MUST_READ,
         IOobject::NO_WRITE
     );
-    if (!io.typeHeaderOk<IOdictionary>(false))
+    if (io.typeHeaderOk<IOdictionary>(false))
     {
-        FatalErrorInFunction
-            << "cell type " << name << " not found: expected the dictionary "
-            << io.objectPath() << exit(FatalError);
+        return IOdictionary(io);
     }
+
+    // Not in the case: the ready types of the library
+    const fileName lib = cellTypeLibrary();
+    if (!lib.empty() && isFile(lib/name))
+    {
+        IFstream is(lib/name);
+        const dictionary d(is);
+        Info<< "Cell type " << name << " from the library: " << lib/name
+            << nl;
+        io.readOpt() = IOobject::NO_READ;
+        return IOdictionary(io, d);
+    }
+    fileNameList ready;
+    if (!lib.empty()) ready = readDir(lib, fileName::FILE);
+    FatalErrorInFunction
+        << "cell type " << name << " not found: expected the dictionary "
+        << io.objectPath() << " or a ready type of the library "
+        << lib << " (there: " << ready << ')' << exit(FatalError);
     return IOdictionary(io);
 }
 

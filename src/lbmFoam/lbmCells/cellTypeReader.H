@@ -86,6 +86,11 @@ struct cellUnits
 };
 
 //- The dictionary constant/cellTypes/<name> (fatal if missing)
+//- The library of ready cell types: $RBC_PROJECT_DIR/etc/cellTypes
+fileName cellTypeLibrary();
+
+//- constant/cellTypes/<name> of the case or, if the case has none, the
+//  library's ready type of that name
 IOdictionary readCellTypeDict(const Time& runTime, const word& name);
 
 //- Build the type in lattice units (fatal on bad input, naming the file
