@@ -90,6 +90,11 @@ add_test(NAME tutorialCellPair
 # cell passes, the 15 um tumour cell is blocked (passage monitor)
 add_test(NAME tutorialGapWindow
     COMMAND bash ${T}/gapWindow.sh ${TUT}/rbcConstriction ${W}/gapWindow)
-set_tests_properties(tutorialBeadBlocked tutorialCellPair tutorialGapWindow PROPERTIES LABELS tutorial
+# rbcGapStudy: the rigid bead's critical gap is its diameter; resume and
+# repeatability
+add_test(NAME tutorialGapStudyBead
+    COMMAND bash ${T}/gapStudyBead.sh ${TUT}/rbcConstriction ${W}/gapStudyBead)
+set_tests_properties(tutorialBeadBlocked tutorialCellPair tutorialGapWindow
+    tutorialGapStudyBead PROPERTIES LABELS tutorial
     TIMEOUT 600 ENVIRONMENT "${RBC_TEST_ENV}")
 

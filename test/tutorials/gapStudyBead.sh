@@ -1,0 +1,54 @@
+#!/bin/bash
+# gapStudyBead.sh <rbcConstriction dir> <work dir>: rbcGapStudy on the
+# constriction template with the library's rigid bead (6 um) over gaps 4-8
+# um at the lattice's 1 um: its critical gap must be its diameter within
+# one lattice spacing (smallest passing gap 5..7 um, the largest blocking
+# one just below it). Run again in place, the study resumes every run and
+# gives the same answer; a run redone from scratch gives the same outcome
+# and transit time to the last digit.
+source "$(dirname "$0")/caseCopy.sh" || exit 1
+set -e
+src=$1; work=$2
+case_copy "$src" "$work"
+./Allclean > /dev/null
+rm -rf constant/cellTypes
+cat > system/gapStudyDict <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; object gapStudyDict; }
+meshCommand   "./makeMesh $gap";
+gapStep       1;
+types         (bead);
+gaps          (4 8);
+resolution    0.25;
+position      (9e-6 6e-6 5e-6);
+passage       { gap (20e-6 30e-6); blockedSpeed 1e-4; blockedTime 5e-4; }
+contact       { walls { bead { strength 1e-12; cutoff 0.5e-6; exponent 2; } } }
+endTime       0.006;
+parallel      1;
+DICT
+rbcGapStudy > log.rbcGapStudy 2>&1 || { cat log.rbcGapStudy; exit 1; }
+cat log.rbcGapStudy
+grep -q "bisecting to 1 um" log.rbcGapStudy || { echo "resolution not limited to gapStep"; exit 1; }
+line=$(grep "critical gap bead" gapStudy/gapStudy.summary)
+b=$(echo "$line" | sed -n 's/.*between \([0-9.]*\) um (blocked) and \([0-9.]*\) um (passed).*/\1/p')
+p=$(echo "$line" | sed -n 's/.*between \([0-9.]*\) um (blocked) and \([0-9.]*\) um (passed).*/\2/p')
+[ -n "$b" ] && [ -n "$p" ] || { echo "critical gap not bracketed: $line"; exit 1; }
+awk -v b="$b" -v p="$p" 'BEGIN { exit !(p >= 5 && p <= 7 && p - b == 1) }' \
+    || { echo "bead critical gap $b..$p um, expected its 6 um diameter within 1 um"; exit 1; }
+[ -f gapStudy/gapStudy.dat ] && [ -f gapStudy/gapStudy.plot.dat ] || { echo "no study table"; exit 1; }
+
+# again in place: every run resumed, the same answer
+cp gapStudy/gapStudy.summary summary.first
+rbcGapStudy > log.rbcGapStudy.2 2>&1 || { cat log.rbcGapStudy.2; exit 1; }
+n=$(grep -c "^rbcGapStudy: run " log.rbcGapStudy.2 || true)
+r=$(grep -c "(resumed)" log.rbcGapStudy.2 || true)
+[ "$n" = "$r" ] && [ "$r" -gt 0 ] || { echo "resumed $r of $n runs"; cat log.rbcGapStudy.2; exit 1; }
+cmp -s summary.first gapStudy/gapStudy.summary || { echo "resumed study differs"; exit 1; }
+
+# the run at the passing gap redone from scratch: the same outcome exactly
+o=gapStudy/runs/bead_$p/postProcessing/passage/0/outcome
+first="$(foamDictionary -entry outcome -value $o) $(foamDictionary -entry transitTime -value $o)"
+rm -rf "gapStudy/runs/bead_$p"
+rbcGapStudy > log.rbcGapStudy.3 2>&1 || { cat log.rbcGapStudy.3; exit 1; }
+again="$(foamDictionary -entry outcome -value $o) $(foamDictionary -entry transitTime -value $o)"
+[ "$first" = "$again" ] || { echo "repeated run: '$first' then '$again'"; exit 1; }
+echo "gapStudyBead: critical gap between $b and $p um (diameter 6 um); resumed $r runs; repeated run identical ($again)"
