@@ -94,7 +94,10 @@ add_test(NAME tutorialGapWindow
 # repeatability
 add_test(NAME tutorialGapStudyBead
     COMMAND bash ${T}/gapStudyBead.sh ${TUT}/rbcConstriction ${W}/gapStudyBead)
+# The ctcFilter tutorial's study: RBC and CTC, the design window
+add_test(NAME tutorialCtcFilter
+    COMMAND bash ${T}/ctcFilter.sh ${TUT} ${W}/ctcFilter)
 set_tests_properties(tutorialBeadBlocked tutorialCellPair tutorialGapWindow
-    tutorialGapStudyBead PROPERTIES LABELS tutorial
+    tutorialGapStudyBead tutorialCtcFilter PROPERTIES LABELS tutorial
     TIMEOUT 600 ENVIRONMENT "${RBC_TEST_ENV}")
 
