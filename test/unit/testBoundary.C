@@ -328,61 +328,6 @@ TEST(Boundary, DevelopedOutflowIsUndisturbed)
     }
 }
 
-TEST(Boundary, SingleStorageFollowsDouble)
-{
-    // The same developing channel (velocity inlet, non-equilibrium
-    // pressure outlet, bounce-back walls, a body force) with populations
-    // stored in double and in single: every boundary fill and the kernel
-    // go through the storage. After 3000 steps the velocities agree to
-    // 1e-5 of the inlet velocity (float keeps 7 digits of f - w, of order
-    // u: the difference measured is printed, about 1e-7) and the single
-    // run is healthy.
-    std::array<std::vector<double>, 2> ux;
-    for (const Storage st : {Storage::Double, Storage::Single})
-    {
-        const int nx = 24, ny = 8;
-        Lattice lat({nx, ny, 1}, {false, false, true}, st);
-        LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.8}}));
-        const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
-        const int in = s.addBoundary(BoundaryCondition::New("velocityBounceBack", "inlet"));
-        const int out = s.addBoundary(BoundaryCondition::New("pressureNonEquilibrium", "outlet"));
-        s.boundary(in).setUniformValue({1e-3, 0, 0});
-        s.boundary(out).setUniformValue({1.0, 0, 0});
-        for (int k = -1; k <= 1; ++k)
-        for (int j = -1; j <= ny; ++j)
-        for (int i = -1; i <= nx; ++i)
-        {
-            const bool inside = i >= 0 && j >= 0 && i < nx && j < ny;
-            lat.setFlag(i, j, k, inside && k == 0 ? FLUID : SOLID);
-            if (inside) continue;
-            const bool endX = i < 0 || i >= nx, side = j < 0 || j >= ny;
-            if (endX && side) continue;
-            lat.setBoundaryId(i, j, k, side ? wall : (i < 0 ? in : out));
-        }
-        lat.finaliseGeometry();
-        lat.initialise(1.0, {0, 0, 0});
-        s.buildLinks();
-        s.setBodyForce({1e-7, 0, 0});
-        for (int t = 0; t < 3000; ++t) s.step();
-        EXPECT_TRUE(s.checkHealth().ok);
-        for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-        {
-            double rho;
-            std::array<double, 3> u;
-            s.moments(i, j, 0, rho, u);
-            ux[st == Storage::Single].push_back(u[0]);
-        }
-    }
-    double d = 0;
-    for (std::size_t m = 0; m < ux[0].size(); ++m)
-    {
-        d = std::max(d, std::abs(ux[1][m] - ux[0][m]));
-    }
-    std::printf("single vs double storage: max |du| %.3e of U 1e-3\n", d/1e-3);
-    EXPECT_LT(d, 1e-5*1e-3);
-}
-
 namespace
 {
 
@@ -475,4 +420,27 @@ TEST(Boundary, AAPatternEqualsAB)
             << " after " << steps << " steps";
         EXPECT_GT(std::abs(ab[1]), 1e-4);   // the flow is going
     }
+}
+
+TEST(Boundary, SingleStorageFollowsDouble)
+{
+    // The same channel (every boundary kind, body and node forces) with
+    // populations stored in double and in single: every boundary fill and
+    // the kernel go through the storage. After 3000 steps the velocities
+    // agree to 1e-5 of the inlet velocity (float keeps 7 digits of f - w,
+    // of order u; the difference measured is printed, about 1e-7), and
+    // the single run conserves the same mass to 1e-6.
+    const auto d = channelState(Storage::Double, Scheme::AA, "pressureNonEquilibrium", 3000);
+    const auto f = channelState(Storage::Single, Scheme::AA, "pressureNonEquilibrium", 3000);
+    ASSERT_EQ(d.size(), f.size());
+    const double U = 2e-3;
+    double du = 0;
+    for (std::size_t m = 0; m + 1 < d.size(); ++m)
+    {
+        if (m % 8 >= 1 && m % 8 <= 3) du = std::max(du, std::abs(f[m] - d[m]));
+    }
+    std::printf("single vs double storage: max |du| %.3e of the inlet velocity\n", du/U);
+    EXPECT_LT(du, 1e-5*U);
+    EXPECT_NEAR(f.back()/d.back(), 1.0, 1e-6);
+    EXPECT_GT(std::abs(d[1]), 1e-4);    // the flow is going
 }
