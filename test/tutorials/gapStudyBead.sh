@@ -51,4 +51,20 @@ rm -rf "gapStudy/runs/bead_$p"
 rbcGapStudy > log.rbcGapStudy.3 2>&1 || { cat log.rbcGapStudy.3; exit 1; }
 again="$(foamDictionary -entry outcome -value $o) $(foamDictionary -entry transitTime -value $o)"
 [ "$first" = "$again" ] || { echo "repeated run: '$first' then '$again'"; exit 1; }
+
+# driven by a flow rate: 6e-13 m3/s through the 12 x 10 um inlet is 5 mm/s
+# (the inlet area from the mesh), the bead passes 7 and 8 um
+mkdir flow && cp -r 0 constant system makeMesh flow/
+(
+    cd flow
+    sed -i 's/^gaps .*/gaps          (7 8);/' system/gapStudyDict
+    echo 'drive { type flowRate; value 6e-13; }' >> system/gapStudyDict
+    rbcGapStudy > log.rbcGapStudy 2>&1 || { cat log.rbcGapStudy; exit 1; }
+    u=$(foamDictionary -entry boundaryField/inlet/value -value gapStudy/runs/bead_7/0/U)
+    echo "flow-rate drive: inlet $u"
+    echo "$u" | awk '{ gsub(/[()]/, ""); split($0, a, " "); d = a[2] - 0.005; if (d < 0) d = -d; exit !(d < 1e-9) }' \
+        || { echo "inlet velocity $u, expected 0.005 m/s"; exit 1; }
+    grep -q "passes already at the smallest gap 7 um" gapStudy/gapStudy.summary \
+        || { cat gapStudy/gapStudy.summary; exit 1; }
+)
 echo "gapStudyBead: critical gap between $b and $p um (diameter 6 um); resumed $r runs; repeated run identical ($again)"
