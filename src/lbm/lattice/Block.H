@@ -24,6 +24,7 @@ Description
 #include <array>
 #include <cstdint>
 #include <cstddef>
+#include <utility>
 #include <vector>
 #include <cstdlib>
 #include <new>
@@ -174,6 +175,27 @@ private:
     template<class T> T* copy(const int c);
     template<class T> const T* copy(const int c) const;
 
+    //- fn(current, destination) with the given bases (visitBoth,
+    //  visitStorage)
+    template<class Fn>
+    decltype(auto) visitPair(Fn&& fn, const std::ptrdiff_t* base)
+    {
+        const int other = scheme_ == Scheme::AA ? cur_ : 1 - cur_;
+        if (storage_ == Storage::Single)
+        {
+            return fn
+            (
+                Populations<float>{copy<float>(cur_), base},
+                Populations<float>{copy<float>(other), base}
+            );
+        }
+        return fn
+        (
+            Populations<double>{copy<double>(cur_), base},
+            Populations<double>{copy<double>(other), base}
+        );
+    }
+
     //- Where the views find each direction (Populations::base) in each
     //  layout: 0 plain (A-B: direction q's array at q*nNodes), 1 AA
     //  before an even step, 2 AA before an odd step
@@ -272,20 +294,7 @@ public:
         //  the next step (A-B: the other copy; AA: the same view twice)
         template<class Fn> decltype(auto) visitBoth(Fn&& fn)
         {
-            const int other = scheme_ == Scheme::AA ? cur_ : 1 - cur_;
-            if (storage_ == Storage::Single)
-            {
-                return fn
-                (
-                    Populations<float>{copy<float>(cur_), bases()},
-                    Populations<float>{copy<float>(other), bases()}
-                );
-            }
-            return fn
-            (
-                Populations<double>{copy<double>(cur_), bases()},
-                Populations<double>{copy<double>(other), bases()}
-            );
+            return visitPair(std::forward<Fn>(fn), bases());
         }
 
         //- Call fn with the stored arrays in the plain layout (direction
@@ -294,20 +303,7 @@ public:
         //  a uniform initial state
         template<class Fn> decltype(auto) visitStorage(Fn&& fn)
         {
-            const int other = scheme_ == Scheme::AA ? cur_ : 1 - cur_;
-            if (storage_ == Storage::Single)
-            {
-                return fn
-                (
-                    Populations<float>{copy<float>(cur_), plainBases()},
-                    Populations<float>{copy<float>(other), plainBases()}
-                );
-            }
-            return fn
-            (
-                Populations<double>{copy<double>(cur_), plainBases()},
-                Populations<double>{copy<double>(other), plainBases()}
-            );
+            return visitPair(std::forward<Fn>(fn), plainBases());
         }
 
         //- The current populations in storage T (which must be the

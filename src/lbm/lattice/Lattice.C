@@ -275,21 +275,20 @@ double Lattice::totalMass() const
     double m = 0;
     for (const Block& B : blocks_)
     {
-        const std::size_t nn = B.nNodes();
-        for (int k = 0; k < B.n()[2]; ++k)
-        for (int j = 0; j < B.n()[1]; ++j)
-        for (int i = 0; i < B.n()[0]; ++i)
-        {
-            const std::size_t idx = B.index(i, j, k);
-            if (B.flags()[idx] != FLUID) continue;
-            B.visit
-            (
-                [&](auto f)
+        B.visit
+        (
+            [&](auto f)
+            {
+                for (int k = 0; k < B.n()[2]; ++k)
+                for (int j = 0; j < B.n()[1]; ++j)
+                for (int i = 0; i < B.n()[0]; ++i)
                 {
+                    const std::size_t idx = B.index(i, j, k);
+                    if (B.flags()[idx] != FLUID) continue;
                     for (int q = 0; q < D3Q19::Q; ++q) m += f(q, idx);
                 }
-            );
-        }
+            }
+        );
     }
     return m;
 }
@@ -300,17 +299,16 @@ std::array<double, 3> Lattice::totalMomentum() const
     std::array<double, 3> p{0, 0, 0};
     for (const Block& B : blocks_)
     {
-        const std::size_t nn = B.nNodes();
-        for (int k = 0; k < B.n()[2]; ++k)
-        for (int j = 0; j < B.n()[1]; ++j)
-        for (int i = 0; i < B.n()[0]; ++i)
-        {
-            const std::size_t idx = B.index(i, j, k);
-            if (B.flags()[idx] != FLUID) continue;
-            B.visit
-            (
-                [&](auto f)
+        B.visit
+        (
+            [&](auto f)
+            {
+                for (int k = 0; k < B.n()[2]; ++k)
+                for (int j = 0; j < B.n()[1]; ++j)
+                for (int i = 0; i < B.n()[0]; ++i)
                 {
+                    const std::size_t idx = B.index(i, j, k);
+                    if (B.flags()[idx] != FLUID) continue;
                     for (int q = 0; q < D3Q19::Q; ++q)
                     {
                         const double fq = f(q, idx);
@@ -319,8 +317,8 @@ std::array<double, 3> Lattice::totalMomentum() const
                         p[2] += D3Q19::cz[q]*fq;
                     }
                 }
-            );
-        }
+            }
+        );
     }
     return p;
 }

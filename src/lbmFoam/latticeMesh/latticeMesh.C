@@ -41,31 +41,56 @@ bool Foam::latticeMesh::checkUniform(word& why)
 }
 
 
-rbc::lbm::Storage Foam::latticeMesh::storage(const dictionary& dict) const
+namespace
 {
-    const word w = dict.getOrDefault<word>("storage", "double");
-    if (w != "double" && w != "single")
+
+// A word entry that must be one of the allowed (the first is the default)
+Foam::word choice
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::wordList& allowed,
+    const char* what
+)
+{
+    using namespace Foam;
+    const word w = dict.getOrDefault<word>(key, allowed[0]);
+    if (!allowed.found(w))
     {
         FatalIOErrorInFunction(dict)
-            << "storage '" << w << "' unknown: the populations are stored"
-            << " in 'double' (default) or 'single' (half the memory and"
-            << " bandwidth, arithmetic in double)." << exit(FatalIOError);
+            << key << " '" << w << "' unknown: " << what << exit(FatalIOError);
     }
-    return rbc::lbm::storageFromName(w);
+    return w;
+}
+
+} // End anonymous namespace
+
+
+rbc::lbm::Storage Foam::latticeMesh::storage(const dictionary& dict) const
+{
+    return rbc::lbm::storageFromName
+    (
+        choice
+        (
+            dict, "storage", {"double", "single"},
+            "the populations are stored in 'double' (default) or 'single'"
+            " (half the memory and bandwidth, arithmetic in double)."
+        )
+    );
 }
 
 
 rbc::lbm::Scheme Foam::latticeMesh::scheme(const dictionary& dict) const
 {
-    const word w = dict.getOrDefault<word>("scheme", "AA");
-    if (w != "AB" && w != "AA")
-    {
-        FatalIOErrorInFunction(dict)
-            << "scheme '" << w << "' unknown: the populations propagate by"
-            << " 'AA' (one copy updated in place, half the memory; default)"
-            << " or 'AB' (two copies)." << exit(FatalIOError);
-    }
-    return rbc::lbm::schemeFromName(w);
+    return rbc::lbm::schemeFromName
+    (
+        choice
+        (
+            dict, "scheme", {"AA", "AB"},
+            "the populations propagate by 'AA' (one copy updated in place,"
+            " half the memory; default) or 'AB' (two copies)."
+        )
+    );
 }
 
 
