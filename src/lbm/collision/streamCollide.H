@@ -2,14 +2,17 @@
     rbcLbmFoam: lattice-Boltzmann core (plain C++17, no OpenFOAM types)
 
 Description
-    The fused pull stream-collide kernel, templated on the collision model
-    (the only template in the core: it keeps the hot loop free of virtual
-    calls). For every fluid node x:
+    The fused stream-collide kernel, templated on the collision model and
+    the storage type (double or float; the arithmetic is double). For
+    every fluid node x:
         f_i = f*_i(x - e_i)                 (pull; ghosts pre-filled)
         rho = sum f_i, rho u = sum f_i e_i + F/2
-        f*_i(x) = collide(f, rho, u, F)     (written to the other copy)
-    F = g + per-node force. OpenMP over z-y rows, each row vectorised
-    along x (streamCollideRow).
+        f*_i(x) = collide(f, rho, u, F)
+    F = g + per-node force. Populations are stored as f - w_i. With two
+    copies (A-B) the result goes to the other copy by streaming stores;
+    with one (AA pattern, Block.H) an even step reads and writes a node's
+    own slots and an odd step its neighbours', by cached masked stores.
+    OpenMP over z-y rows, each row vectorised along x.
 
 \*---------------------------------------------------------------------------*/
 #ifndef rbcLbm_streamCollide_H

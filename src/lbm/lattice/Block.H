@@ -4,10 +4,12 @@
 Description
     One rectangular block of lattice nodes with a halo layer of width 1.
 
-    Storage is structure-of-arrays: population i of node n is
-    f[i*nNodes() + n], two copies (source and destination of the fused
-    stream-collide step). Nodes are numbered x fastest, then y, then z,
-    over the block including its halo.
+    Storage is structure-of-arrays: slot i of node n is f[i*nNodes() + n],
+    in double or single precision (Storage), in two copies (A-B: source
+    and destination of the fused stream-collide step) or one (AA pattern,
+    Scheme). Where a node's post-collision population lies depends on the
+    scheme and the step; Populations (visit()) finds it. Nodes are
+    numbered x fastest, then y, then z, over the block including its halo.
 
     Halo nodes hold either copies of nodes of another block or of the
     periodic image (refreshed by Lattice::exchangeHalos), or solid "ghost"
