@@ -270,23 +270,42 @@ std::size_t Lattice::nFluid() const
 }
 
 
+namespace
+{
+
+// fn(f, idx) for every fluid node of the block, f its populations' view
+template<class Fn>
+void forEachFluidNode(const Block& B, Fn&& fn)
+{
+    B.visit
+    (
+        [&](auto f)
+        {
+            for (int k = 0; k < B.n()[2]; ++k)
+            for (int j = 0; j < B.n()[1]; ++j)
+            for (int i = 0; i < B.n()[0]; ++i)
+            {
+                const std::size_t idx = B.index(i, j, k);
+                if (B.flags()[idx] == FLUID) fn(f, idx);
+            }
+        }
+    );
+}
+
+} // End anonymous namespace
+
+
 double Lattice::totalMass() const
 {
     double m = 0;
     for (const Block& B : blocks_)
     {
-        B.visit
+        forEachFluidNode
         (
-            [&](auto f)
+            B,
+            [&](const auto& f, const std::size_t idx)
             {
-                for (int k = 0; k < B.n()[2]; ++k)
-                for (int j = 0; j < B.n()[1]; ++j)
-                for (int i = 0; i < B.n()[0]; ++i)
-                {
-                    const std::size_t idx = B.index(i, j, k);
-                    if (B.flags()[idx] != FLUID) continue;
-                    for (int q = 0; q < D3Q19::Q; ++q) m += f(q, idx);
-                }
+                for (int q = 0; q < D3Q19::Q; ++q) m += f(q, idx);
             }
         );
     }
@@ -299,23 +318,17 @@ std::array<double, 3> Lattice::totalMomentum() const
     std::array<double, 3> p{0, 0, 0};
     for (const Block& B : blocks_)
     {
-        B.visit
+        forEachFluidNode
         (
-            [&](auto f)
+            B,
+            [&](const auto& f, const std::size_t idx)
             {
-                for (int k = 0; k < B.n()[2]; ++k)
-                for (int j = 0; j < B.n()[1]; ++j)
-                for (int i = 0; i < B.n()[0]; ++i)
+                for (int q = 0; q < D3Q19::Q; ++q)
                 {
-                    const std::size_t idx = B.index(i, j, k);
-                    if (B.flags()[idx] != FLUID) continue;
-                    for (int q = 0; q < D3Q19::Q; ++q)
-                    {
-                        const double fq = f(q, idx);
-                        p[0] += D3Q19::cx[q]*fq;
-                        p[1] += D3Q19::cy[q]*fq;
-                        p[2] += D3Q19::cz[q]*fq;
-                    }
+                    const double fq = f(q, idx);
+                    p[0] += D3Q19::cx[q]*fq;
+                    p[1] += D3Q19::cy[q]*fq;
+                    p[2] += D3Q19::cz[q]*fq;
                 }
             }
         );

@@ -45,11 +45,11 @@ Foam::passageMonitor::passageMonitor
             << exit(FatalIOError);
     }
 
-    const fileName dir =
+    outDir_ =
         runTime_.globalPath()/"postProcessing"/"passage"
        /Time::timeName(runTime_.startTime().value());
-    mkDir(dir);
-    series_.reset(new OFstream(dir/"passage.dat"));
+    mkDir(outDir_);
+    series_.reset(new OFstream(outDir_/"passage.dat"));
     series_().precision(8);
     series_()
         << "# cell " << cellName_ << ", gap [" << gapStart_ << ", " << gapEnd_
@@ -172,10 +172,7 @@ void Foam::passageMonitor::finish()
         "the run ended (time limit) with the centroid at " + Foam::name(lastS_)
       + " m moving at " + Foam::name(lastSpeed_) + " m/s"
     );
-    const fileName dir =
-        runTime_.globalPath()/"postProcessing"/"passage"
-       /Time::timeName(runTime_.startTime().value());
-    OFstream os(dir/"outcome");
+    OFstream os(outDir_/"outcome");
     os.precision(8);
     os  << "FoamFile { version 2.0; format ascii; class dictionary;"
         << " object outcome; }" << nl << nl

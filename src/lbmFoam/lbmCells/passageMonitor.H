@@ -83,6 +83,9 @@ private:
         string reason_;
         scalar tOutcome_;
 
+    //- postProcessing/passage/<startTime>
+    fileName outDir_;
+
     autoPtr<OFstream> series_;
 
     void decide(const Outcome o, const string& reason);
