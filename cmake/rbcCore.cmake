@@ -34,6 +34,8 @@ rbc_core_library(rbcMembraneCore membrane
     ${RBC_SRC}/membrane/mesh ${RBC_SRC}/membrane/forces
     ${RBC_SRC}/membrane/cell)
 target_link_libraries(rbcMembraneCore PUBLIC OpenMP::OpenMP_CXX)
+# as src/membrane/Make/options: square roots in the vectorised loops
+target_compile_options(rbcMembraneCore PRIVATE -fno-math-errno)
 rbc_core_library(rbcCouplingCore coupling ${RBC_SRC}/coupling)
 target_link_libraries(rbcCouplingCore PUBLIC rbcLbmCore rbcMembraneCore)
 

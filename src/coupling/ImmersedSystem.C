@@ -3,6 +3,7 @@
 #include <sstream>
 #include <algorithm>
 #include <cstdlib>
+#include <type_traits>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -238,29 +239,35 @@ void ImmersedSystem::cacheNodeVelocities()
         [&](auto f)
         {
             using L = lbm::D3Q19;
-            std::ptrdiff_t off[L::Q];
-            for (int q = 0; q < L::Q; ++q) off[q] = B.offset(q);
-            #pragma omp parallel for schedule(static)
+            // direction q's streamed values: the stored deviations f - w
+            // of the nodes it comes from (the moments as
+            // LbmSolver::streamedMoments, with rho = 1 + sum of deviations
+            // and the momentum of w_q zero)
+            using T = std::remove_const_t<std::remove_pointer_t<decltype(f.p)>>;
+            const T* src[L::Q];
+            for (int q = 0; q < L::Q; ++q) src[q] = f.raw(q) - B.offset(q);
+            const std::size_t* node = touched_.data();
+            double* U = nodeVelocity_.front().data();
+            #pragma omp parallel for simd schedule(static)
             for (long t = 0; t < m; ++t)
             {
-                // streamed moments, as LbmSolver::streamedMoments
-                const std::size_t n = touched_[t];
-                double rho = 0, mom[3] = {0, 0, 0};
+                const std::size_t n = node[t];
+                double d[L::Q];
+                for (int q = 0; q < L::Q; ++q) d[q] = double(src[q][n]);
+                double rho = 1, mom[3] = {0, 0, 0};
                 for (int q = 0; q < L::Q; ++q)
                 {
-                    const double fq = f(q, n - off[q]);
-                    rho += fq;
-                    mom[0] += L::cx[q]*fq;
-                    mom[1] += L::cy[q]*fq;
-                    mom[2] += L::cz[q]*fq;
+                    rho += d[q];
+                    mom[0] += L::cx[q]*d[q];
+                    mom[1] += L::cy[q]*d[q];
+                    mom[2] += L::cz[q]*d[q];
                 }
-                Vec3 u;
+                const double invRho = 1/rho;
                 for (int a = 0; a < 3; ++a)
                 {
                     const double Fa = g[a] + (F ? F[a*nn + n] : 0);
-                    u[a] = (mom[a] + 0.5*Fa)/rho;
+                    U[3*n + a] = (mom[a] + 0.5*Fa)*invRho;
                 }
-                nodeVelocity_[n] = u;
             }
         }
     );

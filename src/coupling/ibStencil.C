@@ -24,33 +24,46 @@ bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s)
         f[a] = X[a] - fl;
         if (!L.periodic()[a] && (i0[a] < -1 || i0[a] + 1 > n[a])) return false;
     }
-    // The two node coordinates per axis, wrapped once (periodic axes)
-    int g[3][2];
+    // The two node coordinates per axis, wrapped (periodic axes: a point
+    // is rarely more than a period out, so one add or subtract), and their
+    // parts of the node index, x fastest
+    std::size_t part[3][2];
+    const std::size_t stride[3] =
+        {1, std::size_t(B.N()[0]), std::size_t(B.N()[0])*std::size_t(B.N()[1])};
+    int kz[2];
     for (int a = 0; a < 3; ++a)
     {
-        for (int d = 0; d < 2; ++d)
+        int v[2] = {i0[a], i0[a] + 1};
+        if (L.periodic()[a])
         {
-            int v = i0[a] + d;
-            if (L.periodic()[a])
+            for (int& w : v)
             {
-                v %= n[a];
-                if (v < 0) v += n[a];
+                if (w < 0) w += n[a];
+                else if (w >= n[a]) w -= n[a];
+                if (w < 0 || w >= n[a]) w = ((w % n[a]) + n[a]) % n[a];
             }
-            g[a][d] = v;
         }
+        const int shift = lbm::Block::halo + (a == 0 ? lbm::Block::xPad : 0);
+        for (int d = 0; d < 2; ++d) part[a][d] = std::size_t(v[d] + shift)*stride[a];
+        if (a == 2) { kz[0] = v[0]; kz[1] = v[1]; }
     }
     const double wx[2] = {1 - f[0], f[0]};
-    const double wy[2] = {1 - f[1], f[1]};
-    const double wz[2] = {1 - f[2], f[2]};
+    const double wyz[4] =
+        {(1 - f[1])*(1 - f[2]), f[1]*(1 - f[2]), (1 - f[1])*f[2], f[1]*f[2]};
     const std::uint8_t* flags = B.flags().data();
     int c = 0;
     for (int dk = 0; dk < 2; ++dk)
     for (int dj = 0; dj < 2; ++dj)
-    for (int di = 0; di < 2; ++di, ++c)
     {
-        s.node[c] = B.index(g[0][di], g[1][dj], g[2][dk]);
-        s.k[c] = g[2][dk];
-        s.w[c] = flags[s.node[c]] == lbm::FLUID ? wx[di]*wy[dj]*wz[dk] : 0;
+        const std::size_t row = part[2][dk] + part[1][dj];
+        const double w = wyz[2*dk + dj];
+        for (int di = 0; di < 2; ++di, ++c)
+        {
+            const std::size_t node = row + part[0][di];
+            s.node[c] = node;
+            s.k[c] = kz[dk];
+            s.w[c] = flags[node] == lbm::FLUID ? wx[di]*w : 0;
+        }
     }
     return true;
 }

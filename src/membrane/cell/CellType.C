@@ -31,7 +31,15 @@ void CellType::addForce(const std::string& term, const Moduli& moduli)
 
 void CellType::addElasticForces(const Points& x, Points& F) const
 {
-    for (const auto& f : forces_) f->addForces(x, F);
+    if (forces_.empty()) return;
+    // One measure of x and one walk of the triangles for all terms; the
+    // scratch is per thread (cells of a type run on several threads)
+    thread_local Shape s;
+    thread_local ForceSum sum;
+    s.measure(mesh_, x);
+    sum.reset(F);
+    for (const auto& f : forces_) f->add(s, sum);
+    sum.apply(mesh_, s);
 }
 
 

@@ -38,6 +38,17 @@ bool MembraneForce::add
 }
 
 
+void MembraneForce::addForces(const Points& x, Points& F) const
+{
+    Shape s;
+    ForceSum sum;
+    s.measure(mesh_, x);
+    sum.reset(F);
+    add(s, sum);
+    sum.apply(mesh_, s);
+}
+
+
 std::vector<std::string> MembraneForce::names()
 {
     std::vector<std::string> n;

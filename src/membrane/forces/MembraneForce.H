@@ -16,15 +16,17 @@ Description
       - constructed from the rest mesh (its rest lengths, angles, areas,
         volume are taken from TriMesh::points()) and its moduli, in the
         caller's consistent units (the solver passes lattice units);
-      - addForces(x, F) adds the term's force on every point of a
-        configuration x to F (same numbering); global quantities (total
-        surface, volume) are reduced over x first, then the forces;
+      - add(shape, F) adds the term's force on every point of a measured
+        configuration (shapeMeasures.H: triangle vectors, surface and
+        volume reduced once for all terms) to the sum F, on the points or
+        as per-triangle coefficients that the sum applies once for all
+        terms; addForces(x, F) does the same for one term alone;
       - const and without mutable state: one object serves all cells of
         a type, and different cells may call it from different threads;
       - zero force on the rest shape, zero net force and zero net torque
         on any shape (tested).
 
-    A new term: derive, implement type() and addForces(), and register
+    A new term: derive, implement type() and add(), and register
     with RBC_MEMBRANE_REGISTER_FORCE(Class, "name", {parameters}).
 
 SourceFiles
@@ -35,6 +37,7 @@ SourceFiles
 #define rbcMembrane_MembraneForce_H
 
 #include "TriMesh.H"
+#include "shapeMeasures.H"
 
 #include <functional>
 #include <map>
@@ -93,8 +96,11 @@ public:
 
     virtual std::string type() const = 0;
 
-    //- Add the force of configuration x to F
-    virtual void addForces(const Points& x, Points& F) const = 0;
+    //- Add the term's force at the measured configuration s to F
+    virtual void add(const Shape& s, ForceSum& F) const = 0;
+
+    //- Add the force of configuration x to F, this term alone
+    void addForces(const Points& x, Points& F) const;
 
     //- Elastic energy is not needed by the dynamics; terms may offer it
     //  for diagnostics (0 when not offered)

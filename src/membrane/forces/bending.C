@@ -25,6 +25,7 @@ Usage
 #include "MembraneForce.H"
 
 #include <cmath>
+#include <limits>
 
 namespace rbc
 {
@@ -36,6 +37,9 @@ class bending : public MembraneForce
     //- Modulus (force)
     double kb_;
 
+    //- Vertices (a, b common edge; c, d off it) and triangles of each hinge
+    std::vector<int> a_, b_, c_, d_, t1_, t2_;
+
     //- Rest dihedral angle of each hinge (rad), and the cosine and sine of
     //  its normal angle phi0 = pi - theta0
     std::vector<double> theta0_, cos0_, sin0_;
@@ -43,11 +47,10 @@ class bending : public MembraneForce
     //- kb/theta0 of each hinge
     std::vector<double> kbOverTheta0_;
 
-    //- atan(t): the odd series to t^13 for |t| <= 0.2 (error below
-    //  0.2^15/15 = 2e-12 rad), std::atan beyond
+    //- atan(t): the odd series to t^13, for |t| <= 0.2 (error below
+    //  0.2^15/15 = 2e-12 rad)
     static double atanSmall(const double t)
     {
-        if (std::abs(t) > 0.2) return std::atan(t);
         const double t2 = t*t;
         return t*(1 + t2*(-1.0/3 + t2*(1.0/5 + t2*(-1.0/7 + t2*(1.0/9
              + t2*(-1.0/11 + t2*(1.0/13)))))));
@@ -62,6 +65,12 @@ public:
     {
         for (const Hinge& h : m.hinges())
         {
+            a_.push_back(h.a);
+            b_.push_back(h.b);
+            c_.push_back(h.c);
+            d_.push_back(h.d);
+            t1_.push_back(h.t1);
+            t2_.push_back(h.t2);
             theta0_.push_back(dihedralAngle(m.points(), h));
             cos0_.push_back(std::cos(M_PI - theta0_.back()));
             sin0_.push_back(std::sin(M_PI - theta0_.back()));
@@ -71,54 +80,113 @@ public:
 
     std::string type() const override { return "bending"; }
 
-    void addForces(const Points& x, Points& F) const override
+    void add(const Shape& s, ForceSum& sum) const override
     {
-        // Per hinge three square roots and three divisions (Eigen's vector
-        // / scalar divides each component): reciprocals multiplied
-        const auto& hinges = mesh_.hinges();
-        for (std::size_t i = 0; i < hinges.size(); ++i)
+        // One vectorised pass over the hinges (structure of arrays; the
+        // triangle vectors m1 = 2 A1 n1 and m2 = 2 A2 n2 and their lengths
+        // come from the shape), per hinge two square roots and two
+        // divisions; the few hinges bent beyond the series' range (22.6
+        // degrees from rest) get atan2 after; then the forces are added to the points.
+        const std::size_t nh = a_.size();
+        thread_local std::vector<double> w;
+        w.resize(11*nh);
+        double* gcx = w.data();
+        double* gcy = gcx + nh;
+        double* gcz = gcy + nh;
+        double* gdx = gcz + nh;
+        double* gdy = gdx + nh;
+        double* gdz = gdy + nh;
+        double* al1 = gdz + nh;
+        double* al2 = al1 + nh;
+        double* dev = al2 + nh;
+        double* Xr = dev + nh;
+        double* Yr = Xr + nh;
+
+        const double* X = coordinates(*s.x);
+        const double* Mx = s.mx.data();
+        const double* My = s.my.data();
+        const double* Mz = s.mz.data();
+        const double* A2 = s.twoS.data();
+        const int* ia = a_.data();
+        const int* ib = b_.data();
+        const int* ic = c_.data();
+        const int* id = d_.data();
+        const int* it1 = t1_.data();
+        const int* it2 = t2_.data();
+        const double* cos0 = cos0_.data();
+        const double* sin0 = sin0_.data();
+        const double* k0 = kbOverTheta0_.data();
+        // the mark of a hinge bent beyond the series (NaN fails every test)
+        const double wide = std::numeric_limits<double>::quiet_NaN();
+
+        #pragma omp simd
+        for (std::size_t i = 0; i < nh; ++i)
         {
-            const Hinge& h = hinges[i];
-            const Vec3 e = x[h.b] - x[h.a];
-            const Vec3 ac = x[h.c] - x[h.a];
-            const Vec3 ad = x[h.d] - x[h.a];
-            const double le2 = e.squaredNorm();
+            const int a = 3*ia[i], b = 3*ib[i], c = 3*ic[i], d = 3*id[i];
+            const int t1 = it1[i], t2 = it2[i];
+            const double ex = X[b] - X[a], ey = X[b + 1] - X[a + 1], ez = X[b + 2] - X[a + 2];
+            const double cx = X[c] - X[a], cy = X[c + 1] - X[a + 1], cz = X[c + 2] - X[a + 2];
+            const double dx = X[d] - X[a], dy = X[d + 1] - X[a + 1], dz = X[d + 2] - X[a + 2];
+            // m1 = e x ac of t1 = (a, b, c); m2 = (d - b) x e of t2 = (b, a, d)
+            const double m1x = Mx[t1], m1y = My[t1], m1z = Mz[t1];
+            const double m2x = Mx[t2], m2y = My[t2], m2z = Mz[t2];
+            const double a1 = A2[t1], a2 = A2[t2];
+            const double le2 = ex*ex + ey*ey + ez*ez;
             const double le = std::sqrt(le2);
-            const Vec3 m1 = e.cross(ac);                  // 2 A1 n1
-            const Vec3 m2 = (x[h.d] - x[h.b]).cross(e);   // 2 A2 n2
-            const double q1 = m1.squaredNorm();
-            const double q2 = m2.squaredNorm();
-            const double a1 = std::sqrt(q1);
-            const double a2 = std::sqrt(q2);
-            // 1/(le2 q1 q2) gives 1/le2, 1/q1 and 1/q2 by products
-            const double r = 1/(le2*q1*q2);
-            const double invLe2 = r*q1*q2;
-            const double invQ1 = r*le2*q2;
-            const double invQ2 = r*le2*q1;
+            const double q1 = a1*a1, q2 = a2*a2;
+            // 1/(le q1 q2) gives 1/le, 1/q1 and 1/q2 by products
+            const double r = 1/(le*q1*q2);
+            const double invLe = r*q1*q2;
+            const double invLe2 = invLe*invLe;
+            const double invQ1 = r*le*q2;
+            const double invQ2 = r*le*q1;
 
             // theta - theta0 = -(phi - phi0), phi = atan2(S, C) the angle
             // of dihedralAngle(x, h) between the normals at hand: rotated
             // by -phi0, the deviation is a small angle (exactly zero at
             // rest) and needs no atan2 unless the hinge bends far
-            const double S = m1.cross(m2).dot(e)*(le*invLe2);
-            const double C = m1.dot(m2);
-            const double X = C*cos0_[i] + S*sin0_[i];
-            const double Y = S*cos0_[i] - C*sin0_[i];
-            const double dev =
-                (X > 0 && std::abs(Y) <= 0.2*X)
-              ? atanSmall(Y/X) : std::atan2(Y, X);
-            // h_k = a_k/le; grad_c theta = n1/h1 = m1 le/q1
-            const double s = kbOverTheta0_[i]*dev*0.5*(a1 + a2)*(le*invLe2);
+            const double S =
+                ((m1y*m2z - m1z*m2y)*ex + (m1z*m2x - m1x*m2z)*ey
+               + (m1x*m2y - m1y*m2x)*ez)*invLe;
+            const double C = m1x*m2x + m1y*m2y + m1z*m2z;
+            const double xr = C*cos0[i] + S*sin0[i];
+            const double yr = S*cos0[i] - C*sin0[i];
+            // atan2(yr, xr) = 2 atan(yr/(xr + |(xr, yr)|)): the series
+            // serves |dev| up to 2 atan(0.2) = 22.6 degrees
+            const double v = yr/(xr + std::sqrt(xr*xr + yr*yr));
+            Xr[i] = xr;
+            Yr[i] = yr;
+            dev[i] = std::abs(v) <= 0.2 ? 2*atanSmall(v) : wide;
 
-            const Vec3 gc = (le*invQ1)*m1;
-            const Vec3 gd = (le*invQ2)*m2;
-            const double al1 = ac.dot(e)*invLe2;
-            const double al2 = ad.dot(e)*invLe2;
+            // h_k = a_k/le, grad_c theta = n1/h1 = m1 le/q1: the force on c
+            // kb/theta0 dev hbar grad_c theta = kb/theta0 dev (a1 + a2)/2 m1/q1
+            const double k = k0[i]*0.5*(a1 + a2);
+            gcx[i] = k*invQ1*m1x;
+            gcy[i] = k*invQ1*m1y;
+            gcz[i] = k*invQ1*m1z;
+            gdx[i] = k*invQ2*m2x;
+            gdy[i] = k*invQ2*m2y;
+            gdz[i] = k*invQ2*m2z;
+            al1[i] = (cx*ex + cy*ey + cz*ez)*invLe2;
+            al2[i] = (dx*ex + dy*ey + dz*ez)*invLe2;
+        }
 
-            F[h.c] += s*gc;
-            F[h.d] += s*gd;
-            F[h.a] -= s*((1 - al1)*gc + (1 - al2)*gd);
-            F[h.b] -= s*(al1*gc + al2*gd);
+        double* F = sum.points().front().data();
+        for (std::size_t i = 0; i < nh; ++i)
+        {
+            const double t =
+                std::isnan(dev[i]) ? std::atan2(Yr[i], Xr[i]) : dev[i];
+            const double fc[3] = {t*gcx[i], t*gcy[i], t*gcz[i]};
+            const double fd[3] = {t*gdx[i], t*gdy[i], t*gdz[i]};
+            const int a = 3*ia[i], b = 3*ib[i], c = 3*ic[i], d = 3*id[i];
+            const double l1 = al1[i], l2 = al2[i];
+            for (int j = 0; j < 3; ++j)
+            {
+                F[c + j] += fc[j];
+                F[d + j] += fd[j];
+                F[a + j] -= (1 - l1)*fc[j] + (1 - l2)*fd[j];
+                F[b + j] -= l1*fc[j] + l2*fd[j];
+            }
         }
     }
 };

@@ -6,14 +6,14 @@ Description
     surface S of the whole cell (reduced first) and its rest value S0,
     every triangle's vertices get
         F_A = -kag (S - S0)/S w_A
-    with the balanced direction weights of areaWeights.H.
+    with the balanced direction weights w_A of shapeMeasures.H, as the
+    area coefficient of ForceSum.
 
 Usage
     globalArea { kag 1.0; }      // force (N, or nN in micro units)
 
 \*---------------------------------------------------------------------------*/
 #include "MembraneForce.H"
-#include "areaWeights.H"
 
 namespace rbc
 {
@@ -34,19 +34,22 @@ public:
     :
         MembraneForce(m),
         kag_(modulus(k, "kag")),
-        S0_(m.surface())
-    {}
+        S0_(0)
+    {
+        Shape rest;
+        rest.measure(m, m.points());
+        S0_ = rest.surface;
+    }
 
     std::string type() const override { return "globalArea"; }
 
-    void addForces(const Points& x, Points& F) const override
+    void add(const Shape& s, ForceSum& F) const override
     {
-        const double S = mesh_.surface(x);
-        const double c = -kag_*(S - S0_)/S;
-        for (const Triangle& T : mesh_.triangles())
-        {
-            addAreaForce(x, T, c, F);
-        }
+        const std::size_t nt = s.twoS.size();
+        double* c = F.areaCoefficients(nt);
+        const double k = -kag_*(s.surface - S0_)/s.surface;
+        #pragma omp simd
+        for (std::size_t t = 0; t < nt; ++t) c[t] += k;
     }
 };
 

@@ -5,14 +5,14 @@ Description
     Local area conservation (Cimrak et al. 2012, Sect. 3): for each
     triangle ABC of area S and rest area S0,
         F_A = -kal (S - S0)/S w_A        (same for B and C)
-    with the balanced direction weights of areaWeights.H.
+    with the balanced direction weights w_A of shapeMeasures.H, as the
+    area coefficient of ForceSum.
 
 Usage
     localArea { kal 0.01; }      // force (N, or nN in micro units)
 
 \*---------------------------------------------------------------------------*/
 #include "MembraneForce.H"
-#include "areaWeights.H"
 
 namespace rbc
 {
@@ -34,21 +34,24 @@ public:
         MembraneForce(m),
         kal_(modulus(k, "kal"))
     {
-        for (const Triangle& T : m.triangles())
-        {
-            S0_.push_back(triangleArea(m.points(), T));
-        }
+        Shape rest;
+        rest.measure(m, m.points());
+        for (const double a : rest.twoS) S0_.push_back(0.5*a);
     }
 
     std::string type() const override { return "localArea"; }
 
-    void addForces(const Points& x, Points& F) const override
+    void add(const Shape& s, ForceSum& F) const override
     {
-        const auto& tris = mesh_.triangles();
-        for (std::size_t t = 0; t < tris.size(); ++t)
+        const std::size_t nt = S0_.size();
+        double* c = F.areaCoefficients(nt);
+        const double* twoS = s.twoS.data();
+        const double* S0 = S0_.data();
+        #pragma omp simd
+        for (std::size_t t = 0; t < nt; ++t)
         {
-            const double S = triangleArea(x, tris[t]);
-            addAreaForce(x, tris[t], -kal_*(S - S0_[t])/S, F);
+            const double S = 0.5*twoS[t];
+            c[t] -= kal_*(S - S0[t])/S;
         }
     }
 };

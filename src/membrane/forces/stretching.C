@@ -27,7 +27,8 @@ class stretching : public MembraneForce
     //- Modulus (force)
     double ks_;
 
-    //- Inverse rest length of each edge of the mesh
+    //- End points of each edge, and its inverse rest length
+    std::vector<int> a_, b_;
     std::vector<double> invL0_;
 
 public:
@@ -39,6 +40,8 @@ public:
     {
         for (const auto& e : m.edges())
         {
+            a_.push_back(e[0]);
+            b_.push_back(e[1]);
             invL0_.push_back(1/(m.points()[e[1]] - m.points()[e[0]]).norm());
         }
     }
@@ -53,20 +56,41 @@ public:
         return std::sqrt(lambda)*(l2*lambda + 1)/(l2*l2 + 1);
     }
 
-    void addForces(const Points& x, Points& F) const override
+    void add(const Shape& s, ForceSum& sum) const override
     {
-        // one division and two square roots per edge (1/L0 held)
-        const auto& edges = mesh_.edges();
-        for (std::size_t e = 0; e < edges.size(); ++e)
+        // The edge forces in one vectorised pass (one division and two
+        // square roots per edge, 1/L0 held), then added to the points
+        const std::size_t ne = invL0_.size();
+        thread_local std::vector<double> w;
+        w.resize(3*ne);
+        double* f = w.data();
+        const double* X = coordinates(*s.x);
+        const int* A = a_.data();
+        const int* B = b_.data();
+        const double* invL0 = invL0_.data();
+        #pragma omp simd
+        for (std::size_t e = 0; e < ne; ++e)
         {
-            const int a = edges[e][0];
-            const int b = edges[e][1];
-            const Vec3 d = x[b] - x[a];
-            const double L = d.norm();
-            const double lambda = L*invL0_[e];
-            const Vec3 f = (ks_*kappa(lambda)*(lambda - 1)/L)*d;
-            F[a] += f;
-            F[b] -= f;
+            const int a = 3*A[e], b = 3*B[e];
+            const double dx = X[b] - X[a];
+            const double dy = X[b + 1] - X[a + 1];
+            const double dz = X[b + 2] - X[a + 2];
+            const double L = std::sqrt(dx*dx + dy*dy + dz*dz);
+            const double lambda = L*invL0[e];
+            const double k = ks_*kappa(lambda)*(lambda - 1)/L;
+            f[3*e] = k*dx;
+            f[3*e + 1] = k*dy;
+            f[3*e + 2] = k*dz;
+        }
+        double* F = sum.points().front().data();
+        for (std::size_t e = 0; e < ne; ++e)
+        {
+            const int a = 3*A[e], b = 3*B[e];
+            for (int i = 0; i < 3; ++i)
+            {
+                F[a + i] += f[3*e + i];
+                F[b + i] -= f[3*e + i];
+            }
         }
     }
 };

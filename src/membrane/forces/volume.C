@@ -34,23 +34,23 @@ public:
     :
         MembraneForce(m),
         kv_(modulus(k, "kv")),
-        V0_(m.volume())
-    {}
+        V0_(0)
+    {
+        // the rest volume summed as add() sums it: zero force at rest
+        Shape rest;
+        rest.measure(m, m.points());
+        V0_ = rest.volume;
+    }
 
     std::string type() const override { return "volume"; }
 
-    void addForces(const Points& x, Points& F) const override
+    void add(const Shape& s, ForceSum& F) const override
     {
-        const double V = mesh_.volume(x);
-        const double c = -kv_*(V - V0_)/V0_/6;  // S n = m/2, a third each
-        for (const Triangle& T : mesh_.triangles())
-        {
-            const Vec3 m = (x[T[1]] - x[T[0]]).cross(x[T[2]] - x[T[0]]);
-            const Vec3 f = c*m;
-            F[T[0]] += f;
-            F[T[1]] += f;
-            F[T[2]] += f;
-        }
+        const std::size_t nt = s.twoS.size();
+        double* d = F.normalCoefficients(nt);
+        const double k = -kv_*(s.volume - V0_)/V0_/6;  // S n = m/2, a third each
+        #pragma omp simd
+        for (std::size_t t = 0; t < nt; ++t) d[t] += k;
     }
 };
 

@@ -90,7 +90,7 @@ void TriMesh::buildTopology()
         edges_.push_back({a, b});
         const Triangle& t1 = triangles_[de.second];
         const Triangle& t2 = triangles_[rev->second];
-        Hinge h{a, b, -1, -1};
+        Hinge h{a, b, -1, -1, de.second, rev->second};
         for (int v : t1) if (v != a && v != b) h.c = v;
         for (int v : t2) if (v != a && v != b) h.d = v;
         hinges_.push_back(h);

@@ -53,6 +53,7 @@ struct Hinge
 {
     int a, b;   //!< common edge, as it runs in triangle t1 = (a, b, c)
     int c, d;   //!< off-edge vertices of t1 and of t2 = (b, a, d)
+    int t1, t2; //!< the two triangles (indices into triangles())
 };
 
 //- Mesh quality figures

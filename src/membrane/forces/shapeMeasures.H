@@ -1,0 +1,112 @@
+/*---------------------------------------------------------------------------*\
+    rbcLbmFoam: membrane mechanics (plain C++17 with Eigen, no OpenFOAM)
+
+Description
+    What the force terms share, so that a configuration is measured once
+    and the triangles are walked once for all terms together:
+
+      Shape     the measures of a configuration x: per triangle ABC the
+                vector m = (B - A) x (C - A) = 2 S n and its length 2 S
+                (structure of arrays, one vectorised pass), the total
+                surface and the enclosed volume sum A.m/6;
+      ForceSum  where the terms put their forces: on the points directly,
+                or as a coefficient per triangle of one of two shapes,
+                applied to the points once for all terms (apply):
+                  area    c_t: c_t w_k on each vertex k
+                  normal  d_t: d_t m_t on each vertex.
+
+    Direction weights of the area terms: for triangle ABC with centroid T
+    the seed (Cimrak et al. 2012, Sect. 3) pushes each vertex along the
+    unit vector from T to A. Unit vectors from the centroid do not sum to
+    zero unless the triangle is equilateral, so a term built on them
+    pushes a distorted cell around. Here
+        w_A = (A - T)/t,   t = sqrt((|A-T|^2 + |B-T|^2 + |C-T|^2)/3)
+    which is the seed's unit vector on an equilateral triangle, sums to
+    zero on any triangle and is parallel to A - T (no torque).
+
+    localArea, globalArea and volume are such triangle coefficients;
+    stretching and bending add to the points.
+
+SourceFiles
+    shapeMeasures.C
+
+\*---------------------------------------------------------------------------*/
+#ifndef rbcMembrane_shapeMeasures_H
+#define rbcMembrane_shapeMeasures_H
+
+#include "TriMesh.H"
+
+#include <vector>
+
+namespace rbc
+{
+namespace membrane
+{
+
+//- Flat vertex indices of the triangles (3 per triangle)
+inline const int* triangleVertices(const TriMesh& mesh)
+{
+    static_assert(sizeof(Triangle) == 3*sizeof(int), "Triangle is 3 ints");
+    return mesh.triangles().front().data();
+}
+
+//- Flat coordinates of the points (3 per point)
+inline const double* coordinates(const Points& x)
+{
+    static_assert(sizeof(Vec3) == 3*sizeof(double), "Vec3 is 3 doubles");
+    return x.front().data();
+}
+
+
+struct Shape
+{
+    const Points* x = nullptr;
+
+    //- m = (B - A) x (C - A) of each triangle, by component
+    std::vector<double> mx, my, mz;
+
+    //- |m| = twice the triangle's area
+    std::vector<double> twoS;
+
+    //- Total surface and enclosed volume
+    double surface = 0, volume = 0;
+
+    //- Measure configuration x of mesh (same numbering)
+    void measure(const TriMesh& mesh, const Points& x);
+};
+
+
+class ForceSum
+{
+    Points* F_ = nullptr;
+    std::vector<double> area_, normal_;
+    bool hasArea_ = false, hasNormal_ = false;
+
+    //- Per-triangle vertex forces of apply (9 per triangle)
+    std::vector<double> work_;
+
+public:
+
+    //- Start a sum that adds to F
+    void reset(Points& F)
+    {
+        F_ = &F;
+        hasArea_ = hasNormal_ = false;
+    }
+
+    Points& points() { return *F_; }
+
+    //- The area coefficients c_t (zero on first use), to add to
+    double* areaCoefficients(std::size_t nTriangles);
+
+    //- The normal coefficients d_t (zero on first use), to add to
+    double* normalCoefficients(std::size_t nTriangles);
+
+    //- Add the triangle coefficients' forces to the points
+    void apply(const TriMesh& mesh, const Shape& s);
+};
+
+} // End namespace membrane
+} // End namespace rbc
+
+#endif
