@@ -7,11 +7,19 @@ Description
         F(d) = F0 ((dc/d)^n - 1)   for d < dc,   0 beyond,
     d the distance to the wall (WallDistance) along its normal, or between
     points of two different cells along their separation (equal and
-    opposite). d is floored at dc/100 so the force stays finite.
+    opposite). d is floored at f dc (floor f, default 0.01): closer in,
+    the force stays at its value there, F0 (f^-n - 1). The default holds a
+    rigid bead pressed into a gap by the whole flow. A soft membrane
+    squeezed by a jet into a pore's corners can reach the floor, and the
+    force there (10^4 F0 at 0.01) shoots a point off through the fluid at
+    about half a node per step (a run through a 2 um pore diverged so); a
+    floor of 0.1 caps the force at 99 F0 (tutorials/ctcFilter -pore).
 
-    Cell pairs are found with cell lists of spacing dc over all points:
-    cost linear in the number of points. Parameters per cell type (walls)
-    and per pair of types (cells), lattice units.
+    Cell pairs are found with cell lists of spacing dc over the points
+    within reach of another cell (inside the box of a cell whose type
+    repels theirs, widened by the largest cutoff): cost linear in the
+    number of points, and small while the cells are apart. Parameters per
+    cell type (walls) and per pair of types (cells), lattice units.
 
     Crossings are counted, not hidden: a point with d < 0 is inside a wall.
 
@@ -40,10 +48,13 @@ struct SoftRepulsion
     double cutoff = 0;      //!< dc
     double exponent = 2;    //!< n
 
+    //- The force is constant closer than floor*cutoff
+    double floor = 0.01;
+
     double force(double d) const
     {
         if (!(d < cutoff)) return 0;
-        const double r = cutoff/std::max(d, 0.01*cutoff);
+        const double r = cutoff/std::max(d, floor*cutoff);
         return F0*(std::pow(r, exponent) - 1);
     }
 };
@@ -88,6 +99,12 @@ public:
     int crossingCell() const { return crossingCell_; }
 
     bool empty() const { return wall_.empty() && pair_.empty(); }
+
+    //- A repulsion is set between types a and b
+    bool hasPair(const std::string& a, const std::string& b) const
+    {
+        return pairFor(a, b) != nullptr;
+    }
     double minSeparation() const { return minSeparation_; }
 };
 

@@ -166,3 +166,76 @@ TEST(Contact, cellsPushedTogetherSeparateWithoutOverlap)
     // equal and opposite pair forces: momentum conserved to rounding
     EXPECT_LT((sys.totalMomentum() - P0).norm(), 1e-10);
 }
+
+
+// The pair forces against the plain sum over every pair of points of
+// different cells: the culling to points within reach of another cell and
+// both binnings (the dense grid for one close pair, the hash once a second
+// pair far away makes the points' box large) leave out no pair within the
+// cutoff. Agreement to rounding (1e-12 of the largest force).
+TEST(Contact, pairForcesEqualTheSumOverAllPairs)
+{
+    const membrane::TriMesh mesh = membrane::sphere(3, 250);
+    membrane::CellType type("cell", mesh, 1.0, 0.05);
+    membrane::CellType other("other", mesh, 1.0, 0.05);
+    const coupling::SoftRepulsion s{2e-4, 1.0, 2};
+    coupling::ContactModel contact;
+    contact.setPair("cell", "cell", s);
+    contact.setPair("cell", "other", s);
+
+    for (const bool farPair : {false, true})
+    {
+        std::deque<membrane::Cell> cells;
+        auto add = [&](const membrane::CellType& t, const Vec3& c)
+        {
+            cells.emplace_back(int(cells.size()), t, placed(mesh, c), Vec3::Zero());
+        };
+        add(type, Vec3(10, 10, 10));
+        add(type, Vec3(16.6, 10.3, 9.8));       // 0.6 apart at the closest
+        add(other, Vec3(10.2, 16.5, 10.1));
+        add(type, Vec3(40, 40, 40));            // alone: no force
+        if (farPair)
+        {
+            add(type, Vec3(500, 300, 200));
+            add(other, Vec3(500, 306.7, 200.2));
+        }
+        std::deque<Points> F(cells.size()), R(cells.size());
+        for (std::size_t c = 0; c < cells.size(); ++c)
+        {
+            F[c].assign(cells[c].size(), Vec3::Zero());
+            R[c].assign(cells[c].size(), Vec3::Zero());
+        }
+        contact.addForces(cells, F);
+
+        double fmax = 0;
+        long pairs = 0;
+        for (std::size_t c = 0; c < cells.size(); ++c)
+        for (std::size_t d = c + 1; d < cells.size(); ++d)
+        for (std::size_t i = 0; i < cells[c].size(); ++i)
+        for (std::size_t j = 0; j < cells[d].size(); ++j)
+        {
+            const Vec3 r = cells[c].x[i] - cells[d].x[j];
+            const double dist = r.norm();
+            if (dist < s.cutoff && dist > 0)
+            {
+                const Vec3 f = s.force(dist)*(r/dist);
+                R[c][i] += f;
+                R[d][j] -= f;
+                fmax = std::max(fmax, f.norm());
+                ++pairs;
+            }
+        }
+        ASSERT_GT(pairs, 0);
+        double err = 0;
+        for (std::size_t c = 0; c < cells.size(); ++c)
+        for (std::size_t i = 0; i < cells[c].size(); ++i)
+        {
+            err = std::max(err, (F[c][i] - R[c][i]).norm());
+        }
+        std::cout << (farPair ? "with" : "without") << " the far pair: "
+                  << pairs << " pairs within the cutoff, largest difference "
+                  << err << " of " << fmax << '\n';
+        EXPECT_LE(err, 1e-12*fmax);
+        for (const Vec3& f : F[3]) EXPECT_EQ(f.norm(), 0.0);
+    }
+}
