@@ -58,13 +58,28 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
     {
         if (!e.isDict()) continue;
         const dictionary& c = e.dict();
+        int host = -1;
+        if (c.found("inside"))
+        {
+            const word h = c.get<word>("inside");
+            const auto it = placed.find(h);
+            if (it == placed.end())
+            {
+                FatalIOErrorInFunction(c)
+                    << "inside " << h << ": no cell " << h << " is placed"
+                    << " before " << e.keyword() << " in " << cd.name()
+                    << " (list the host cell first)" << exit(FatalIOError);
+            }
+            host = it->second.first;
+        }
         mb::Cell& cell = addCell
         (
             c.get<word>("type"),
             c.get<point>("position"),
             c.getOrDefault<vector>("rotation", Zero),
             c.getOrDefault<vector>("velocity", Zero),
-            c.name()
+            c.name(),
+            host
         );
         placed[e.keyword()] = {cell.id, c.get<word>("type")};
         const vector F = c.getOrDefault<vector>("force", Zero);
@@ -103,20 +118,33 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
             }
         }
     }
-    if (dict.found("passage"))
-    {
-        const dictionary& pd = dict.subDict("passage");
-        passage_.reset(new passageMonitor(pd, runTime_, flowDirection_));
-        const auto it = placed.find(passage_->cellName());
-        if (it == placed.end())
-        {
-            FatalIOErrorInFunction(pd)
-                << "cell " << passage_->cellName() << " is not one of the"
-                << " cells placed in " << cd.name() << exit(FatalIOError);
-        }
-        passage_->setCell(it->second.first, it->second.second);
-    }
+    if (dict.found("passage")) readPassage(dict.subDict("passage"), placed);
     if (dict.found("contact")) readContact(dict.subDict("contact"));
+    // A nucleus is kept inside its cell by the repulsion between the two
+    // membranes only
+    for (const auto& hn : hostOf_)
+    {
+        const mb::Cell* n = nullptr;
+        const mb::Cell* h = nullptr;
+        for (const mb::Cell& c : system_->cells())
+        {
+            if (c.id == hn.first) n = &c;
+            if (c.id == hn.second) h = &c;
+        }
+        const std::string a = n->type->name(), b = h->type->name();
+        if (!contact_.hasPair(a, b))
+        {
+            FatalIOErrorInFunction(dict)
+                << "cell " << n->id << " (" << a.c_str() << ") lies inside cell "
+                << h->id << " (" << b.c_str() << ") but contact/cells has no"
+                << " repulsion between types " << a.c_str() << " and "
+                << b.c_str() << ": the nucleus would pass through the"
+                << " membrane. Add e.g. " << b.c_str() << '_' << a.c_str()
+                << " { types (" << b.c_str() << ' ' << a.c_str()
+                << "); strength 1e-12; cutoff 1e-6; exponent 2; }"
+                << exit(FatalIOError);
+        }
+    }
     if (dict.found("outlet")) readOutlet(dict.subDict("outlet"));
     system_->refreshForces();
     Info<< system_->cells().size() << " cell(s), " << system_->nPoints()
@@ -209,7 +237,8 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
     const point& position,
     const vector& rotationDeg,
     const vector& velocity,
-    const string& where
+    const string& where,
+    const int host
 )
 {
     const mb::CellType& t = type(typeName);
@@ -236,9 +265,10 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
             << "    Move it (entry position) so that the whole membrane lies"
             << " in the fluid." << exit(FatalError);
     }
-    checkOverlap(x, where);
+    checkOverlap(x, where, host);
     const vector vl = velocity/velocityToSI();
     mb::Cell& cell = system_->addCell(t, x, mb::Vec3(vl.x(), vl.y(), vl.z()));
+    if (host >= 0) hostOf_[cell.id] = host;
     placements_[cell.id] = placement{typeName, position, rotationDeg, velocity};
     return cell;
 }
@@ -247,7 +277,8 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
 void Foam::lbmCells::checkOverlap
 (
     const mb::Points& x,
-    const string& where
+    const string& where,
+    const int host
 ) const
 {
     auto box = [](const mb::Points& p, mb::Vec3& lo, mb::Vec3& hi)
@@ -259,6 +290,24 @@ void Foam::lbmCells::checkOverlap
     box(x, lo, hi);
     for (const mb::Cell& c : system_->cells())
     {
+        if (c.id == host)
+        {
+            label outside = 0;
+            for (const mb::Vec3& p : x)
+            {
+                if (!(c.type->mesh().windingNumber(c.x, p) > 0.5)) ++outside;
+            }
+            if (outside)
+            {
+                FatalErrorInFunction
+                    << where << ": the nucleus must lie inside cell " << c.id
+                    << " (type " << c.type->name().c_str() << " at "
+                    << toSI(c.centroid()) << " m), but " << outside << " of its "
+                    << label(x.size()) << " points are outside it. Move it"
+                    << " (entry position) or make it smaller." << exit(FatalError);
+            }
+            continue;
+        }
         mb::Vec3 clo, chi;
         box(c.x, clo, chi);
         if ((lo.array() > chi.array()).any() || (clo.array() > hi.array()).any())
@@ -304,6 +353,9 @@ Foam::label Foam::lbmCells::checkPenetration()
     for (label b = 0; b < n; ++b)
     {
         if (a == b) continue;
+        // a nucleus lies inside its cell by design
+        const auto h = hostOf_.find(cells[a].id);
+        if (h != hostOf_.end() && h->second == cells[b].id) continue;
         if ((lo[a].array() > hi[b].array()).any()
          || (lo[b].array() > hi[a].array()).any())
         {
@@ -345,11 +397,19 @@ void Foam::lbmCells::readContact(const dictionary& cd)
         s.F0 = d.get<scalar>("strength")/forceToSI();
         s.cutoff = d.get<scalar>("cutoff")/dx;
         s.exponent = d.getOrDefault<scalar>("exponent", 2);
+        s.floor = d.getOrDefault<scalar>("floor", 0.01);
         if (!(s.F0 > 0) || !(s.cutoff > 0) || !(s.exponent > 0))
         {
             FatalIOErrorInFunction(d)
                 << "strength, cutoff and exponent must be positive"
                 << exit(FatalIOError);
+        }
+        if (!(s.floor > 0) || !(s.floor < 1))
+        {
+            FatalIOErrorInFunction(d)
+                << "floor " << s.floor << " (the distance, as a fraction of"
+                << " the cutoff, below which the force stays constant) must"
+                << " lie in (0, 1)" << exit(FatalIOError);
         }
         return s;
     };
@@ -476,6 +536,7 @@ void Foam::lbmCells::clearCells()
 {
     while (!system_->cells().empty()) system_->removeCell(0);
     placements_.clear();
+    hostOf_.clear();
 }
 
 
@@ -529,7 +590,7 @@ void Foam::lbmCells::advance()
     {
         const label inside = checkPenetration();
         if (statistics_.valid()) writeStatistics();
-        if (passage_) samplePassage();
+        if (!passage_.empty()) samplePassage();
         if (system_->cells().size() > 1)
         {
             if (!contactStatistics_.valid())
@@ -554,19 +615,90 @@ void Foam::lbmCells::advance()
 }
 
 
+void Foam::lbmCells::readPassage
+(
+    const dictionary& pd,
+    const std::map<word, std::pair<int, word>>& placed
+)
+{
+    const bool several = pd.found("cells");
+    if (several == pd.found("cell"))
+    {
+        FatalIOErrorInFunction(pd)
+            << "passage needs either cell (the one cell followed) or cells"
+            << " (a list of cells), not " << (several ? "both" : "neither")
+            << exit(FatalIOError);
+    }
+    const wordList names =
+        several ? pd.get<wordList>("cells") : wordList(1, pd.get<word>("cell"));
+    if (names.empty())
+    {
+        FatalIOErrorInFunction(pd)
+            << "cells lists no cell" << exit(FatalIOError);
+    }
+    for (const word& n : names)
+    {
+        const auto it = placed.find(n);
+        if (it == placed.end())
+        {
+            FatalIOErrorInFunction(pd)
+                << "cell " << n << " is not one of the cells placed in "
+                << pd.name() << exit(FatalIOError);
+        }
+        passage_.emplace_back
+        (
+            new passageMonitor(pd, runTime_, flowDirection_, n, several)
+        );
+        passage_.back()->setCell(it->second.first, it->second.second);
+    }
+}
+
+
 void Foam::lbmCells::samplePassage()
 {
-    for (const mb::Cell& c : system_->cells())
+    for (const auto& m : passage_)
     {
-        if (c.id != passage_->cellId()) continue;
+        const mb::Cell* found = nullptr;
+        for (const mb::Cell& c : system_->cells())
+        {
+            if (c.id == m->cellId()) { found = &c; break; }
+        }
+        if (!found)
+        {
+            m->cellRemoved();
+            continue;
+        }
         std::vector<point> pts;
-        pts.reserve(c.size());
-        for (const mb::Vec3& p : c.x) pts.push_back(toSI(p));
-        const mb::Vec3 v = velocityToSI()*c.meanVelocity();
-        passage_->sample(pts, toSI(c.centroid()), vector(v[0], v[1], v[2]));
-        return;
+        pts.reserve(found->size());
+        for (const mb::Vec3& p : found->x) pts.push_back(toSI(p));
+        const mb::Vec3 v = velocityToSI()*found->meanVelocity();
+        m->sample(pts, toSI(found->centroid()), vector(v[0], v[1], v[2]));
     }
-    passage_->cellRemoved();
+}
+
+
+void Foam::lbmCells::finish()
+{
+    for (const auto& m : passage_) m->finish();
+    if (passage_.size() < 2) return;
+    // The table of all outcomes, beside the cells' folders
+    const fileName dir =
+        runTime_.globalPath()/"postProcessing"/"passage"
+       /Time::timeName(runTime_.startTime().value());
+    OFstream os(dir/"outcomes.dat");
+    os.precision(6);
+    os  << "# cell type outcome time(s) transitTime(s, -1: none)"
+        << " maxElongation" << nl;
+    Info<< "Passage outcomes:" << nl;
+    for (const auto& m : passage_)
+    {
+        os  << m->cellName() << ' ' << m->typeName() << ' '
+            << passageMonitor::name(m->outcome()) << ' ' << m->outcomeTime()
+            << ' ' << m->transitTime() << ' ' << m->maxElongation() << nl;
+        Info<< "    " << m->cellName() << " (" << m->typeName() << "): "
+            << passageMonitor::name(m->outcome()) << nl;
+    }
+    Info<< "Written " << os.name() << endl;
 }
 
 

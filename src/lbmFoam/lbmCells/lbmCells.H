@@ -36,6 +36,8 @@ Usage
             rotation    (0 90 0);             // degrees about x, then y, then z
             velocity    (0 0 0);              // initial (m/s)
             force       (0 0 0);              // optional total external force (N)
+            inside      ctc0;                 // optional: a nucleus, placed in
+                                              // cell ctc0 (listed before it)
             forceUntil  1e-3;                 // optional: force off from then (s)
             pointForces                       // optional forces on points
             {
@@ -51,6 +53,7 @@ Usage
         walls                       // per cell type, from the nearest wall
         {
             RBC { strength 1e-12; cutoff 0.5e-6; exponent 2; }   // N, m
+            // optional: floor 0.01; force constant closer than floor*cutoff
         }
         cells                       // per pair of types, between points
         {
@@ -58,9 +61,9 @@ Usage
         }
     }
 
-    passage                         // optional: follow one cell through a
+    passage                         // optional: follow a cell through a
     {                               // gap (passageMonitor.H)
-        cell            rbc0;
+        cell            rbc0;           // or cells (rbc0 rbc1 ...);
         gap             (20e-6 30e-6);  // along flowDirection (m)
         blockedSpeed    2.5e-5;         // m/s
         blockedTime     5e-4;           // s
@@ -148,8 +151,12 @@ class lbmCells
         //- Points found inside another cell, over the run
         label penetrations_;
 
-        //- Optional: the passage of one cell through a gap
-        std::unique_ptr<passageMonitor> passage_;
+        //- Nuclei: cell id -> id of the cell it lies in
+        std::map<int, int> hostOf_;
+
+        //- Optional: the passage of cells through a gap, one monitor per
+        //  followed cell
+        std::vector<std::unique_ptr<passageMonitor>> passage_;
 
         //- postProcessing/cells/<t>/contact.dat: closest approach of
         //  points of different cells, points inside other cells
@@ -166,13 +173,22 @@ class lbmCells
     //- Cells past the outlet: removed (and placed again if asked)
     void checkOutlet();
 
-    //- Sample the cell the passage monitor follows
+    //- Sample the cells the passage monitors follow
     void samplePassage();
+
+    //- The passage dictionary: one monitor per cell named
+    void readPassage(const dictionary& dict, const std::map<word, std::pair<int, word>>& placed);
 
     void readCells(const IOdictionary& dict);
 
-    //- Fatal if x (lattice units) overlaps an existing cell
-    void checkOverlap(const rbc::membrane::Points& x, const string& where) const;
+    //- Fatal if x (lattice units) overlaps an existing cell other than
+    //  host; with host >= 0, also fatal unless x lies inside cell host
+    void checkOverlap
+    (
+        const rbc::membrane::Points& x,
+        const string& where,
+        const int host
+    ) const;
 
     //- Number of points of x (lattice units) not in a fluid node's cell
     label pointsOutsideFluid
@@ -189,17 +205,16 @@ public:
 
     bool empty() const { return !system_ || system_->cells().empty(); }
 
-    //- The passage monitor decided and asks the run to stop
+    //- The passage monitors have all decided and ask the run to stop
     bool stopRequested() const
     {
-        return passage_ && passage_->stopRequested();
+        if (passage_.empty()) return false;
+        for (const auto& m : passage_) if (!m->stopRequested()) return false;
+        return true;
     }
 
-    //- At the end of the run: the passage outcome (if monitored)
-    void finish()
-    {
-        if (passage_) passage_->finish();
-    }
+    //- At the end of the run: the passage outcomes (if monitored)
+    void finish();
 
     rbc::coupling::ImmersedSystem& system() { return *system_; }
 
@@ -215,14 +230,17 @@ public:
     );
 
     //- Place a cell: centroid (m), rotation (deg), velocity (m/s); fatal
-    //  (naming where) if any point is outside the fluid
+    //  (naming where) if any point is outside the fluid, or the cell
+    //  overlaps another. With host >= 0 the cell is a nucleus: it must lie
+    //  wholly inside cell host and may not overlap any other.
     rbc::membrane::Cell& addCell
     (
         const word& typeName,
         const point& position,
         const vector& rotationDeg,
         const vector& velocity,
-        const string& where
+        const string& where,
+        const int host = -1
     );
 
     void clearCells();

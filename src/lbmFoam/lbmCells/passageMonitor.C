@@ -7,11 +7,13 @@ Foam::passageMonitor::passageMonitor
 (
     const dictionary& dict,
     const Time& runTime,
-    const vector& flowDirection
+    const vector& flowDirection,
+    const word& cellName,
+    const bool ownFolder
 )
 :
     runTime_(runTime),
-    cellName_(dict.get<word>("cell")),
+    cellName_(cellName),
     cellId_(-1),
     dir_(flowDirection/mag(flowDirection)),
     gapStart_(0),
@@ -48,6 +50,7 @@ Foam::passageMonitor::passageMonitor
     outDir_ =
         runTime_.globalPath()/"postProcessing"/"passage"
        /Time::timeName(runTime_.startTime().value());
+    if (ownFolder) outDir_ = outDir_/cellName_;
     mkDir(outDir_);
     series_.reset(new OFstream(outDir_/"passage.dat"));
     series_().precision(8);
@@ -87,7 +90,6 @@ void Foam::passageMonitor::decide(const Outcome o, const string& reason)
         Info<< "    transit time " << tOutcome_ - tEnter_ << " s, largest"
             << " elongation " << maxElongation_ << nl;
     }
-    if (stopAtOutcome_) Info<< "    stopping the run (stopAtOutcome)" << nl;
     Info<< endl;
 }
 
@@ -181,8 +183,7 @@ void Foam::passageMonitor::finish()
         << "outcome         " << name(outcome_) << ';' << nl
         << "reason          \"" << reason_.c_str() << "\";" << nl
         << "time            " << tOutcome_ << ";    // s" << nl
-        << "transitTime     "
-        << (outcome_ == Outcome::passed ? tOutcome_ - tEnter_ : -1)
+        << "transitTime     " << transitTime()
         << ";    // s, centroid from the gap entrance to its exit (-1: none)"
         << nl
         << "maxElongation   " << maxElongation_

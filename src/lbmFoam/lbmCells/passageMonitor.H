@@ -6,7 +6,7 @@ Class
 
 Description
     Follows one cell through a gap and decides the outcome of the passage,
-    the primitive of a gap study (issue 7):
+    the primitive of a gap study (lbmCells holds one per followed cell):
     - passed: the centroid leaves the gap region (beyond its far end along
       the flow direction) within the run;
     - blocked: the cell's leading point has reached the gap entrance and
@@ -22,14 +22,19 @@ Description
     Written: postProcessing/passage/<startTime>/passage.dat (time,
     centroid and leading point along the flow, speed, elongation; every
     statisticsInterval) and postProcessing/passage/<startTime>/outcome, a
-    dictionary (foamDictionary -entry outcome -value ... reads it).
+    dictionary (foamDictionary -entry outcome -value ... reads it). With
+    several cells followed (cells (...)) each has these files in
+    postProcessing/passage/<startTime>/<cell>/, and the folder above holds
+    the table of all outcomes, outcomes.dat.
 
 Usage
     constant/cellProperties:
     \verbatim
     passage
     {
-        cell            rbc0;           // the cell followed
+        cell            rbc0;           // the cell followed, or
+        // cells        (rbc0 rbc1 ctc0);   // several (the run stops once
+                                        // all are decided)
         gap             (20e-6 30e-6);  // gap region along flowDirection (m)
         blockedSpeed    2.5e-5;         // m/s, centroid along the flow
         blockedTime     5e-4;           // s below blockedSpeed: blocked
@@ -92,12 +97,16 @@ private:
 
 public:
 
-    //- From the passage dictionary; the flow direction is cellProperties'
+    //- From the passage dictionary, for cell cellName; the flow direction
+    //  is cellProperties'. Files go to postProcessing/passage/<startTime>
+    //  (and its subfolder cellName when ownFolder)
     passageMonitor
     (
         const dictionary& dict,
         const Time& runTime,
-        const vector& flowDirection
+        const vector& flowDirection,
+        const word& cellName,
+        const bool ownFolder
     );
 
     const word& cellName() const { return cellName_; }
@@ -127,6 +136,19 @@ public:
     void finish();
 
     Outcome outcome() const { return outcome_; }
+
+    const word& typeName() const { return typeName_; }
+
+    //- Time of the outcome (s, -1: none)
+    scalar outcomeTime() const { return tOutcome_; }
+
+    //- Centroid from the gap entrance to its exit (s, -1: not passed)
+    scalar transitTime() const
+    {
+        return outcome_ == Outcome::passed ? tOutcome_ - tEnter_ : -1;
+    }
+
+    scalar maxElongation() const { return maxElongation_; }
 
     bool stopRequested() const
     {
