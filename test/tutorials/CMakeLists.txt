@@ -97,7 +97,15 @@ add_test(NAME tutorialGapStudyBead
 # The ctcFilter tutorial's study: RBC and CTC, the design window
 add_test(NAME tutorialCtcFilter
     COMMAND bash ${T}/ctcFilter.sh ${TUT} ${W}/ctcFilter)
+
 set_tests_properties(tutorialBeadBlocked tutorialCellPair tutorialGapWindow
     tutorialGapStudyBead tutorialCtcFilter PROPERTIES LABELS tutorial
     TIMEOUT 600 ENVIRONMENT "${RBC_TEST_ENV}")
 
+# The red cell through 2 and 4 um square pores on a 0.5 um lattice: two
+# runs of 1 and 3 minutes side by side (longer while other tests share
+# the cores)
+add_test(NAME tutorialRbcPore
+    COMMAND bash ${T}/rbcPore.sh ${TUT} ${W}/rbcPore)
+set_tests_properties(tutorialRbcPore PROPERTIES LABELS tutorial
+    TIMEOUT 1500 ENVIRONMENT "${RBC_TEST_ENV}")

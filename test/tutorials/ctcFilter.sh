@@ -1,6 +1,10 @@
 #!/bin/bash
-# ctcFilter.sh <tutorials dir> <work dir>: the gap study of the ctcFilter
-# tutorial (RBC and CTC of the library on the constriction template, gaps
+# ctcFilter.sh <tutorials dir> <work dir>: the ctcFilter tutorial. First
+# the row of posts with three 8 um gaps, three red cells and one 15 um
+# tumour cell with its nucleus in the flow: every red cell passes, the
+# tumour cell is blocked and its nucleus stays inside it (the run ends
+# once all four are decided). Then the gap study
+# (RBC and CTC of the library on the constriction template, gaps
 # 2-14 um). Asserted: the red cell passes gaps well below its 7.8 um
 # diameter (here a slit: it passes the smallest, 2 um); the 15 um CTC is
 # blocked at gaps up to at least 8 um (8 um pore filters retain CTCs) and
@@ -14,6 +18,20 @@ cd "$work/ctcFilter"
 ./Allclean > /dev/null
 ./Allrun > log.Allrun 2>&1 || { cat log.Allrun log.rbcGapStudy 2>/dev/null; exit 1; }
 cat log.rbcGapStudy
+o=posts-case/postProcessing/passage/0/outcomes.dat
+[ -s $o ] || { echo "no outcome table of the posts"; exit 1; }
+cat $o
+[ "$(awk '$2 == "RBC" && $3 == "passed"' $o | wc -l)" -eq 3 ] \
+    || { echo "not all three red cells passed the 8 um gaps"; exit 1; }
+awk '$1 == "ctc0" && $2 == "CTC" && $3 == "blocked" { ok = 1 } END { exit !ok }' $o \
+    || { echo "the tumour cell was not blocked at the posts"; exit 1; }
+# the nucleus stays inside the tumour cell: no point of one inside the other
+c=posts-case/postProcessing/cells/0/contact.dat
+[ -s $c ] || { echo "no contact statistics of the posts"; exit 1; }
+awk '!/^#/ && $3 != 0 { bad = 1 } END { exit bad }' $c \
+    || { echo "points of a cell inside another (the nucleus left its cell?)"; exit 1; }
+grep -q "passage decided" posts-case/log.rbcLbmFoam \
+    || { echo "the posts run did not end on the decided passages"; exit 1; }
 s=template/gapStudy/gapStudy.summary
 grep -q "critical gap RBC: not bracketed (passes already at the smallest gap 2 um)" $s \
     || grep -Eq "critical gap RBC: between [0-9.]+ um \(blocked\) and [2-4](\.[0-9]+)? um" $s \
