@@ -80,6 +80,30 @@ unstableContact)  # wall repulsion 1e-6 N at 0.5 um: far too stiff for m_ib and 
         constant/cellProperties > /dev/null
     expect="contact with ellipsoid is unstable at deltaT = .*Lower strength below"
     ;;
+nucleusOutside)   # a "nucleus" as large as its host, 1 um off its centre
+    foamDictionary -entry cells/nucleus -set \
+        "{ type ellipsoid; position (21e-6 12.5e-6 12.5e-6); rotation (0 90 0); inside sphere; }" \
+        constant/cellProperties > /dev/null
+    expect="the nucleus must lie inside cell 0"
+    ;;
+nucleusHostMissing)   # inside a cell that is not there
+    foamDictionary -entry cells/nucleus -set \
+        "{ type bead; position (20e-6 12.5e-6 12.5e-6); inside membrane; }" \
+        constant/cellProperties > /dev/null
+    expect="inside membrane: no cell membrane is placed before nucleus"
+    ;;
+nucleusWithoutContact)   # a 6 um bead inside the 8 um sphere, no repulsion between them
+    foamDictionary -entry cells/nucleus -set \
+        "{ type bead; position (20e-6 12.5e-6 12.5e-6); inside sphere; }" \
+        constant/cellProperties > /dev/null
+    expect="contact/cells has no repulsion between types bead and ellipsoid"
+    ;;
+passageUnknownCell)   # several cells followed, one of them not placed
+    foamDictionary -entry passage -set \
+        "{ cells (sphere ghost); gap (20e-6 30e-6); blockedSpeed 1e-4; blockedTime 1e-4; }" \
+        constant/cellProperties > /dev/null
+    expect="cell ghost is not one of the cells placed"
+    ;;
 *)
     echo "unknown kind $kind"; exit 2
     ;;
