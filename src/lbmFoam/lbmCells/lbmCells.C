@@ -18,7 +18,10 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
     outletPosition_(0),
     reinsert_(false),
     removed_(0),
-    penetrations_(0)
+    penetrations_(0),
+    lastCrossings_(0),
+    crossingSteps_(0),
+    maxCrossings_(0)
 {
     IOobject io
     (
@@ -562,12 +565,30 @@ void Foam::lbmCells::advance()
             << exit(FatalError);
     }
     ++steps_;
-    if (contact_.wallCrossings())
+    // Points inside walls: a warning when their number changes (not every
+    // step while it stays), the totals at the end (finish)
+    const label crossing = contact_.wallCrossings();
+    if (crossing)
     {
-        WarningInFunction
-            << "time " << runTime_.timeName() << ": " << contact_.wallCrossings()
-            << " point(s) inside walls, first in cell " << contact_.crossingCell()
-            << " (raise the wall strength or cutoff)" << endl;
+        ++crossingSteps_;
+        maxCrossings_ = max(maxCrossings_, crossing);
+    }
+    if (crossing != lastCrossings_)
+    {
+        if (crossing)
+        {
+            WarningInFunction
+                << "time " << runTime_.timeName() << ": " << crossing
+                << " point(s) inside walls, first in cell "
+                << contact_.crossingCell()
+                << " (raise the wall strength or cutoff)" << endl;
+        }
+        else
+        {
+            Info<< "Time " << runTime_.timeName() << ": no point inside walls"
+                << endl;
+        }
+        lastCrossings_ = crossing;
     }
     for (auto it = forceUntil_.begin(); it != forceUntil_.end(); )
     {
@@ -679,6 +700,11 @@ void Foam::lbmCells::samplePassage()
 
 void Foam::lbmCells::finish()
 {
+    if (crossingSteps_)
+    {
+        Info<< "Points inside walls in " << crossingSteps_ << " of " << steps_
+            << " steps, at most " << maxCrossings_ << " at once" << endl;
+    }
     for (const auto& m : passage_) m->finish();
     if (passage_.size() < 2) return;
     // The table of all outcomes, beside the cells' folders

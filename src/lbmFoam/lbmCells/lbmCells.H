@@ -151,6 +151,9 @@ class lbmCells
         //- Points found inside another cell, over the run
         label penetrations_;
 
+        //- Points inside walls: at the last warning, steps with any, most
+        label lastCrossings_, crossingSteps_, maxCrossings_;
+
         //- Nuclei: cell id -> id of the cell it lies in
         std::map<int, int> hostOf_;
 
