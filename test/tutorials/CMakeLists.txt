@@ -48,7 +48,8 @@ set_tests_properties(tutorialSphereDrag PROPERTIES LABELS tutorial TIMEOUT 1200
 
 foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
         unknownForce unstableModuli badUnits overlap unstableContact
-        nucleusOutside nucleusHostMissing nucleusWithoutContact passageUnknownCell)
+        nucleusOutside nucleusHostMissing nucleusWithoutContact nucleusReinsert
+        passageUnknownCell)
     add_test(NAME badCellInput_${kind}
         COMMAND bash ${T}/badCellInput.sh ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
     set_tests_properties(badCellInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300

@@ -98,6 +98,18 @@ nucleusWithoutContact)   # a 6 um bead inside the 8 um sphere, no repulsion betw
         constant/cellProperties > /dev/null
     expect="contact/cells has no repulsion between types bead and ellipsoid"
     ;;
+nucleusReinsert)   # cells re-inserted at the outlet, one with a nucleus
+    foamDictionary -entry cells/nucleus -set \
+        "{ type bead; position (20e-6 12.5e-6 12.5e-6); inside sphere; }" \
+        constant/cellProperties > /dev/null
+    foamDictionary -entry contact -set \
+        "{ cells { sb { types (ellipsoid bead); strength 1e-12; cutoff 1e-6; exponent 2; } } }" \
+        constant/cellProperties > /dev/null
+    foamDictionary -entry outlet -set \
+        "{ direction (1 0 0); position 40e-6; reinsert true; }" \
+        constant/cellProperties > /dev/null
+    expect="reinsert is not supported with nuclei"
+    ;;
 passageUnknownCell)   # several cells followed, one of them not placed
     foamDictionary -entry passage -set \
         "{ cells (sphere ghost); gap (20e-6 30e-6); blockedSpeed 1e-4; blockedTime 1e-4; }" \

@@ -21,7 +21,8 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
     penetrations_(0),
     lastCrossings_(0),
     crossingSteps_(0),
-    maxCrossings_(0)
+    maxCrossings_(0),
+    severalPassage_(false)
 {
     IOobject io
     (
@@ -356,9 +357,37 @@ Foam::label Foam::lbmCells::checkPenetration()
     for (label b = 0; b < n; ++b)
     {
         if (a == b) continue;
-        // a nucleus lies inside its cell by design
+        // a nucleus lies inside its cell by design: its points outside
+        // the cell are the penetration
         const auto h = hostOf_.find(cells[a].id);
-        if (h != hostOf_.end() && h->second == cells[b].id) continue;
+        if (h != hostOf_.end() && h->second == cells[b].id)
+        {
+            const mb::Cell& N = cells[a];
+            const mb::Cell& H = cells[b];
+            label outside = 0;
+            for (const mb::Vec3& p : N.x)
+            {
+                if
+                (
+                    (p.array() < lo[b].array()).any() || (p.array() > hi[b].array()).any()
+                 || !(H.type->mesh().windingNumber(H.x, p) > 0.5)
+                )
+                {
+                    ++outside;
+                }
+            }
+            if (outside)
+            {
+                WarningInFunction
+                    << "time " << runTime_.timeName() << ": " << outside
+                    << " point(s) of nucleus " << N.id << " ("
+                    << N.type->name().c_str() << ") outside its cell " << H.id
+                    << " (" << H.type->name().c_str() << ") (raise the"
+                    << " cells' contact strength or cutoff)" << endl;
+                total += outside;
+            }
+            continue;
+        }
         if ((lo[a].array() > hi[b].array()).any()
          || (lo[b].array() > hi[a].array()).any())
         {
@@ -501,6 +530,13 @@ void Foam::lbmCells::readOutlet(const dictionary& od)
     outletDirection_ /= mag(outletDirection_);
     outletPosition_ = od.get<scalar>("position");
     reinsert_ = od.getOrDefault<bool>("reinsert", false);
+    if (reinsert_ && !hostOf_.empty())
+    {
+        FatalIOErrorInFunction(od)
+            << "reinsert is not supported with nuclei (cells placed inside"
+            << " another with 'inside'): a cell and its nucleus would come"
+            << " back one at a time. Set reinsert false." << exit(FatalIOError);
+    }
     outletActive_ = true;
 }
 
@@ -517,6 +553,7 @@ void Foam::lbmCells::checkOutlet()
             << ") left through the outlet at time " << runTime_.timeName()
             << ", centroid " << c << " m" << endl;
         system_->removeCell(i);
+        hostOf_.erase(id);
         ++removed_;
         const auto it = placements_.find(id);
         if (reinsert_ && it != placements_.end())
@@ -643,6 +680,7 @@ void Foam::lbmCells::readPassage
 )
 {
     const bool several = pd.found("cells");
+    severalPassage_ = several;
     if (several == pd.found("cell"))
     {
         FatalIOErrorInFunction(pd)
@@ -706,7 +744,7 @@ void Foam::lbmCells::finish()
             << " steps, at most " << maxCrossings_ << " at once" << endl;
     }
     for (const auto& m : passage_) m->finish();
-    if (passage_.size() < 2) return;
+    if (!severalPassage_) return;
     // The table of all outcomes, beside the cells' folders
     const fileName dir =
         runTime_.globalPath()/"postProcessing"/"passage"

@@ -161,6 +161,9 @@ class lbmCells
         //  followed cell
         std::vector<std::unique_ptr<passageMonitor>> passage_;
 
+        //- The monitors were given as a list (cells): the outcome table
+        bool severalPassage_;
+
         //- postProcessing/cells/<t>/contact.dat: closest approach of
         //  points of different cells, points inside other cells
         autoPtr<OFstream> contactStatistics_;

@@ -91,7 +91,8 @@ void ForceSum::apply(const TriMesh& mesh, const Shape& s)
         const double q =
             d0x*d0x + d0y*d0y + d0z*d0z + d1x*d1x + d1y*d1y + d1z*d1z
           + d2x*d2x + d2y*d2y + d2z*d2z;
-        const double k = c[t]/std::sqrt(q*(1.0/3));
+        // (no area term: no weight, and none of 0/0 on a collapsed triangle)
+        const double k = c[t] == 0 ? 0.0 : c[t]/std::sqrt(q*(1.0/3));
         const double nx = d[t]*Mx[t], ny = d[t]*My[t], nz = d[t]*Mz[t];
         w[t] = k*d0x + nx;
         w[1*nt + t] = k*d0y + ny;
