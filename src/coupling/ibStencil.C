@@ -8,60 +8,61 @@ namespace rbc
 namespace coupling
 {
 
-bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s)
+bool nodePairs(const lbm::Lattice& L, const Vec3& X, NodePairs& p)
 {
-    // Non-periodic axes: nodes -1 and n are the ghost layer (solid), so a
-    // point anywhere in [-1, n] has a stencil; its ghost weights are zero
     const auto& n = L.n();
     const lbm::Block& B = L.blocks()[0];
-    int i0[3];
-    double f[3];
+    const std::size_t stride[3] =
+        {1, std::size_t(B.N()[0]), std::size_t(B.N()[0])*std::size_t(B.N()[1])};
     for (int a = 0; a < 3; ++a)
     {
         const double fl = std::floor(X[a]);
         if (!std::isfinite(fl)) return false;
-        i0[a] = int(fl);
-        f[a] = X[a] - fl;
-        if (!L.periodic()[a] && (i0[a] < -1 || i0[a] + 1 > n[a])) return false;
-    }
-    // The two node coordinates per axis, wrapped (periodic axes: a point
-    // is rarely more than a period out, so one add or subtract), and their
-    // parts of the node index, x fastest
-    std::size_t part[3][2];
-    const std::size_t stride[3] =
-        {1, std::size_t(B.N()[0]), std::size_t(B.N()[0])*std::size_t(B.N()[1])};
-    int kz[2];
-    for (int a = 0; a < 3; ++a)
-    {
-        int v[2] = {i0[a], i0[a] + 1};
-        if (L.periodic()[a])
+        p.f[a] = X[a] - fl;
+        const int shift = lbm::Block::halo + (a == 0 ? lbm::Block::xPad : 0);
+        for (int d = 0; d < 2; ++d)
         {
-            for (int& w : v)
+            int w = int(fl) + d;
+            if (L.periodic()[a])
             {
                 if (w < 0) w += n[a];
                 else if (w >= n[a]) w -= n[a];
                 if (w < 0 || w >= n[a]) w = ((w % n[a]) + n[a]) % n[a];
             }
+            p.v[a][d] = w;
+            p.within[a][d] = w >= -1 && w <= n[a];
+            p.part[a][d] = p.within[a][d] ? std::size_t(w + shift)*stride[a] : 0;
         }
-        const int shift = lbm::Block::halo + (a == 0 ? lbm::Block::xPad : 0);
-        for (int d = 0; d < 2; ++d) part[a][d] = std::size_t(v[d] + shift)*stride[a];
-        if (a == 2) { kz[0] = v[0]; kz[1] = v[1]; }
     }
+    return true;
+}
+
+
+bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s)
+{
+    // Non-periodic axes: nodes -1 and n are the ghost layer (solid), so a
+    // point anywhere in [-1, n] has a stencil; its ghost weights are zero
+    NodePairs p;
+    if (!nodePairs(L, X, p)) return false;
+    for (int a = 0; a < 3; ++a)
+    {
+        if (!p.within[a][0] || !p.within[a][1]) return false;
+    }
+    const double* f = p.f;
     const double wx[2] = {1 - f[0], f[0]};
     const double wyz[4] =
         {(1 - f[1])*(1 - f[2]), f[1]*(1 - f[2]), (1 - f[1])*f[2], f[1]*f[2]};
-    const std::uint8_t* flags = B.flags().data();
+    const std::uint8_t* flags = L.blocks()[0].flags().data();
     int c = 0;
     for (int dk = 0; dk < 2; ++dk)
     for (int dj = 0; dj < 2; ++dj)
     {
-        const std::size_t row = part[2][dk] + part[1][dj];
         const double w = wyz[2*dk + dj];
         for (int di = 0; di < 2; ++di, ++c)
         {
-            const std::size_t node = row + part[0][di];
+            const std::size_t node = p.node(di, dj, dk);
             s.node[c] = node;
-            s.k[c] = kz[dk];
+            s.k[c] = p.v[2][dk];
             s.w[c] = flags[node] == lbm::FLUID ? wx[di]*w : 0;
         }
     }

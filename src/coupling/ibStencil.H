@@ -41,6 +41,33 @@ struct Stencil
     int k[8];               //!< z index of the node (for race-free spreading)
 };
 
+//- The nodes around a point, per axis: the two lattice coordinates
+//  floor(X) and floor(X) + 1 (wrapped on periodic axes: a point is rarely
+//  more than a period out, so one add or subtract), the fraction
+//  X - floor(X), and each coordinate's part of block 0's node index (the
+//  three parts add up to Block::index; 0 for a coordinate beyond the
+//  ghost layer of a non-periodic axis, which inside() tells)
+struct NodePairs
+{
+    int v[3][2];
+    std::size_t part[3][2];
+    double f[3];
+    bool within[3][2];      //!< -1 <= v <= n
+
+    bool inside(int di, int dj, int dk) const
+    {
+        return within[0][di] && within[1][dj] && within[2][dk];
+    }
+
+    std::size_t node(int di, int dj, int dk) const
+    {
+        return part[0][di] + part[1][dj] + part[2][dk];
+    }
+};
+
+//- The node pairs around X; false if X is not finite
+bool nodePairs(const lbm::Lattice& L, const Vec3& X, NodePairs& p);
+
 //- Stencil of position X; false if X is outside a non-periodic lattice
 bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s);
 

@@ -1,4 +1,5 @@
 #include "wallDistance.H"
+#include "ibStencil.H"
 
 #include <algorithm>
 #include <cmath>
@@ -62,44 +63,18 @@ double WallDistance::node(int i, int j, int k) const
 
 double WallDistance::at(const Vec3& X, Vec3& gradient) const
 {
-    // The 8 nodes around X as in ibStencil: per axis the two coordinates,
-    // wrapped (periodic) or marked outside (beyond the ghost layer: solid),
-    // and their parts of the node index
-    const lbm::Block& B = lattice_.blocks()[0];
-    const auto& n = lattice_.n();
-    const std::size_t stride[3] =
-        {1, std::size_t(B.N()[0]), std::size_t(B.N()[0])*std::size_t(B.N()[1])};
-    double f[3];
-    std::size_t part[3][2];
-    bool out[3][2];
-    for (int a = 0; a < 3; ++a)
-    {
-        const double fl = std::floor(X[a]);
-        f[a] = X[a] - fl;
-        const int i0 = int(fl);
-        for (int e = 0; e < 2; ++e)
-        {
-            int v = i0 + e;
-            if (lattice_.periodic()[a])
-            {
-                if (v < 0) v += n[a];
-                else if (v >= n[a]) v -= n[a];
-                if (v < 0 || v >= n[a]) v = ((v % n[a]) + n[a]) % n[a];
-            }
-            out[a][e] = v < -1 || v > n[a];
-            const int shift = lbm::Block::halo + (a == 0 ? lbm::Block::xPad : 0);
-            part[a][e] = out[a][e] ? 0 : std::size_t(v + shift)*stride[a];
-        }
-    }
-    double d = 0;
+    // The 8 nodes around X as the coupling's stencils find them; beyond
+    // the ghost layer of a non-periodic axis: solid, -range
+    NodePairs p;
     gradient.setZero();
+    if (!nodePairs(lattice_, X, p)) return -range_;
+    const double* f = p.f;
+    double d = 0;
     for (int dk = 0; dk < 2; ++dk)
     for (int dj = 0; dj < 2; ++dj)
     for (int di = 0; di < 2; ++di)
     {
-        const double v =
-            (out[0][di] || out[1][dj] || out[2][dk])
-          ? -range_ : d_[part[0][di] + part[1][dj] + part[2][dk]];
+        const double v = p.inside(di, dj, dk) ? d_[p.node(di, dj, dk)] : -range_;
         const double wx = di ? f[0] : 1 - f[0];
         const double wy = dj ? f[1] : 1 - f[1];
         const double wz = dk ? f[2] : 1 - f[2];
