@@ -11,11 +11,7 @@
 # passes the largest; a design window is reported and contains 8 um.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
-tut=$1; work=$2
-rm -rf "$work"; mkdir -p "$work"
-cp -r "$tut/ctcFilter" "$tut/rbcConstriction" "$work/"
-cd "$work/ctcFilter"
-./Allclean > /dev/null
+tutorials_copy "$1" "$2" ctcFilter rbcConstriction
 ./Allrun > log.Allrun 2>&1 || { cat log.Allrun log.rbcGapStudy 2>/dev/null; exit 1; }
 cat log.rbcGapStudy
 o=posts-case/postProcessing/passage/0/outcomes.dat

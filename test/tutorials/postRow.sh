@@ -4,11 +4,7 @@
 # by foamToVTK
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
-tut=$1; work=$2
-rm -rf "$work"; mkdir -p "$work"
-cp -r "$tut/micropost" "$tut/postRow" "$work"
-cd "$work/postRow"
-./Allclean
+tutorials_copy "$1" "$2" postRow micropost
 ./Allrun
 [ "$(grep -c '^force_post[0-2]:' log.compareForces)" -eq 3 ] \
     || { echo "expected the force on each of the 3 posts"; exit 1; }

@@ -21,11 +21,7 @@
 #  - the outcome table and plot are written.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
-tut=$1; work=$2
-rm -rf "$work"; mkdir -p "$work"
-cp -r "$tut/ctcFilter" "$tut/rbcConstriction" "$work/"
-cd "$work/ctcFilter"
-./Allclean > /dev/null
+tutorials_copy "$1" "$2" ctcFilter rbcConstriction
 foamDictionary -entry resolution -set 2 system/gapStudyDict.pore > /dev/null
 ./Allrun -pore > log.Allrun 2>&1 || { cat log.Allrun; exit 1; }
 cat log.rbcGapStudy-pore
