@@ -18,8 +18,7 @@ ImmersedSystem::ImmersedSystem(lbm::LbmSolver& fluid)
 :
     fluid_(fluid),
     nextId_(0),
-    contact_(nullptr),
-    stamp_(0)
+    contact_(nullptr)
 {}
 
 
@@ -28,9 +27,10 @@ void ImmersedSystem::updateStencils(std::size_t c)
     const membrane::Cell& cell = cells_[c];
     std::vector<Stencil>& st = stencils_[c];
     st.resize(cell.size());
+    const StencilMaker stencil(fluid_.lattice());
     for (std::size_t j = 0; j < cell.size(); ++j)
     {
-        if (!ibStencil(fluid_.lattice(), cell.x[j], st[j]))
+        if (!stencil(cell.x[j], st[j]))
         {
             std::ostringstream os;
             os  << "point " << j << " of cell " << cell.id << " ("
@@ -176,64 +176,66 @@ void ImmersedSystem::spreadForces()
 }
 
 
+void ImmersedSystem::markStencils(std::size_t c, int t)
+{
+    std::uint64_t* bits = touchedBits_[std::size_t(t)].data();
+    for (const Stencil& s : stencils_[c])
+    {
+        for (int k = 0; k < 8; ++k)
+        {
+            const std::uint64_t fluid = s.w[k] != 0;
+            bits[s.node[k] >> 6] |= fluid << (s.node[k] & 63);
+        }
+    }
+}
+
+
 void ImmersedSystem::cacheNodeVelocities()
 {
     const lbm::Block& B = fluid_.lattice().blocks()[0];
     const std::size_t nn = B.nNodes();
-    if (nodeStamp_.size() != nn)
+    if (nodeVelocity_.size() != nn) nodeVelocity_.assign(nn, Vec3::Zero());
+    const std::size_t nWords = (nn + 63)/64;
+
+    // The fluid nodes of every stencil, as marked (solid and ghost nodes
+    // have weight zero and are never read), collected in memory order as
+    // runs, bridging gaps of up to 3 nodes: a membrane crosses a row of
+    // nodes in a few neighbours, so the runs are some 10 nodes long and
+    // the 19 direction arrays are read as contiguous vectors. Every node
+    // of a run lies between two fluid nodes, so its 19 sources are inside
+    // the block; the bridged nodes get a velocity nobody reads.
+    constexpr std::size_t bridge = 3;
+    runs_.clear();
+    std::size_t first = 0, last = 0;    // the open run [first, last)
+    for (std::size_t w = 0; w < nWords; ++w)
     {
-        nodeStamp_.assign(nn, 0);
-        nodeVelocity_.assign(nn, Vec3::Zero());
-        stamp_ = 0;
-    }
-    if (++stamp_ == 0)
-    {
-        std::fill(nodeStamp_.begin(), nodeStamp_.end(), 0);
-        stamp_ = 1;
-    }
-    // The touched nodes in memory order: their rows marked while the
-    // stencils are walked, the rows sorted, each row's stamps scanned.
-    // Neighbouring nodes then share the cache lines of the 19 direction
-    // arrays, where stencil order fetches up to 19 lines per node.
-    const std::size_t N0 = std::size_t(B.N()[0]);
-    const std::size_t nRows = (nn + N0 - 1)/N0;
-    if (rowStamp_.size() != nRows) rowStamp_.assign(nRows, 0);
-    if (stamp_ == 1) std::fill(rowStamp_.begin(), rowStamp_.end(), 0);
-    touchedRows_.clear();
-    for (const std::vector<Stencil>& st : stencils_)
-    {
-        for (const Stencil& s : st)
+        std::uint64_t b = 0;
+        for (std::vector<std::uint64_t>& bits : touchedBits_)
         {
-            for (int c = 0; c < 8; ++c)
+            b |= bits[w];
+            bits[w] = 0;
+        }
+        while (b)
+        {
+            const std::size_t n = 64*w + std::size_t(__builtin_ctzll(b));
+            b &= b - 1;
+            if (last != 0 && n <= last + bridge)
             {
-                const std::size_t n = s.node[c];
-                if (s.w[c] != 0 && nodeStamp_[n] != stamp_)
-                {
-                    nodeStamp_[n] = stamp_;
-                    const std::size_t r = n/N0;
-                    if (rowStamp_[r] != stamp_)
-                    {
-                        rowStamp_[r] = stamp_;
-                        touchedRows_.push_back(r);
-                    }
-                }
+                last = n + 1;
+            }
+            else
+            {
+                if (last != 0) runs_.emplace_back(first, last);
+                first = n;
+                last = n + 1;
             }
         }
     }
-    std::sort(touchedRows_.begin(), touchedRows_.end());
-    touched_.clear();
-    for (const std::size_t r : touchedRows_)
-    {
-        const std::size_t end = std::min(nn, (r + 1)*N0);
-        for (std::size_t n = r*N0; n < end; ++n)
-        {
-            if (nodeStamp_[n] == stamp_) touched_.push_back(n);
-        }
-    }
+    if (last != 0) runs_.emplace_back(first, last);
 
     const auto& g = fluid_.bodyForce();
     const double* F = B.hasForce() ? B.force().data() : nullptr;
-    const long m = long(touched_.size());
+    const long nRuns = long(runs_.size());
     B.visit
     (
         [&](auto f)
@@ -246,27 +248,49 @@ void ImmersedSystem::cacheNodeVelocities()
             using T = std::remove_const_t<std::remove_pointer_t<decltype(f.p)>>;
             const T* src[L::Q];
             for (int q = 0; q < L::Q; ++q) src[q] = f.raw(q) - B.offset(q);
-            const std::size_t* node = touched_.data();
             double* U = nodeVelocity_.front().data();
-            #pragma omp parallel for simd schedule(static)
-            for (long t = 0; t < m; ++t)
+            const double g0 = g[0], g1 = g[1], g2 = g[2];
+            #pragma omp parallel for schedule(dynamic, 16)
+            for (long r = 0; r < nRuns; ++r)
             {
-                const std::size_t n = node[t];
-                double d[L::Q];
-                for (int q = 0; q < L::Q; ++q) d[q] = double(src[q][n]);
-                double rho = 1, mom[3] = {0, 0, 0};
-                for (int q = 0; q < L::Q; ++q)
+                // blocks of up to 16 nodes: direction by direction, each
+                // a contiguous vector load
+                constexpr long bs = 16;
+                const std::size_t end = runs_[std::size_t(r)].second;
+                for (std::size_t n0 = runs_[std::size_t(r)].first; n0 < end; n0 += bs)
                 {
-                    rho += d[q];
-                    mom[0] += L::cx[q]*d[q];
-                    mom[1] += L::cy[q]*d[q];
-                    mom[2] += L::cz[q]*d[q];
-                }
-                const double invRho = 1/rho;
-                for (int a = 0; a < 3; ++a)
-                {
-                    const double Fa = g[a] + (F ? F[a*nn + n] : 0);
-                    U[3*n + a] = (mom[a] + 0.5*Fa)*invRho;
+                    const long len = std::min(bs, long(end - n0));
+                    double rho[bs], mx[bs], my[bs], mz[bs];
+                    for (long t = 0; t < bs; ++t)
+                    {
+                        rho[t] = 1; mx[t] = 0; my[t] = 0; mz[t] = 0;
+                    }
+                    #pragma GCC unroll 19
+                    for (int q = 0; q < L::Q; ++q)
+                    {
+                        const T* sq = src[q] + n0;
+                        const double ex = L::cx[q], ey = L::cy[q], ez = L::cz[q];
+                        #pragma omp simd
+                        for (long t = 0; t < len; ++t)
+                        {
+                            const double d = double(sq[t]);
+                            rho[t] += d;
+                            mx[t] += ex*d;
+                            my[t] += ey*d;
+                            mz[t] += ez*d;
+                        }
+                    }
+                    for (long t = 0; t < len; ++t)
+                    {
+                        const std::size_t n = n0 + std::size_t(t);
+                        const double invRho = 1/rho[t];
+                        const double Fx = g0 + (F ? F[n] : 0);
+                        const double Fy = g1 + (F ? F[nn + n] : 0);
+                        const double Fz = g2 + (F ? F[2*nn + n] : 0);
+                        U[3*n] = (mx[t] + 0.5*Fx)*invRho;
+                        U[3*n + 1] = (my[t] + 0.5*Fy)*invRho;
+                        U[3*n + 2] = (mz[t] + 0.5*Fz)*invRho;
+                    }
                 }
             }
         }
@@ -280,10 +304,28 @@ void ImmersedSystem::advance()
     fluid_.prepareStep();
     std::string error;
 
+    // The node marks of the velocity cache, one set per thread
+    {
+        int nThreads = 1;
+        #ifdef _OPENMP
+        nThreads = omp_get_max_threads();
+        #endif
+        const std::size_t nWords = (fluid_.lattice().blocks()[0].nNodes() + 63)/64;
+        touchedBits_.resize(std::size_t(nThreads));
+        for (std::vector<std::uint64_t>& bits : touchedBits_)
+        {
+            if (bits.size() != nWords) bits.assign(nWords, 0);
+        }
+    }
+
     // Kick and drift every cell first: contact needs all new positions
     #pragma omp parallel for schedule(dynamic)
     for (std::size_t c = 0; c < cells_.size(); ++c)
     {
+        int thread = 0;
+        #ifdef _OPENMP
+        thread = omp_get_thread_num();
+        #endif
         membrane::Cell& cell = cells_[c];
         const double h = 0.5/cell.type->mass();
         for (std::size_t j = 0; j < cell.size(); ++j)
@@ -294,6 +336,7 @@ void ImmersedSystem::advance()
         try
         {
             updateStencils(c);
+            markStencils(c, thread);
         }
         catch (const CouplingError& e)
         {
@@ -301,7 +344,14 @@ void ImmersedSystem::advance()
             error = e.what();
         }
     }
-    if (!error.empty()) throw CouplingError(error);
+    if (!error.empty())
+    {
+        for (std::vector<std::uint64_t>& bits : touchedBits_)
+        {
+            std::fill(bits.begin(), bits.end(), 0);
+        }
+        throw CouplingError(error);
+    }
     if (contact_) computeContact();
     cacheNodeVelocities();
 

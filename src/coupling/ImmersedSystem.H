@@ -56,6 +56,7 @@ SourceFiles
 
 #include <cstdint>
 #include <deque>
+#include <utility>
 #include <stdexcept>
 
 namespace rbc
@@ -91,15 +92,18 @@ class ImmersedSystem
     // scattered loads
 
         std::vector<Vec3> nodeVelocity_;
-        std::vector<std::uint32_t> nodeStamp_;
-        std::uint32_t stamp_;
-        std::vector<std::size_t> touched_;
-        //- Rows (of the block's x rows) holding touched nodes, and their
-        //  stamps: the touched nodes are visited in memory order
-        std::vector<std::uint32_t> rowStamp_;
-        std::vector<std::size_t> touchedRows_;
+        //- One bit per node and thread: touched by a stencil this step
+        //  (marked by each thread as it updates its cells' stencils)
+        std::vector<std::vector<std::uint64_t>> touchedBits_;
+        //- The touched nodes as runs [first, last) in memory order, short
+        //  gaps included: each run is one contiguous, vectorised loop over
+        //  the 19 direction arrays
+        std::vector<std::pair<std::size_t, std::size_t>> runs_;
 
-        //- Fill nodeVelocity_ for every node of every stencil
+        //- Mark the fluid nodes of cell c's stencils in thread t's bits
+        void markStencils(std::size_t c, int t);
+
+        //- Fill nodeVelocity_ for every node marked by markStencils
         void cacheNodeVelocities();
 
     void computeContact();

@@ -8,36 +8,6 @@ namespace rbc
 namespace coupling
 {
 
-bool nodePairs(const lbm::Lattice& L, const Vec3& X, NodePairs& p)
-{
-    const auto& n = L.n();
-    const lbm::Block& B = L.blocks()[0];
-    const std::size_t stride[3] =
-        {1, std::size_t(B.N()[0]), std::size_t(B.N()[0])*std::size_t(B.N()[1])};
-    for (int a = 0; a < 3; ++a)
-    {
-        const double fl = std::floor(X[a]);
-        if (!std::isfinite(fl)) return false;
-        p.f[a] = X[a] - fl;
-        const int shift = lbm::Block::halo + (a == 0 ? lbm::Block::xPad : 0);
-        for (int d = 0; d < 2; ++d)
-        {
-            int w = int(fl) + d;
-            if (L.periodic()[a])
-            {
-                if (w < 0) w += n[a];
-                else if (w >= n[a]) w -= n[a];
-                if (w < 0 || w >= n[a]) w = ((w % n[a]) + n[a]) % n[a];
-            }
-            p.v[a][d] = w;
-            p.within[a][d] = w >= -1 && w <= n[a];
-            p.part[a][d] = p.within[a][d] ? std::size_t(w + shift)*stride[a] : 0;
-        }
-    }
-    return true;
-}
-
-
 bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s)
 {
     // Non-periodic axes: nodes -1 and n are the ghost layer (solid), so a
@@ -67,6 +37,25 @@ bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s)
         }
     }
     return true;
+}
+
+
+StencilMaker::StencilMaker(const lbm::Lattice& L)
+:
+    L_(L),
+    flags_(L.blocks()[0].flags().data())
+{
+    const lbm::Block& B = L.blocks()[0];
+    const std::size_t stride[3] =
+        {1, std::size_t(B.N()[0]), std::size_t(B.N()[0])*std::size_t(B.N()[1])};
+    for (int a = 0; a < 3; ++a)
+    {
+        n_[a] = L.n()[a];
+        hi_[a] = n_[a] - 1;
+        periodic_[a] = L.periodic()[a];
+        stride_[a] = stride[a];
+        shift_[a] = lbm::Block::halo + (a == 0 ? lbm::Block::xPad : 0);
+    }
 }
 
 

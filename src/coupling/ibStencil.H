@@ -25,7 +25,9 @@ SourceFiles
 #include "LbmSolver.H"
 #include "TriMesh.H"
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 namespace rbc
 {
@@ -65,11 +67,101 @@ struct NodePairs
     }
 };
 
-//- The node pairs around X; false if X is not finite
-bool nodePairs(const lbm::Lattice& L, const Vec3& X, NodePairs& p);
+//- The node pairs around X; false if X is not finite (inline: once per
+//  point and step)
+inline bool nodePairs(const lbm::Lattice& L, const Vec3& X, NodePairs& p)
+{
+    const auto& n = L.n();
+    const lbm::Block& B = L.blocks()[0];
+    const std::size_t stride[3] =
+        {1, std::size_t(B.N()[0]), std::size_t(B.N()[0])*std::size_t(B.N()[1])};
+    for (int a = 0; a < 3; ++a)
+    {
+        const double fl = std::floor(X[a]);
+        if (!std::isfinite(fl)) return false;
+        p.f[a] = X[a] - fl;
+        const int shift = lbm::Block::halo + (a == 0 ? lbm::Block::xPad : 0);
+        for (int d = 0; d < 2; ++d)
+        {
+            int w = int(fl) + d;
+            if (L.periodic()[a])
+            {
+                if (w < 0) w += n[a];
+                else if (w >= n[a]) w -= n[a];
+                if (w < 0 || w >= n[a]) w = ((w % n[a]) + n[a]) % n[a];
+            }
+            p.v[a][d] = w;
+            p.within[a][d] = w >= -1 && w <= n[a];
+            p.part[a][d] = p.within[a][d] ? std::size_t(w + shift)*stride[a] : 0;
+        }
+    }
+    return true;
+}
 
 //- Stencil of position X; false if X is outside a non-periodic lattice
 bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s);
+
+//- ibStencil for many points of one lattice: its constants held, and the
+//  common case (floor(X) within [-1, n - 1] on every axis, one wrap at
+//  most) inline; the rest goes to ibStencil
+class StencilMaker
+{
+    const lbm::Lattice& L_;
+    double hi_[3];              //!< n - 1
+    int n_[3];
+    bool periodic_[3];
+    std::size_t stride_[3];
+    int shift_[3];              //!< halo (and padding) before coordinate 0
+    const std::uint8_t* flags_;
+
+public:
+
+    explicit StencilMaker(const lbm::Lattice& L);
+
+    bool operator()(const Vec3& X, Stencil& s) const
+    {
+        double f[3];
+        std::size_t part[3][2];
+        int k[2] = {0, 0};
+        for (int a = 0; a < 3; ++a)
+        {
+            const double fl = std::floor(X[a]);
+            // (false for NaN)
+            if (!(fl >= -1 && fl <= hi_[a])) return ibStencil(L_, X, s);
+            f[a] = X[a] - fl;
+            int i0 = int(fl), i1 = i0 + 1;
+            if (periodic_[a])
+            {
+                if (i0 < 0) i0 += n_[a];
+                if (i1 == n_[a]) i1 = 0;
+            }
+            part[a][0] = std::size_t(i0 + shift_[a])*stride_[a];
+            part[a][1] = std::size_t(i1 + shift_[a])*stride_[a];
+            if (a == 2)
+            {
+                k[0] = i0;
+                k[1] = i1;
+            }
+        }
+        const double wx[2] = {1 - f[0], f[0]};
+        const double wy[2] = {1 - f[1], f[1]};
+        const double wz[2] = {1 - f[2], f[2]};
+        int c = 0;
+        for (int dk = 0; dk < 2; ++dk)
+        for (int dj = 0; dj < 2; ++dj)
+        {
+            const double w = wy[dj]*wz[dk];
+            for (int di = 0; di < 2; ++di, ++c)
+            {
+                const std::size_t node = part[0][di] + part[1][dj] + part[2][dk];
+                s.node[c] = node;
+                s.k[c] = k[dk];
+                s.w[c] = flags_[node] == lbm::FLUID ? wx[di]*w : 0;
+            }
+        }
+        return true;
+    }
+};
 
 //- Fluid velocity interpolated at s: at each node the populations about
 //  to collide (streamed, LbmSolver::streamedMoments, so call

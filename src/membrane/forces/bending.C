@@ -23,6 +23,7 @@ Usage
 
 \*---------------------------------------------------------------------------*/
 #include "MembraneForce.H"
+#include "vec4.H"
 
 #include <cmath>
 #include <limits>
@@ -171,22 +172,18 @@ public:
             al2[i] = (dx*ex + dy*ey + dz*ez)*invLe2;
         }
 
-        double* F = sum.points().front().data();
+        double* F = sum.points();
         for (std::size_t i = 0; i < nh; ++i)
         {
             const double t =
                 std::isnan(dev[i]) ? std::atan2(Yr[i], Xr[i]) : dev[i];
-            const double fc[3] = {t*gcx[i], t*gcy[i], t*gcz[i]};
-            const double fd[3] = {t*gdx[i], t*gdy[i], t*gdz[i]};
-            const int a = 3*ia[i], b = 3*ib[i], c = 3*ic[i], d = 3*id[i];
+            const Vec4d fc = {t*gcx[i], t*gcy[i], t*gcz[i], 0};
+            const Vec4d fd = {t*gdx[i], t*gdy[i], t*gdz[i], 0};
             const double l1 = al1[i], l2 = al2[i];
-            for (int j = 0; j < 3; ++j)
-            {
-                F[c + j] += fc[j];
-                F[d + j] += fd[j];
-                F[a + j] -= (1 - l1)*fc[j] + (1 - l2)*fd[j];
-                F[b + j] -= l1*fc[j] + l2*fd[j];
-            }
+            add4(F + 4*ic[i], fc);
+            add4(F + 4*id[i], fd);
+            add4(F + 4*ia[i], -((1 - l1)*fc + (1 - l2)*fd));
+            add4(F + 4*ib[i], -(l1*fc + l2*fd));
         }
     }
 };

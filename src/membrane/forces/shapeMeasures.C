@@ -1,4 +1,5 @@
 #include "shapeMeasures.H"
+#include "vec4.H"
 
 #include <cmath>
 
@@ -63,57 +64,67 @@ double* ForceSum::normalCoefficients(const std::size_t nt)
 
 void ForceSum::apply(const TriMesh& mesh, const Shape& s)
 {
-    if (!hasArea_ && !hasNormal_) return;
-    const std::size_t nt = mesh.triangles().size();
-    if (!hasArea_) area_.assign(nt, 0.0);
-    if (!hasNormal_) normal_.assign(nt, 0.0);
-    work_.resize(9*nt);
-    const int* T = triangleVertices(mesh);
-    const double* X = coordinates(*s.x);
-    const double* c = area_.data();
-    const double* d = normal_.data();
-    const double* Mx = s.mx.data();
-    const double* My = s.my.data();
-    const double* Mz = s.mz.data();
-    double* w = work_.data();
-
-    // c w_k + d m on vertex k, w_k = (x_k - centroid)/rms distance
-    #pragma omp simd
-    for (std::size_t t = 0; t < nt; ++t)
+    double* P = acc_.data();
+    if (hasArea_ || hasNormal_)
     {
-        const int a = 3*T[3*t], b = 3*T[3*t + 1], e = 3*T[3*t + 2];
-        const double tx = (X[a] + X[b] + X[e])*(1.0/3);
-        const double ty = (X[a + 1] + X[b + 1] + X[e + 1])*(1.0/3);
-        const double tz = (X[a + 2] + X[b + 2] + X[e + 2])*(1.0/3);
-        const double d0x = X[a] - tx, d0y = X[a + 1] - ty, d0z = X[a + 2] - tz;
-        const double d1x = X[b] - tx, d1y = X[b + 1] - ty, d1z = X[b + 2] - tz;
-        const double d2x = X[e] - tx, d2y = X[e + 1] - ty, d2z = X[e + 2] - tz;
-        const double q =
-            d0x*d0x + d0y*d0y + d0z*d0z + d1x*d1x + d1y*d1y + d1z*d1z
-          + d2x*d2x + d2y*d2y + d2z*d2z;
-        // (no area term: no weight, and none of 0/0 on a collapsed triangle)
-        const double k = c[t] == 0 ? 0.0 : c[t]/std::sqrt(q*(1.0/3));
-        const double nx = d[t]*Mx[t], ny = d[t]*My[t], nz = d[t]*Mz[t];
-        w[t] = k*d0x + nx;
-        w[1*nt + t] = k*d0y + ny;
-        w[2*nt + t] = k*d0z + nz;
-        w[3*nt + t] = k*d1x + nx;
-        w[4*nt + t] = k*d1y + ny;
-        w[5*nt + t] = k*d1z + nz;
-        w[6*nt + t] = k*d2x + nx;
-        w[7*nt + t] = k*d2y + ny;
-        w[8*nt + t] = k*d2z + nz;
+        const std::size_t nt = mesh.triangles().size();
+        if (!hasArea_) area_.assign(nt, 0.0);
+        if (!hasNormal_) normal_.assign(nt, 0.0);
+        work_.resize(9*nt);
+        const int* T = triangleVertices(mesh);
+        const double* X = coordinates(*s.x);
+        const double* c = area_.data();
+        const double* d = normal_.data();
+        const double* Mx = s.mx.data();
+        const double* My = s.my.data();
+        const double* Mz = s.mz.data();
+        double* w = work_.data();
+
+        // c w_k + d m on vertex k, w_k = (x_k - centroid)/rms distance
+        #pragma omp simd
+        for (std::size_t t = 0; t < nt; ++t)
+        {
+            const int a = 3*T[3*t], b = 3*T[3*t + 1], e = 3*T[3*t + 2];
+            const double tx = (X[a] + X[b] + X[e])*(1.0/3);
+            const double ty = (X[a + 1] + X[b + 1] + X[e + 1])*(1.0/3);
+            const double tz = (X[a + 2] + X[b + 2] + X[e + 2])*(1.0/3);
+            const double d0x = X[a] - tx, d0y = X[a + 1] - ty, d0z = X[a + 2] - tz;
+            const double d1x = X[b] - tx, d1y = X[b + 1] - ty, d1z = X[b + 2] - tz;
+            const double d2x = X[e] - tx, d2y = X[e + 1] - ty, d2z = X[e + 2] - tz;
+            const double q =
+                d0x*d0x + d0y*d0y + d0z*d0z + d1x*d1x + d1y*d1y + d1z*d1z
+              + d2x*d2x + d2y*d2y + d2z*d2z;
+            // (no area term: no weight, and none of 0/0 on a collapsed
+            // triangle)
+            const double k = c[t] == 0 ? 0.0 : c[t]/std::sqrt(q*(1.0/3));
+            const double nx = d[t]*Mx[t], ny = d[t]*My[t], nz = d[t]*Mz[t];
+            w[t] = k*d0x + nx;
+            w[1*nt + t] = k*d0y + ny;
+            w[2*nt + t] = k*d0z + nz;
+            w[3*nt + t] = k*d1x + nx;
+            w[4*nt + t] = k*d1y + ny;
+            w[5*nt + t] = k*d1z + nz;
+            w[6*nt + t] = k*d2x + nx;
+            w[7*nt + t] = k*d2y + ny;
+            w[8*nt + t] = k*d2z + nz;
+        }
+        for (std::size_t t = 0; t < nt; ++t)
+        {
+            for (int v = 0; v < 3; ++v)
+            {
+                const Vec4d f =
+                    {w[(3*v)*nt + t], w[(3*v + 1)*nt + t], w[(3*v + 2)*nt + t], 0};
+                add4(P + 4*T[3*t + v], f);
+            }
+        }
     }
     double* F = F_->front().data();
-    for (std::size_t t = 0; t < nt; ++t)
+    const std::size_t np = F_->size();
+    for (std::size_t p = 0; p < np; ++p)
     {
-        for (int v = 0; v < 3; ++v)
-        {
-            const int p = 3*T[3*t + v];
-            F[p] += w[(3*v)*nt + t];
-            F[p + 1] += w[(3*v + 1)*nt + t];
-            F[p + 2] += w[(3*v + 2)*nt + t];
-        }
+        F[3*p] += P[4*p];
+        F[3*p + 1] += P[4*p + 1];
+        F[3*p + 2] += P[4*p + 2];
     }
 }
 

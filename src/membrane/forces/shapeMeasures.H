@@ -82,6 +82,11 @@ class ForceSum
     std::vector<double> area_, normal_;
     bool hasArea_ = false, hasNormal_ = false;
 
+    //- The point forces of the terms, 4 per point (x, y, z, 0): a term's
+    //  share of a point is one vector add (add4 of vec4.H), where 3
+    //  separate additions to a Vec3 cost 3 loads, adds and stores
+    std::vector<double> acc_;
+
     //- Per-triangle vertex forces of apply (9 per triangle)
     std::vector<double> work_;
 
@@ -92,9 +97,11 @@ public:
     {
         F_ = &F;
         hasArea_ = hasNormal_ = false;
+        acc_.assign(4*F.size(), 0.0);
     }
 
-    Points& points() { return *F_; }
+    //- The point forces, 4 doubles per point (x, y, z, 0), to add to
+    double* points() { return acc_.data(); }
 
     //- The area coefficients c_t (zero on first use), to add to
     double* areaCoefficients(std::size_t nTriangles);
@@ -102,7 +109,8 @@ public:
     //- The normal coefficients d_t (zero on first use), to add to
     double* normalCoefficients(std::size_t nTriangles);
 
-    //- Add the triangle coefficients' forces to the points
+    //- Add the triangle coefficients' forces and the point forces to
+    //  the F of reset
     void apply(const TriMesh& mesh, const Shape& s);
 };
 

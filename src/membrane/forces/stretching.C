@@ -14,6 +14,7 @@ Usage
 
 \*---------------------------------------------------------------------------*/
 #include "MembraneForce.H"
+#include "vec4.H"
 
 #include <cmath>
 
@@ -48,21 +49,14 @@ public:
 
     std::string type() const override { return "stretching"; }
 
-    static double kappa(double lambda)
-    {
-        // (lambda^0.5 + lambda^-2.5)/(lambda + lambda^-3), both multiplied
-        // by lambda^3: sqrt(lambda) (lambda^3 + 1)/(lambda^4 + 1)
-        const double l2 = lambda*lambda;
-        return std::sqrt(lambda)*(l2*lambda + 1)/(l2*l2 + 1);
-    }
-
     void add(const Shape& s, ForceSum& sum) const override
     {
         // The edge forces in one vectorised pass (one division and two
-        // square roots per edge, 1/L0 held), then added to the points
+        // square roots per edge, 1/L0 held), then added to the points,
+        // one 4-wide vector per end (x, y, z, 0)
         const std::size_t ne = invL0_.size();
         thread_local std::vector<double> w;
-        w.resize(3*ne);
+        w.resize(4*ne);
         double* f = w.data();
         const double* X = coordinates(*s.x);
         const int* A = a_.data();
@@ -75,22 +69,26 @@ public:
             const double dx = X[b] - X[a];
             const double dy = X[b + 1] - X[a + 1];
             const double dz = X[b + 2] - X[a + 2];
-            const double L = std::sqrt(dx*dx + dy*dy + dz*dz);
-            const double lambda = L*invL0[e];
-            const double k = ks_*kappa(lambda)*(lambda - 1)/L;
-            f[3*e] = k*dx;
-            f[3*e + 1] = k*dy;
-            f[3*e + 2] = k*dz;
+            const double lambda = std::sqrt(dx*dx + dy*dy + dz*dz)*invL0[e];
+            // ks kappa(lambda) (lambda - 1)/L with L = L0 lambda and
+            // kappa = sqrt(lambda) (lambda^3 + 1)/(lambda^4 + 1) (the form
+            // above times lambda^3/lambda^3), in one division:
+            // ks/L0 (lambda^3 + 1)(lambda - 1)/((lambda^4 + 1) sqrt(lambda))
+            const double l2 = lambda*lambda;
+            const double k =
+                ks_*invL0[e]*(l2*lambda + 1)*(lambda - 1)
+               /((l2*l2 + 1)*std::sqrt(lambda));
+            f[4*e] = k*dx;
+            f[4*e + 1] = k*dy;
+            f[4*e + 2] = k*dz;
+            f[4*e + 3] = 0;
         }
-        double* F = sum.points().front().data();
+        double* F = sum.points();
         for (std::size_t e = 0; e < ne; ++e)
         {
-            const int a = 3*A[e], b = 3*B[e];
-            for (int i = 0; i < 3; ++i)
-            {
-                F[a + i] += f[3*e + i];
-                F[b + i] -= f[3*e + i];
-            }
+            const Vec4d fe = load4(f + 4*e);
+            add4(F + 4*A[e], fe);
+            add4(F + 4*B[e], -fe);
         }
     }
 };
