@@ -25,8 +25,12 @@ Usage
 #include "MembraneForce.H"
 #include "vec4.H"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <stdexcept>
+#include <utility>
 
 namespace rbc
 {
@@ -40,6 +44,10 @@ class bending : public MembraneForce
 
     //- Vertices (a, b common edge; c, d off it) and triangles of each hinge
     std::vector<int> a_, b_, c_, d_, t1_, t2_;
+
+    //- The edges ac, bc, ad and bd of each hinge (indices into
+    //  TriMesh::edges(); hinge i's own edge ab is edge i)
+    std::vector<int> ac_, bc_, ad_, bd_;
 
     //- Rest dihedral angle of each hinge (rad), and the cosine and sine of
     //  its normal angle phi0 = pi - theta0
@@ -64,8 +72,26 @@ public:
         MembraneForce(m),
         kb_(modulus(k, "kb"))
     {
-        for (const Hinge& h : m.hinges())
+        std::map<std::pair<int, int>, int> edge;
+        for (std::size_t e = 0; e < m.edges().size(); ++e)
         {
+            edge[{m.edges()[e][0], m.edges()[e][1]}] = int(e);
+        }
+        auto edgeOf = [&edge](int p, int q)
+        {
+            return edge.at({std::min(p, q), std::max(p, q)});
+        };
+        for (std::size_t i = 0; i < m.hinges().size(); ++i)
+        {
+            const Hinge& h = m.hinges()[i];
+            if (edgeOf(h.a, h.b) != int(i) || h.a != m.edges()[i][0])
+            {
+                throw std::logic_error("bending: hinges not in edge order");
+            }
+            ac_.push_back(edgeOf(h.a, h.c));
+            bc_.push_back(edgeOf(h.b, h.c));
+            ad_.push_back(edgeOf(h.a, h.d));
+            bd_.push_back(edgeOf(h.b, h.d));
             a_.push_back(h.a);
             b_.push_back(h.b);
             c_.push_back(h.c);
@@ -103,7 +129,10 @@ public:
         double* Xr = dev + nh;
         double* Yr = Xr + nh;
 
-        const double* X = coordinates(*s.x);
+        const double* Ex = s.ex.data();
+        const double* Ey = s.ey.data();
+        const double* Ez = s.ez.data();
+        const double* L2 = s.le2.data();
         const double* Mx = s.mx.data();
         const double* My = s.my.data();
         const double* Mz = s.mz.data();
@@ -112,6 +141,10 @@ public:
         const int* ib = b_.data();
         const int* ic = c_.data();
         const int* id = d_.data();
+        const int* iac = ac_.data();
+        const int* ibc = bc_.data();
+        const int* iad = ad_.data();
+        const int* ibd = bd_.data();
         const int* it1 = t1_.data();
         const int* it2 = t2_.data();
         const double* cos0 = cos0_.data();
@@ -123,16 +156,14 @@ public:
         #pragma omp simd
         for (std::size_t i = 0; i < nh; ++i)
         {
-            const int a = 3*ia[i], b = 3*ib[i], c = 3*ic[i], d = 3*id[i];
             const int t1 = it1[i], t2 = it2[i];
-            const double ex = X[b] - X[a], ey = X[b + 1] - X[a + 1], ez = X[b + 2] - X[a + 2];
-            const double cx = X[c] - X[a], cy = X[c + 1] - X[a + 1], cz = X[c + 2] - X[a + 2];
-            const double dx = X[d] - X[a], dy = X[d + 1] - X[a + 1], dz = X[d + 2] - X[a + 2];
+            // e = b - a: the shape's vector of edge i
+            const double ex = Ex[i], ey = Ey[i], ez = Ez[i];
+            const double le2 = L2[i];
             // m1 = e x ac of t1 = (a, b, c); m2 = (d - b) x e of t2 = (b, a, d)
             const double m1x = Mx[t1], m1y = My[t1], m1z = Mz[t1];
             const double m2x = Mx[t2], m2y = My[t2], m2z = Mz[t2];
             const double a1 = A2[t1], a2 = A2[t2];
-            const double le2 = ex*ex + ey*ey + ez*ez;
             const double le = std::sqrt(le2);
             const double q1 = a1*a1, q2 = a2*a2;
             // 1/(le q1 q2) gives 1/le, 1/q1 and 1/q2 by products
@@ -168,8 +199,11 @@ public:
             gdx[i] = k*invQ2*m2x;
             gdy[i] = k*invQ2*m2y;
             gdz[i] = k*invQ2*m2z;
-            al1[i] = (cx*ex + cy*ey + cz*ez)*invLe2;
-            al2[i] = (dx*ex + dy*ey + dz*ez)*invLe2;
+            // the projections of c and d on the edge, ac.e/|e|^2 and
+            // ad.e/|e|^2, from the squared edge lengths:
+            // 2 ac.e = |ac|^2 + |e|^2 - |bc|^2
+            al1[i] = 0.5*(L2[iac[i]] + le2 - L2[ibc[i]])*invLe2;
+            al2[i] = 0.5*(L2[iad[i]] + le2 - L2[ibd[i]])*invLe2;
         }
 
         double* F = sum.points();

@@ -43,6 +43,27 @@ void Shape::measure(const TriMesh& mesh, const Points& xx)
     }
     surface = 0.5*S;
     volume = V/6;
+
+    const std::size_t ne = mesh.edges().size();
+    ex.resize(ne);
+    ey.resize(ne);
+    ez.resize(ne);
+    le2.resize(ne);
+    const int* E = edgeVertices(mesh);
+    double* Ex = ex.data();
+    double* Ey = ey.data();
+    double* Ez = ez.data();
+    double* L2 = le2.data();
+    #pragma omp simd
+    for (std::size_t e = 0; e < ne; ++e)
+    {
+        const int a = 3*E[2*e], b = 3*E[2*e + 1];
+        const double dx = X[b] - X[a], dy = X[b + 1] - X[a + 1], dz = X[b + 2] - X[a + 2];
+        Ex[e] = dx;
+        Ey[e] = dy;
+        Ez[e] = dz;
+        L2[e] = dx*dx + dy*dy + dz*dz;
+    }
 }
 
 

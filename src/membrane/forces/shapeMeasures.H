@@ -6,8 +6,9 @@ Description
     and the triangles are walked once for all terms together:
 
       Shape     the measures of a configuration x: per triangle ABC the
-                vector m = (B - A) x (C - A) = 2 S n and its length 2 S
-                (structure of arrays, one vectorised pass), the total
+                vector m = (B - A) x (C - A) = 2 S n and its length 2 S,
+                per edge AB the vector B - A and its squared length
+                (structure of arrays, one vectorised pass each), the total
                 surface and the enclosed volume sum A.m/6;
       ForceSum  where the terms put their forces: on the points directly,
                 or as a coefficient per triangle of one of two shapes,
@@ -50,6 +51,13 @@ inline const int* triangleVertices(const TriMesh& mesh)
     return mesh.triangles().front().data();
 }
 
+//- Flat vertex indices of the edges (2 per edge)
+inline const int* edgeVertices(const TriMesh& mesh)
+{
+    static_assert(sizeof(std::array<int, 2>) == 2*sizeof(int), "edge is 2 ints");
+    return mesh.edges().front().data();
+}
+
 //- Flat coordinates of the points (3 per point)
 inline const double* coordinates(const Points& x)
 {
@@ -67,6 +75,10 @@ struct Shape
 
     //- |m| = twice the triangle's area
     std::vector<double> twoS;
+
+    //- Per edge AB (TriMesh::edges() order, which is the hinges' order
+    //  too): e = B - A by component, and |e|^2
+    std::vector<double> ex, ey, ez, le2;
 
     //- Total surface and enclosed volume
     double surface = 0, volume = 0;

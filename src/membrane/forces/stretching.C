@@ -51,25 +51,26 @@ public:
 
     void add(const Shape& s, ForceSum& sum) const override
     {
-        // The edge forces in one vectorised pass (one division and two
-        // square roots per edge, 1/L0 held), then added to the points,
+        // The edge forces in one vectorised pass over the shape's edge
+        // vectors (one division and two square roots per edge, 1/L0
+        // held), then added to the points,
         // one 4-wide vector per end (x, y, z, 0)
         const std::size_t ne = invL0_.size();
         thread_local std::vector<double> w;
         w.resize(4*ne);
         double* f = w.data();
-        const double* X = coordinates(*s.x);
         const int* A = a_.data();
         const int* B = b_.data();
         const double* invL0 = invL0_.data();
+        const double* Ex = s.ex.data();
+        const double* Ey = s.ey.data();
+        const double* Ez = s.ez.data();
+        const double* L2 = s.le2.data();
         #pragma omp simd
         for (std::size_t e = 0; e < ne; ++e)
         {
-            const int a = 3*A[e], b = 3*B[e];
-            const double dx = X[b] - X[a];
-            const double dy = X[b + 1] - X[a + 1];
-            const double dz = X[b + 2] - X[a + 2];
-            const double lambda = std::sqrt(dx*dx + dy*dy + dz*dz)*invL0[e];
+            const double dx = Ex[e], dy = Ey[e], dz = Ez[e];
+            const double lambda = std::sqrt(L2[e])*invL0[e];
             // ks kappa(lambda) (lambda - 1)/L with L = L0 lambda and
             // kappa = sqrt(lambda) (lambda^3 + 1)/(lambda^4 + 1) (the form
             // above times lambda^3/lambda^3), in one division:
