@@ -3,6 +3,7 @@
 #include <sstream>
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <type_traits>
 
 #ifdef _OPENMP
@@ -19,10 +20,19 @@ ImmersedSystem::ImmersedSystem(lbm::LbmSolver& fluid)
     fluid_(fluid),
     nextId_(0),
     contact_(nullptr)
-{}
+{
+    if (fluid.lattice().blocks()[0].nNodes() > std::numeric_limits<std::uint32_t>::max())
+    {
+        throw CouplingError
+        (
+            "a lattice block of more than 2^32 nodes: the immersed-boundary "
+            "stencils hold 32-bit node indices"
+        );
+    }
+}
 
 
-void ImmersedSystem::updateStencils(std::size_t c)
+void ImmersedSystem::updateStencils(std::size_t c, std::uint64_t* bits)
 {
     const membrane::Cell& cell = cells_[c];
     std::vector<Stencil>& st = stencils_[c];
@@ -30,7 +40,17 @@ void ImmersedSystem::updateStencils(std::size_t c)
     const StencilMaker stencil(fluid_.lattice());
     for (std::size_t j = 0; j < cell.size(); ++j)
     {
-        if (!stencil(cell.x[j], st[j]))
+        const bool inside = stencil(cell.x[j], st[j]);
+        if (inside && bits)
+        {
+            const Stencil& s = st[j];
+            for (int k = 0; k < 8; ++k)
+            {
+                const std::uint64_t fluid = s.w[k] != 0;
+                bits[s.node[k] >> 6] |= fluid << (s.node[k] & 63);
+            }
+        }
+        if (!inside)
         {
             std::ostringstream os;
             os  << "point " << j << " of cell " << cell.id << " ("
@@ -44,19 +64,33 @@ void ImmersedSystem::updateStencils(std::size_t c)
 }
 
 
-void ImmersedSystem::nonDragForces(std::size_t c)
+void ImmersedSystem::elasticForces(std::size_t c)
 {
     membrane::Cell& cell = cells_[c];
-    const double nInv = 1.0/double(cell.size());
     for (Vec3& f : cell.F) f.setZero();
     cell.type->addElasticForces(cell.x, cell.F);
+}
+
+
+const membrane::Points* ImmersedSystem::contactForces(std::size_t c) const
+{
     const bool contact =
         contact_ && c < contactForce_.size()
-     && contactForce_[c].size() == cell.size();
+     && contactForce_[c].size() == cells_[c].size();
+    return contact ? &contactForce_[c] : nullptr;
+}
+
+
+void ImmersedSystem::nonDragForces(std::size_t c)
+{
+    elasticForces(c);
+    membrane::Cell& cell = cells_[c];
+    const Vec3 share = cell.cellForce*(1.0/double(cell.size()));
+    const membrane::Points* contact = contactForces(c);
     for (std::size_t j = 0; j < cell.size(); ++j)
     {
-        if (contact) cell.F[j] += contactForce_[c][j];
-        cell.F[j] += cell.cellForce*nInv;
+        if (contact) cell.F[j] += (*contact)[j];
+        cell.F[j] += share;
         if (!cell.pointForce.empty()) cell.F[j] += cell.pointForce[j];
     }
 }
@@ -164,27 +198,13 @@ void ImmersedSystem::spreadForces()
                 const Stencil& s = st[j];
                 for (int q = 0; q < 8; ++q)
                 {
-                    if (s.w[q] == 0 || s.k[q] < k0 || s.k[q] >= k1) continue;
+                    if (s.w[q] == 0 || s.k[q >> 2] < k0 || s.k[q >> 2] >= k1) continue;
                     for (int a = 0; a < 3; ++a)
                     {
                         f[a*nn + s.node[q]] += s.w[q]*F[a];
                     }
                 }
             }
-        }
-    }
-}
-
-
-void ImmersedSystem::markStencils(std::size_t c, int t)
-{
-    std::uint64_t* bits = touchedBits_[std::size_t(t)].data();
-    for (const Stencil& s : stencils_[c])
-    {
-        for (int k = 0; k < 8; ++k)
-        {
-            const std::uint64_t fluid = s.w[k] != 0;
-            bits[s.node[k] >> 6] |= fluid << (s.node[k] & 63);
         }
     }
 }
@@ -197,13 +217,14 @@ void ImmersedSystem::cacheNodeVelocities()
     if (nodeVelocity_.size() != nn) nodeVelocity_.assign(nn, Vec3::Zero());
     const std::size_t nWords = (nn + 63)/64;
 
-    // The fluid nodes of every stencil, as marked (solid and ghost nodes
-    // have weight zero and are never read), collected in memory order as
-    // runs, bridging gaps of up to 3 nodes: a membrane crosses a row of
-    // nodes in a few neighbours, so the runs are some 10 nodes long and
-    // the 19 direction arrays are read as contiguous vectors. Every node
-    // of a run lies between two fluid nodes, so its 19 sources are inside
-    // the block; the bridged nodes get a velocity nobody reads.
+    // The fluid nodes of every stencil, as updateStencils marked them
+    // (solid and ghost nodes have weight zero and are never read),
+    // collected in memory order as runs, bridging gaps of up to 3 nodes: a
+    // membrane crosses a row of nodes in a few neighbours, so the runs are
+    // some 10 nodes long and the 19 direction arrays are read as contiguous
+    // vectors. Every node of a run lies between two fluid nodes, so its 19
+    // sources are inside the block; the bridged nodes get a velocity
+    // nobody reads.
     constexpr std::size_t bridge = 3;
     runs_.clear();
     std::size_t first = 0, last = 0;    // the open run [first, last)
@@ -318,7 +339,8 @@ void ImmersedSystem::advance()
         }
     }
 
-    // Kick and drift every cell first: contact needs all new positions
+    // Kick and drift every cell first (contact needs all new positions),
+    // and its elastic forces while its points are at hand
     #pragma omp parallel for schedule(dynamic)
     for (std::size_t c = 0; c < cells_.size(); ++c)
     {
@@ -335,8 +357,8 @@ void ImmersedSystem::advance()
         }
         try
         {
-            updateStencils(c);
-            markStencils(c, thread);
+            updateStencils(c, touchedBits_[std::size_t(thread)].data());
+            elasticForces(c);
         }
         catch (const CouplingError& e)
         {
@@ -363,8 +385,10 @@ void ImmersedSystem::advance()
         const double xi = cell.type->friction();
         const double h = 0.5/m;
 
-        nonDragForces(c);
-
+        // the elastic forces (of the first loop), contact and external
+        // forces, and the drag, implicit
+        const Vec3 share = cell.cellForce*(1.0/double(cell.size()));
+        const membrane::Points* contact = contactForces(c);
         const double denom = 1.0/(1 + xi*h);
         for (std::size_t j = 0; j < cell.size(); ++j)
         {
@@ -374,7 +398,10 @@ void ImmersedSystem::advance()
             {
                 if (st.w[k] != 0) u += st.w[k]*nodeVelocity_[st.node[k]];
             }
-            const Vec3 Fo = cell.F[j];
+            Vec3 Fo = cell.F[j];
+            if (contact) Fo += (*contact)[j];
+            Fo += share;
+            if (!cell.pointForce.empty()) Fo += cell.pointForce[j];
             cell.v[j] = (cell.v[j] + h*(Fo + xi*u))*denom;
             cell.drag[j] = -xi*(cell.v[j] - u);
             cell.F[j] = Fo + cell.drag[j];

@@ -93,24 +93,30 @@ class ImmersedSystem
 
         std::vector<Vec3> nodeVelocity_;
         //- One bit per node and thread: touched by a stencil this step
-        //  (marked by each thread as it updates its cells' stencils)
+        //  (marked by each thread as it updates its cells' stencils,
+        //  cleared as the runs are collected)
         std::vector<std::vector<std::uint64_t>> touchedBits_;
         //- The touched nodes as runs [first, last) in memory order, short
         //  gaps included: each run is one contiguous, vectorised loop over
         //  the 19 direction arrays
         std::vector<std::pair<std::size_t, std::size_t>> runs_;
 
-        //- Mark the fluid nodes of cell c's stencils in thread t's bits
-        void markStencils(std::size_t c, int t);
-
-        //- Fill nodeVelocity_ for every node marked by markStencils
+        //- Fill nodeVelocity_ for every node marked by updateStencils
         void cacheNodeVelocities();
 
     void computeContact();
 
-    void updateStencils(std::size_t c);
+    //- The stencils of cell c's points; with bits, their fluid nodes
+    //  marked there too (one bit per node, touchedBits_)
+    void updateStencils(std::size_t c, std::uint64_t* bits = nullptr);
 
-    //- Elastic, contact and external forces of cell c into its F
+    //- The elastic forces of cell c at its positions, as its F
+    void elasticForces(std::size_t c);
+
+    //- The contact forces of cell c (null: none)
+    const membrane::Points* contactForces(std::size_t c) const;
+
+    //- Elastic, contact and external forces of cell c as its F
     void nonDragForces(std::size_t c);
 
     //- Forces on cell c at its positions with fluid velocity of its

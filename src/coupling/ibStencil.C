@@ -31,10 +31,10 @@ bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s)
         for (int di = 0; di < 2; ++di, ++c)
         {
             const std::size_t node = p.node(di, dj, dk);
-            s.node[c] = node;
-            s.k[c] = p.v[2][dk];
+            s.node[c] = std::uint32_t(node);
             s.w[c] = flags[node] == lbm::FLUID ? wx[di]*w : 0;
         }
+        s.k[dk] = p.v[2][dk];
     }
     return true;
 }

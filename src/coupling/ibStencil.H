@@ -36,11 +36,16 @@ namespace coupling
 
 using membrane::Vec3;
 
+//- The 8 nodes around a point, x fastest: node c = di + 2 dj + 4 dk.
+//  104 bytes (a point's stencil is written, and read three times, every
+//  step): 32-bit node indices (ImmersedSystem refuses a block of more
+//  nodes) and one z index per layer of 4.
 struct Stencil
 {
-    std::size_t node[8];    //!< node index in the block
+    std::uint32_t node[8];  //!< node index in the block
     double w[8];            //!< trilinear weight (0 for solid nodes)
-    int k[8];               //!< z index of the node (for race-free spreading)
+    int k[2];               //!< z index of nodes 0-3 and of nodes 4-7 (for
+                            //!< race-free spreading)
 };
 
 //- The nodes around a point, per axis: the two lattice coordinates
@@ -154,11 +159,12 @@ public:
             for (int di = 0; di < 2; ++di, ++c)
             {
                 const std::size_t node = part[0][di] + part[1][dj] + part[2][dk];
-                s.node[c] = node;
-                s.k[c] = k[dk];
+                s.node[c] = std::uint32_t(node);
                 s.w[c] = flags_[node] == lbm::FLUID ? wx[di]*w : 0;
             }
         }
+        s.k[0] = k[0];
+        s.k[1] = k[1];
         return true;
     }
 };
