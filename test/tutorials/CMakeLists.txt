@@ -70,6 +70,14 @@ add_test(NAME tutorialRbcConstriction
 set_tests_properties(tutorialRbcConstriction PROPERTIES LABELS tutorial TIMEOUT 900
     ENVIRONMENT "${RBC_TEST_ENV}")
 
+# A run restarted from a time directory continues with the cells where
+# they were (centroid within 0.01 um after 1 ms), places none that left
+# through the outlet, and refuses a state of another cell type
+add_test(NAME tutorialRestart
+    COMMAND bash ${T}/restart.sh ${TUT}/rbcConstriction ${W}/restart)
+set_tests_properties(tutorialRestart PROPERTIES LABELS tutorial TIMEOUT 600
+    ENVIRONMENT "${RBC_TEST_ENV}")
+
 # Flow past a micropost and past a row of three posts: rbcLbmFoam against
 # pimpleFoam on the same O-grid (velocity L2 difference <= 3% (micropost)
 # and <= 5% (row), pressure drop and the force on every post within 5%)

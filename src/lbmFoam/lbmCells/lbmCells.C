@@ -22,7 +22,8 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
     lastCrossings_(0),
     crossingSteps_(0),
     maxCrossings_(0),
-    severalPassage_(false)
+    severalPassage_(false),
+    writeState_(false)
 {
     IOobject io
     (
@@ -34,6 +35,22 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
     );
     if (readCase && io.typeHeaderOk<IOdictionary>(false))
     {
+        IOobject state
+        (
+            "cellState",
+            runTime.timeName(),
+            "uniform",
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (state.typeHeaderOk<IOdictionary>(false))
+        {
+            restartState_.reset(new IOdictionary(state));
+            Info<< "Restart: cells from " << restartState_().objectPath()
+                << nl;
+        }
         readCells(IOdictionary(io));
     }
 }
@@ -41,6 +58,7 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
 
 void Foam::lbmCells::readCells(const IOdictionary& dict)
 {
+    writeState_ = true;
     flowDirection_ = dict.getOrDefault<vector>("flowDirection", vector(1, 0, 0));
     if (mag(flowDirection_) < SMALL)
     {
@@ -76,15 +94,39 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
             }
             host = it->second.first;
         }
-        mb::Cell& cell = addCell
+        if
         (
-            c.get<word>("type"),
-            c.get<point>("position"),
-            c.getOrDefault<vector>("rotation", Zero),
-            c.getOrDefault<vector>("velocity", Zero),
-            c.name(),
-            host
-        );
+            restartState_.valid()
+        && !restartState_().subDict("cells").found(e.keyword())
+        )
+        {
+            Info<< "Cell " << e.keyword() << " is not in "
+                << restartState_().objectPath()
+                << " (it left the domain): not placed" << nl;
+            continue;
+        }
+        mb::Cell& cell = restartState_.valid()
+          ? restoreCell(e.keyword(), c.get<word>("type"), c.name(), host)
+          : addCell
+            (
+                c.get<word>("type"),
+                c.get<point>("position"),
+                c.getOrDefault<vector>("rotation", Zero),
+                c.getOrDefault<vector>("velocity", Zero),
+                c.name(),
+                host
+            );
+        if (restartState_.valid())
+        {
+            // re-inserted from where cellProperties places it
+            placements_[cell.id] = placement
+            {
+                c.get<word>("type"), c.get<point>("position"),
+                c.getOrDefault<vector>("rotation", Zero),
+                c.getOrDefault<vector>("velocity", Zero)
+            };
+        }
+        nameOf_[cell.id] = e.keyword();
         placed[e.keyword()] = {cell.id, c.get<word>("type")};
         const vector F = c.getOrDefault<vector>("force", Zero);
         cell.cellForce = mb::Vec3(F.x(), F.y(), F.z())/forceToSI();
@@ -275,6 +317,91 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
     if (host >= 0) hostOf_[cell.id] = host;
     placements_[cell.id] = placement{typeName, position, rotationDeg, velocity};
     return cell;
+}
+
+
+rbc::membrane::Cell& Foam::lbmCells::restoreCell
+(
+    const word& name,
+    const word& typeName,
+    const string& where,
+    const int host
+)
+{
+    const mb::CellType& t = type(typeName);
+    const dictionary& d = restartState_().subDict("cells").subDict(name);
+    const word saved = d.get<word>("type");
+    if (saved != typeName)
+    {
+        FatalIOErrorInFunction(d)
+            << "cell " << name << " is of type " << saved << " in "
+            << restartState_().objectPath() << " but of type " << typeName
+            << " in " << where << ": restart from a state of the same cells,"
+            << " or start from 0" << exit(FatalIOError);
+    }
+    const List<vector> P = d.get<List<vector>>("points");
+    const List<vector> V = d.get<List<vector>>("velocities");
+    const label np = label(t.mesh().points().size());
+    if (P.size() != np || V.size() != np)
+    {
+        FatalIOErrorInFunction(d)
+            << "cell " << name << " has " << P.size() << " points and "
+            << V.size() << " velocities, type " << typeName << " has " << np
+            << " points: the state was written for another mesh of the type"
+            << exit(FatalIOError);
+    }
+    mb::Points x(P.size());
+    forAll(P, i) x[i] = toLattice(P[i]);
+    mb::Vec3 first;
+    const label out = pointsOutsideFluid(x, first);
+    if (out)
+    {
+        FatalIOErrorInFunction(d)
+            << "cell " << name << " has " << out << " of its " << np
+            << " points outside the fluid of this mesh, the first at "
+            << toSI(first) << " m: the state was written for another"
+            << " geometry" << exit(FatalIOError);
+    }
+    mb::Cell& cell = system_->addCell(t, x, mb::Vec3::Zero());
+    forAll(V, i)
+    {
+        const vector v = V[i]/velocityToSI();
+        cell.v[i] = mb::Vec3(v.x(), v.y(), v.z());
+    }
+    if (host >= 0) hostOf_[cell.id] = host;
+    return cell;
+}
+
+
+void Foam::lbmCells::writeState() const
+{
+    const fileName dir = runTime_.timePath()/"uniform";
+    mkDir(dir);
+    OFstream os(dir/"cellState");
+    os.precision(17);
+    IOobject io("cellState", runTime_.timeName(), "uniform", runTime_);
+    io.writeHeader(os, "dictionary");
+    os  << "// The cells at time " << runTime_.timeName() << " s (SI): a run"
+        << " started from this time continues from them" << nl << nl;
+    os.beginBlock("cells");
+    for (const mb::Cell& c : system_->cells())
+    {
+        const auto it = nameOf_.find(c.id);
+        if (it == nameOf_.end()) continue;
+        List<vector> P(label(c.size())), V(label(c.size()));
+        const scalar u = velocityToSI();
+        for (std::size_t j = 0; j < c.size(); ++j)
+        {
+            P[label(j)] = toSI(c.x[j]);
+            V[label(j)] = u*vector(c.v[j][0], c.v[j][1], c.v[j][2]);
+        }
+        os.beginBlock(it->second);
+        os.writeEntry("type", word(c.type->name()));
+        os.writeEntry("points", P);
+        os.writeEntry("velocities", V);
+        os.endBlock();
+    }
+    os.endBlock();
 }
 
 
@@ -554,6 +681,8 @@ void Foam::lbmCells::checkOutlet()
             << ", centroid " << c << " m" << endl;
         system_->removeCell(i);
         hostOf_.erase(id);
+        const word name = nameOf_.count(id) ? nameOf_[id] : word();
+        nameOf_.erase(id);
         ++removed_;
         const auto it = placements_.find(id);
         if (reinsert_ && it != placements_.end())
@@ -564,6 +693,7 @@ void Foam::lbmCells::checkOutlet()
                 p.type, p.position, p.rotation, p.velocity,
                 "re-inserted cell " + Foam::name(id)
             );
+            if (!name.empty()) nameOf_[n.id] = name;
             Info<< "    re-inserted at " << p.position << " m as cell " << n.id
                 << endl;
         }
@@ -577,6 +707,7 @@ void Foam::lbmCells::clearCells()
     while (!system_->cells().empty()) system_->removeCell(0);
     placements_.clear();
     hostOf_.clear();
+    nameOf_.clear();
 }
 
 
@@ -698,6 +829,16 @@ void Foam::lbmCells::readPassage
     for (const word& n : names)
     {
         const auto it = placed.find(n);
+        if
+        (
+            it == placed.end() && restartState_.valid()
+         && !restartState_().subDict("cells").found(n)
+        )
+        {
+            Info<< "passage: cell " << n << " left the domain before the"
+                << " restart time; not followed" << nl;
+            continue;
+        }
         if (it == placed.end())
         {
             FatalIOErrorInFunction(pd)
@@ -776,6 +917,11 @@ void Foam::lbmCells::step()
 
 void Foam::lbmCells::write()
 {
+    // the state to restart from, at every write time after the start
+    if (writeState_ && runTime_.value() > runTime_.startTime().value())
+    {
+        writeState();
+    }
     if (empty()) return;
     if (!writer_)
     {

@@ -21,6 +21,17 @@ Description
     largest pair cutoff; -1 beyond) and the points found inside another
     cell.
 
+    Restart: every write time after the start also gets
+    <time>/uniform/cellState, each cell's points and point velocities
+    (SI). A run started from a time that has one (startFrom latestTime,
+    or startTime) takes the cells from it instead of placing them: the
+    cells of cellProperties by name, each with its type and point count
+    checked; a cell missing from the state (it left through the outlet)
+    is not placed. Their forces are recomputed from the restored fluid
+    (lbmFluid: equilibrium of the written U and p), so a restart
+    continues the run closely, not bit for bit. Passage monitors start
+    again at the restart time (postProcessing/passage/<startTime>).
+
     Without constant/cellProperties the case has no cells and this class
     does nothing.
 
@@ -143,6 +154,18 @@ class lbmCells
         struct placement { word type; point position; vector rotation, velocity; };
         std::map<int, placement> placements_;
 
+        //- The cellProperties name of each cell (a re-inserted cell takes
+        //  the name of the one it replaces: one live cell per name)
+        std::map<int, word> nameOf_;
+
+        //- On a restart: <startTime>/uniform/cellState, the cells as the
+        //  earlier run wrote them
+        autoPtr<IOdictionary> restartState_;
+
+        //- The cells come from cellProperties: their state is written
+        //  (also once every cell has left)
+        bool writeState_;
+
         label removed_;
 
         //- Cells whose 'force' stops at a time: id -> end time (s)
@@ -186,6 +209,21 @@ class lbmCells
     void readPassage(const dictionary& dict, const std::map<word, std::pair<int, word>>& placed);
 
     void readCells(const IOdictionary& dict);
+
+    //- Cell name of cellProperties (type typeName) as the restart state
+    //  has it: its points and their velocities; fatal (naming where) if
+    //  the state does not fit the type or the lattice
+    rbc::membrane::Cell& restoreCell
+    (
+        const word& name,
+        const word& typeName,
+        const string& where,
+        const int host
+    );
+
+    //- <time>/uniform/cellState: every cell's points and velocities (SI,
+    //  full precision), for a restart from this time
+    void writeState() const;
 
     //- Fatal if x (lattice units) overlaps an existing cell other than
     //  host; with host >= 0, also fatal unless x lies inside cell host

@@ -1,0 +1,82 @@
+#!/bin/bash
+# restart.sh <tutorial dir> <work dir>: a run restarted from a time
+# directory continues with the cells where the earlier run had them.
+# On the rbcConstriction case (1 um lattice, the cell moving at about
+# 16 um/ms):
+#   1. run 0 - 2 ms, writing every 0.5 ms: the reference;
+#   2. a copy restarted from 1 ms (startFrom latestTime) to 2 ms.
+# The restarted run starts from the cell as written (centroid at 1 ms
+# equal to 1e-12 m: 17 digits are written), and ends within 0.01 um (1%
+# of the lattice spacing) of the reference centroid and within 0.5% of its
+# extents. It is not bit for bit: the fluid restarts from the equilibrium
+# of the written U and p, and the forces are recomputed from it; measured
+# 1e-4 um and 1e-4 relative. The cell moves 16 um in the restarted
+# millisecond, so a cell placed again from cellProperties fails by far.
+#   3. after the cell left through the outlet (full run, 6 ms), a restart
+#      from 6 ms places no cell and follows none;
+#   4. a restart whose cellProperties gives the cell another type stops
+#      with a fatal error naming the state file.
+source "$(dirname "$0")/caseCopy.sh" || exit 1
+source "$(dirname "$0")/expectFatal.sh" || exit 1
+set -e
+src=$1; work=$2
+case_copy "$src" "$work/reference"
+./Allclean > /dev/null
+./makeMesh 4 > log.makeMesh
+blockMesh > log.blockMesh 2>&1
+foamDictionary -entry endTime -set 0.002 system/controlDict > /dev/null
+rbcLbmFoam > log.rbcLbmFoam 2>&1 || { tail -20 log.rbcLbmFoam; exit 1; }
+[ -f 0.001/uniform/cellState ] || { echo "no 0.001/uniform/cellState written"; exit 1; }
+
+rm -rf "$work/restarted"
+cp -r "$work/reference" "$work/restarted"
+cd "$work/restarted"
+rm -rf 0.0015 0.002 postProcessing
+foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
+rbcLbmFoam > log.rbcLbmFoam 2>&1 || { tail -20 log.rbcLbmFoam; exit 1; }
+grep -q "Restart: cells from" log.rbcLbmFoam || { echo "the restart did not read the cell state"; exit 1; }
+
+# columns: time cell type cx cy cz vx vy vz volume surface dAlong dAcross1 dAcross2
+ref=$work/reference/postProcessing/cells/0/cellStatistics.dat
+res=postProcessing/cells/0.001/cellStatistics.dat
+line() { awk -v t="$2" '$1 == t' "$1"; }
+[ -n "$(line "$ref" 0.001)" ] && [ -n "$(line "$res" 0.002)" ] \
+    || { echo "statistics lines missing"; exit 1; }
+{ line "$ref" 0.001; line "$res" 0.001; line "$ref" 0.002; line "$res" 0.002; } | awk '
+    { for (i = 4; i <= 14; ++i) v[NR, i] = $i }
+    END {
+        d0 = 0; d1 = 0; e = 0
+        for (i = 4; i <= 6; ++i) {
+            a = v[2, i] - v[1, i]; d0 += a*a
+            b = v[4, i] - v[3, i]; d1 += b*b
+        }
+        d0 = sqrt(d0); d1 = sqrt(d1)
+        for (i = 12; i <= 14; ++i) {
+            r = (v[4, i] - v[3, i])/v[3, i]; if (r < 0) r = -r; if (r > e) e = r
+        }
+        moved = v[3, 4] - v[1, 4]
+        printf "restart: start offset %.3g m, end offset %.3g m, extents %.3g relative, moved %.3g m\n", d0, d1, e, moved
+        exit !(d0 <= 1e-12 && d1 <= 1e-8 && e <= 5e-3 && moved > 1e-5)
+    }' || { echo "the restarted run does not continue the reference"; exit 1; }
+
+# 3. the cell has left: nothing placed, nothing followed
+case_copy "$src" "$work/left"
+./Allclean > /dev/null
+./makeMesh 4 > log.makeMesh
+blockMesh > log.blockMesh 2>&1
+rbcLbmFoam > log.rbcLbmFoam 2>&1 || { tail -20 log.rbcLbmFoam; exit 1; }
+grep -q "left through the outlet" log.rbcLbmFoam || { echo "the cell did not leave"; exit 1; }
+foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
+foamDictionary -entry endTime -set 0.0062 system/controlDict > /dev/null
+rbcLbmFoam > log.restart 2>&1 || { tail -20 log.restart; exit 1; }
+grep -q "rbc0 is not in .* (it left the domain): not placed" log.restart \
+    || { echo "restart after the outlet: the cell was placed again"; exit 1; }
+grep -q "^0 cell(s)" log.restart || { echo "restart after the outlet: cells placed"; exit 1; }
+
+# 4. a state for another type
+cd "$work/restarted"
+rm -rf 0.0015 0.002 processor*
+foamDictionary -entry cells/rbc0/type -set CTC constant/cellProperties > /dev/null
+set +e
+expect_fatal restart typeChanged "rbc0 is of type RBC in .*cellState.* but of type CTC"
+echo "restart: continues the run, skips cells that left, refuses another type"
