@@ -36,14 +36,14 @@ public:
     //- In place: collide(f, rho, u, F) (InPlaceCollision)
     using InPlaceCollision<BGK>::collide;
 
-    //- Each post-collision population handed to out(q, value) as soon as
-    //  it is final (the kernel stores it at once, which keeps fewer values
-    //  live); T: double or a vector of doubles
+    //- Each post-collision deviation handed to out(q, value) as soon as it
+    //  is final (the kernel stores it at once, which keeps fewer values
+    //  live); g the deviations f - w; T: double or a vector of doubles
     template<class T, class Out>
-    inline void collide
+    [[gnu::always_inline]] inline void collide
     (
-        const T* f,
-        const T rho,
+        const T* g,
+        const T dRho,
         const T* u,
         const T* F,
         Out&& out
@@ -53,6 +53,7 @@ public:
         const T uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
         const T uF = u[0]*F[0] + u[1]*F[1] + u[2]*F[2];
         const double cf = 1.0 - 0.5*omega_;
+        const T rho = 1.0 + dRho;
         // Every direction, unrolled at compile time
         forEachDirection
         (
@@ -65,7 +66,8 @@ public:
                 const T feq =
                     L::w[q]*rho*(1.0 + 3.0*eu + 4.5*eu*eu - 1.5*uu);
                 const T S = L::w[q]*(3.0*(eF - uF) + 9.0*eu*eF);
-                out(q, f[q] + (-omega_*(f[q] - feq) + cf*S));
+                const T f = g[q] + L::w[q];
+                out(q, (f + (-omega_*(f - feq) + cf*S)) - L::w[q]);
             }
         );
     }

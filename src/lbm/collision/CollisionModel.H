@@ -7,13 +7,24 @@ Description
 
     Contract of a model (what a new one must provide):
       - a class with
-            inline void collide(double f[19], double rho, const double u[3],
-                                const double F[3]) const;
-        which relaxes the streamed populations f of one node to their
-        post-collision values *including* the Guo forcing term for the total
-        force density F (lattice units). u is the half-force velocity
-        rho u = sum_i f_i e_i + F/2 (Guo et al. 2002). It must conserve mass
-        exactly and change momentum by exactly F.
+            template<class T, class Out>
+            inline void collide(const T* g, T dRho, const T* u, const T* F,
+                                Out&& out) const;
+        which relaxes the streamed populations of one node, given as their
+        deviations g_i = f_i - w_i from the rest state (as the lattice
+        stores them), to their post-collision values *including* the Guo
+        forcing term for the total force density F (lattice units), and
+        hands each new deviation f*_i - w_i to out(i, value). dRho =
+        rho - 1 = sum_i g_i, u the half-force velocity
+        rho u = sum_i f_i e_i + F/2 (Guo et al. 2002). It must conserve
+        mass exactly and change momentum by exactly F.
+        T: double, or a vector of doubles (the kernel's SIMD lanes).
+        Deviations keep the kernel from adding and removing w_i on every
+        load and store and let a model fold w_i into its constants; the
+        density as rho - 1 keeps its rounding at the size of the
+        deviations (1 + dRho - 1 loses the last digits of dRho).
+      - InPlaceCollision<Model> as a base gives the in-place form on full
+        populations, collide(f, rho, u, F).
       - registration with RBC_LBM_REGISTER_COLLISION(Class, "name"), which
         instantiates the fused stream-collide kernel for it.
     Thread safety: collide() is const and called concurrently.
@@ -105,20 +116,21 @@ public:
         static double option(const Options& opts, const std::string& key);
 };
 
-//- In-place form of a model's collision, for the models (BGK, TRT) that
-//  define collide(f, rho, u, F, out) handing each post-collision
-//  population to out(q, value): collide(f, rho, u, F) overwrites f.
-//  T: double, or a vector of doubles (the kernel's SIMD lanes).
+//- In-place form of a model's collision on full populations, for the
+//  models (BGK, TRT) that define collide(g, dRho, u, F, out) on the
+//  deviations g = f - w: collide(f, rho, u, F) overwrites f.
 template<class Model>
 struct InPlaceCollision
 {
     template<class T>
     inline void collide(T* f, const T rho, const T* u, const T* F) const
     {
+        T g[D3Q19::Q];
+        for (int q = 0; q < D3Q19::Q; ++q) g[q] = f[q] - D3Q19::w[q];
         static_cast<const Model&>(*this).collide
         (
-            static_cast<const T*>(f), rho, u, F,
-            [f](const int q, const T& v) { f[q] = v; }
+            static_cast<const T*>(g), rho - 1.0, u, F,
+            [f](const int q, const T& v) { f[q] = v + D3Q19::w[q]; }
         );
     }
 };

@@ -57,14 +57,30 @@ public:
     //- In place: collide(f, rho, u, F) (InPlaceCollision)
     using InPlaceCollision<TRT>::collide;
 
-    //- Each post-collision population handed to out(q, value) as soon as
-    //  it is final (the kernel stores it at once, which keeps fewer values
-    //  live); T: double or a vector of doubles
+    //- g the deviations f - w of the streamed populations, dRho = rho - 1;
+    //  each new deviation handed to out(q, value) as soon as it is final
+    //  (the kernel stores it at once, which keeps fewer values live); T:
+    //  double or a vector of doubles. For the pair (q, q') of opposite
+    //  directions, with s = g_q + g_q', d = g_q - g_q' (sums the moments
+    //  use too) and w, eu = e_q.u, eF = e_q.F:
+    //      f+ - eq+ = s/2 + w - w rho (1 + 4.5 eu^2 - 1.5 u.u)
+    //      f- - eq- = d/2 - 3 w rho eu
+    //      S+ = w (9 eu eF - 3 u.F),   S- = 3 w eF
+    //  so that, with the per-node factors of each weight
+    //      a_w = w (omega+ (rho - 1 - 1.5 rho u.u) - 3 c+ u.F)
+    //      b_w = 4.5 omega+ w rho,   m_w = 3 omega- w rho
+    //  and c+- = 1 - omega+-/2,
+    //      dP = -omega+ s/2 + a_w + eu (b_w eu + 9 c+ w eF)
+    //      dM = -omega- d/2 + m_w eu + 3 c- w eF
+    //      g*_q = g_q + dP + dM,   g*_q' = g_q' + dP - dM:
+    //  the relaxation of the Description in about half its operations.
+    //  Always inlined: as a call, the 19 vectors of the kernel go through
+    //  the stack (measured: 97 -> 148 MLUPS per core in cache with both)
     template<class T, class Out>
-    inline void collide
+    [[gnu::always_inline]] inline void collide
     (
-        const T* f,
-        const T rho,
+        const T* g,
+        const T dRho,
         const T* u,
         const T* F,
         Out&& out
@@ -75,36 +91,46 @@ public:
         const T uF = u[0]*F[0] + u[1]*F[1] + u[2]*F[2];
         const double cP = 1.0 - 0.5*omegaP_;
         const double cM = 1.0 - 0.5*omegaM_;
+        const double hP = -0.5*omegaP_;
+        const double hM = -0.5*omegaM_;
 
-        // Rest population: symmetric only
-        {
-            const T feq = L::w[0]*rho*(1.0 - 1.5*uu);
-            out(0, f[0] + (-omegaP_*(f[0] - feq) + cP*L::w[0]*(-3.0*uF)));
-        }
+        // omega+ (rho (1 - 1.5 u.u) - 1) - 3 c+ u.F, the rest direction's
+        // relaxation with w0 and the pairs' a_w with theirs (rho - 1 as
+        // dRho: the mass is kept to the rounding of the deviations)
+        const T rho = 1.0 + dRho;
+        const T base = omegaP_*(dRho - 1.5*(rho*uu)) - (3.0*cP)*uF;
+        out(0, (1.0 - omegaP_)*g[0] + L::w[0]*base);
 
-        // Pairs (q, q+1) are opposite directions, unrolled at compile time
+        const T bRho = (4.5*omegaP_)*rho;
+        const T mRho = (3.0*omegaM_)*rho;
+        // the two weights of the pairs: axes (1/18) and diagonals (1/36)
+        const T a1 = L::w[1]*base, a2 = L::w[7]*base;
+        const T b1 = L::w[1]*bRho, b2 = L::w[7]*bRho;
+        const T m1 = L::w[1]*mRho, m2 = L::w[7]*mRho;
+
         forEachDirection
         (
             std::integer_sequence<int, 1, 3, 5, 7, 9, 11, 13, 15, 17>{},
             [&](auto qc)
             {
                 constexpr int q = decltype(qc)::value;
+                constexpr bool axis = q < 7;
+                static_assert(L::w[q] == (axis ? L::w[1] : L::w[7]), "weights");
+                constexpr double c9 = 9.0*L::w[q];
+                constexpr double c3 = 3.0*L::w[q];
+                const T& a = axis ? a1 : a2;
+                const T& b = axis ? b1 : b2;
+                const T& m = axis ? m1 : m2;
                 const T eu = dotE<q>(u);
                 const T eF = dotE<q>(F);
-                const double w = L::w[q];
 
-                const T fP = 0.5*(f[q] + f[q + 1]);
-                const T fM = 0.5*(f[q] - f[q + 1]);
-                const T eqP = w*rho*(1.0 + 4.5*eu*eu - 1.5*uu);
-                const T eqM = w*rho*3.0*eu;
-                const T SP = w*(9.0*eu*eF - 3.0*uF);
-                const T SM = w*3.0*eF;
+                const T sum = g[q] + g[q + 1];
+                const T dif = g[q] - g[q + 1];
+                const T dP = hP*sum + (a + eu*(b*eu + (c9*cP)*eF));
+                const T dM = hM*dif + (m*eu + (c3*cM)*eF);
 
-                const T dP = -omegaP_*(fP - eqP) + cP*SP;
-                const T dM = -omegaM_*(fM - eqM) + cM*SM;
-
-                out(q, f[q] + (dP + dM));
-                out(q + 1, f[q + 1] + (dP - dM));
+                out(q, g[q] + (dP + dM));
+                out(q + 1, g[q + 1] + (dP - dM));
             }
         );
     }

@@ -8,7 +8,8 @@ Description
         f_i = f*_i(x - e_i)                 (pull; ghosts pre-filled)
         rho = sum f_i, rho u = sum f_i e_i + F/2
         f*_i(x) = collide(f, rho, u, F)
-    F = g + per-node force. Populations are stored as f - w_i. With two
+    F = g + per-node force. Populations are stored as f - w_i, and the
+    models work on these deviations directly (CollisionModel.H). With two
     copies (A-B) the result goes to the other copy by streaming stores;
     with one (AA pattern, Block.H) an even step reads and writes a node's
     own slots and an odd step its neighbours', by cached masked stores.
@@ -56,9 +57,10 @@ inline void streamCollideRow
     #pragma omp simd
     for (int i = 0; i < nx; ++i)
     {
+        // the stored deviations g = f - w
         double f[Q];
         #pragma GCC unroll 19
-        for (int q = 0; q < Q; ++q) f[q] = double(s[q][i]) + L::w[q];
+        for (int q = 0; q < Q; ++q) f[q] = double(s[q][i]);
 
         double F[3] = {g0, g1, g2};
         if (withForce)
@@ -68,18 +70,18 @@ inline void streamCollideRow
             F[2] += Fz[i];
         }
 
-        double rho = 0, mx = 0, my = 0, mz = 0;
+        double dRho = 0, mx = 0, my = 0, mz = 0;
         #pragma GCC unroll 19
         for (int q = 0; q < Q; ++q)
         {
-            rho += f[q];
+            dRho += f[q];
             mx += L::cx[q]*f[q];
             my += L::cy[q]*f[q];
             mz += L::cz[q]*f[q];
         }
         const bool fluid = (fl[i] == FLUID);
-        rho = fluid ? rho : 1.0;
-        const double rinv = 1.0/rho;
+        dRho = fluid ? dRho : 0.0;
+        const double rinv = 1.0/(1.0 + dRho);
         const double u[3] =
         {
             (mx + 0.5*F[0])*rinv,
@@ -87,12 +89,17 @@ inline void streamCollideRow
             (mz + 0.5*F[2])*rinv
         };
 
-        model.collide(f, rho, u, F);
+        double out[Q];
+        model.collide
+        (
+            static_cast<const double*>(f), dRho, u, F,
+            [&out](const int q, const double v) { out[q] = v; }
+        );
 
         if (fluid)
         {
             #pragma GCC unroll 19
-            for (int q = 0; q < Q; ++q) d[q][i] = T(f[q] - L::w[q]);
+            for (int q = 0; q < Q; ++q) d[q][i] = T(out[q]);
         }
     }
 }
@@ -226,10 +233,10 @@ inline simdDouble loadU(const float* p)
 }
 
 //- simdWidth nodes from i on: all nodes are computed and each stored
-//  value handed to store(q, f_q - w_q), solid lanes as the rest state 0
+//  deviation handed to store(q, f_q - w_q), solid lanes as the rest state 0
 //  (only the boundary fills write, and read, solid nodes)
 template<class Model, bool withForce, class T, class Store>
-inline void collideLanes
+[[gnu::always_inline]] inline void collideLanes
 (
     const Model& model,
     const T* const* s,
@@ -245,9 +252,10 @@ inline void collideLanes
     using L = D3Q19;
     constexpr int Q = L::Q;
     typedef simdDouble V;
+    // the stored deviations g = f - w: the model takes them as they are
     V f[Q];
     #pragma GCC unroll 19
-    for (int q = 0; q < Q; ++q) f[q] = loadU(s[q] + i) + L::w[q];
+    for (int q = 0; q < Q; ++q) f[q] = loadU(s[q] + i);
 
     V F[3] = {V{} + g0, V{} + g1, V{} + g2};
     if (withForce)
@@ -275,7 +283,9 @@ inline void collideLanes
         sp[q] = f[q] + f[q + 1];
         dm[q] = f[q] - f[q + 1];
     }
-    V rho =
+    // rho - 1 = the sum of the deviations (the weights sum to 1; the
+    // momentum of the weights is zero)
+    V dRho =
         ((f[0] + sp[1]) + (sp[3] + sp[5]))
       + (((sp[7] + sp[9]) + (sp[11] + sp[13])) + (sp[15] + sp[17]));
     const V mx = ((dm[1] + dm[7]) + (dm[9] + dm[11])) + dm[13];
@@ -285,8 +295,8 @@ inline void collideLanes
     for (int l = 0; l < simdWidth; ++l) flags[l] = fl[i + l];
     const auto fluid = (flags == double(FLUID));
     const V one = V{} + 1.0;
-    rho = fluid ? rho : one;
-    const V rinv = one/rho;
+    dRho = fluid ? dRho : V{};
+    const V rinv = one/(one + dRho);
     const V u[3] =
     {
         (mx + 0.5*F[0])*rinv,
@@ -296,10 +306,10 @@ inline void collideLanes
 
     model.collide
     (
-        f, rho, u, F,
+        f, dRho, u, F,
         [&](const int q, const V& v)
         {
-            store(q, fluid ? v - L::w[q] : V{});
+            store(q, fluid ? v : V{});
         }
     );
 }

@@ -297,7 +297,12 @@ void forEachFluidNode(const Block& B, Fn&& fn)
 
 double Lattice::totalMass() const
 {
+    // the stored deviations f - w summed, and 1 per node (the weights)
+    // added at the end: a running sum of the populations themselves
+    // rounds at the size of the total (1e-12 at 100 nodes), this one at
+    // the size of the deviations
     double m = 0;
+    double nodes = 0;
     for (const Block& B : blocks_)
     {
         forEachFluidNode
@@ -305,11 +310,14 @@ double Lattice::totalMass() const
             B,
             [&](const auto& f, const std::size_t idx)
             {
-                for (int q = 0; q < D3Q19::Q; ++q) m += f(q, idx);
+                double d = 0;
+                for (int q = 0; q < D3Q19::Q; ++q) d += double(f.raw(q)[idx]);
+                m += d;
+                nodes += 1;
             }
         );
     }
-    return m;
+    return nodes + m;
 }
 
 
