@@ -16,8 +16,10 @@
 #    pulled out by the jet for a few microseconds (up to 8% measured);
 #  - the walls hold the squeezed membrane: at no time more than 8 of its
 #    400 points (2%) inside a wall, and any inside in under 2% of the steps
-#    (the wall force is capped at a tenth of the cutoff, floor 0.1; a
-#    point pressed into a pore corner by the jet can cross for a while);
+#    (the wall force, 4 pN, is capped at a tenth of the cutoff, floor 0.1;
+#    a point pressed into a pore corner by the jet can cross for a while;
+#    measured at most 1 at 2 and at 4 um, in 141 of 280 150 and 118 of
+#    42 900 steps);
 #  - the outcome table and plot are written.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
