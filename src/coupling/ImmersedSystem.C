@@ -40,17 +40,7 @@ void ImmersedSystem::updateStencils(std::size_t c, std::uint64_t* bits)
     const StencilMaker stencil(fluid_.lattice());
     for (std::size_t j = 0; j < cell.size(); ++j)
     {
-        const bool inside = stencil(cell.x[j], st[j]);
-        if (inside && bits)
-        {
-            const Stencil& s = st[j];
-            for (int k = 0; k < 8; ++k)
-            {
-                const std::uint64_t fluid = s.w[k] != 0;
-                bits[s.node[k] >> 6] |= fluid << (s.node[k] & 63);
-            }
-        }
-        if (!inside)
+        if (!stencil(cell.x[j], st[j]))
         {
             std::ostringstream os;
             os  << "point " << j << " of cell " << cell.id << " ("
@@ -59,6 +49,15 @@ void ImmersedSystem::updateStencils(std::size_t c, std::uint64_t* bits)
                 << fluid_.lattice().n()[0] << " x " << fluid_.lattice().n()[1]
                 << " x " << fluid_.lattice().n()[2];
             throw CouplingError(os.str());
+        }
+        if (bits)
+        {
+            const Stencil& s = st[j];
+            for (int k = 0; k < 8; ++k)
+            {
+                const std::uint64_t fluid = s.w[k] != 0;
+                bits[s.node[k] >> 6] |= fluid << (s.node[k] & 63);
+            }
         }
     }
 }
@@ -72,27 +71,26 @@ void ImmersedSystem::elasticForces(std::size_t c)
 }
 
 
-const membrane::Points* ImmersedSystem::contactForces(std::size_t c) const
+void ImmersedSystem::addExternalForces(std::size_t c)
 {
+    membrane::Cell& cell = cells_[c];
+    const double nInv = 1.0/double(cell.size());
     const bool contact =
         contact_ && c < contactForce_.size()
-     && contactForce_[c].size() == cells_[c].size();
-    return contact ? &contactForce_[c] : nullptr;
+     && contactForce_[c].size() == cell.size();
+    for (std::size_t j = 0; j < cell.size(); ++j)
+    {
+        if (contact) cell.F[j] += contactForce_[c][j];
+        cell.F[j] += cell.cellForce*nInv;
+        if (!cell.pointForce.empty()) cell.F[j] += cell.pointForce[j];
+    }
 }
 
 
 void ImmersedSystem::nonDragForces(std::size_t c)
 {
     elasticForces(c);
-    membrane::Cell& cell = cells_[c];
-    const Vec3 share = cell.cellForce*(1.0/double(cell.size()));
-    const membrane::Points* contact = contactForces(c);
-    for (std::size_t j = 0; j < cell.size(); ++j)
-    {
-        if (contact) cell.F[j] += (*contact)[j];
-        cell.F[j] += share;
-        if (!cell.pointForce.empty()) cell.F[j] += cell.pointForce[j];
-    }
+    addExternalForces(c);
 }
 
 
@@ -387,8 +385,7 @@ void ImmersedSystem::advance()
 
         // the elastic forces (of the first loop), contact and external
         // forces, and the drag, implicit
-        const Vec3 share = cell.cellForce*(1.0/double(cell.size()));
-        const membrane::Points* contact = contactForces(c);
+        addExternalForces(c);
         const double denom = 1.0/(1 + xi*h);
         for (std::size_t j = 0; j < cell.size(); ++j)
         {
@@ -398,10 +395,7 @@ void ImmersedSystem::advance()
             {
                 if (st.w[k] != 0) u += st.w[k]*nodeVelocity_[st.node[k]];
             }
-            Vec3 Fo = cell.F[j];
-            if (contact) Fo += (*contact)[j];
-            Fo += share;
-            if (!cell.pointForce.empty()) Fo += cell.pointForce[j];
+            const Vec3 Fo = cell.F[j];
             cell.v[j] = (cell.v[j] + h*(Fo + xi*u))*denom;
             cell.drag[j] = -xi*(cell.v[j] - u);
             cell.F[j] = Fo + cell.drag[j];

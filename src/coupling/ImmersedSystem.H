@@ -113,8 +113,8 @@ class ImmersedSystem
     //- The elastic forces of cell c at its positions, as its F
     void elasticForces(std::size_t c);
 
-    //- The contact forces of cell c (null: none)
-    const membrane::Points* contactForces(std::size_t c) const;
+    //- Add the contact and external forces of cell c to its F
+    void addExternalForces(std::size_t c);
 
     //- Elastic, contact and external forces of cell c as its F
     void nonDragForces(std::size_t c);
