@@ -11,7 +11,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native")
+# The instruction set: the build machine's by default; e.g.
+# -DRBC_ARCH_FLAGS=-march=x86-64 checks the portable paths (no AVX)
+set(RBC_ARCH_FLAGS "-march=native" CACHE STRING "instruction-set flags of the tests")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 ${RBC_ARCH_FLAGS}")
 
 find_package(GTest REQUIRED)
 find_package(OpenMP REQUIRED)

@@ -17,13 +17,13 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
     outletDirection_(1, 0, 0),
     outletPosition_(0),
     reinsert_(false),
+    writeState_(false),
     removed_(0),
     penetrations_(0),
     lastCrossings_(0),
     crossingSteps_(0),
     maxCrossings_(0),
-    severalPassage_(false),
-    writeState_(false)
+    severalPassage_(false)
 {
     IOobject io
     (

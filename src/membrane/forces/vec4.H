@@ -18,6 +18,12 @@ Description
 
 #include <cstring>
 
+// Without AVX GCC notes that a 32-byte vector by value changes the calling
+// convention, wherever one is passed: these functions are inlined and
+// file-local, so no such call crosses a library boundary (the note is off
+// for the rest of the three files that include this header)
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace rbc
 {
 namespace membrane
