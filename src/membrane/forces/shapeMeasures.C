@@ -16,35 +16,22 @@ void Shape::measure(const TriMesh& mesh, const Points& xx)
     my.resize(nt);
     mz.resize(nt);
     twoS.resize(nt);
-    for (std::vector<double>* c : {&ux, &uy, &uz, &vx, &vy, &vz}) c->resize(nt);
     const int* T = triangleVertices(mesh);
     const double* X = coordinates(xx);
     double* Mx = mx.data();
     double* My = my.data();
     double* Mz = mz.data();
     double* A2 = twoS.data();
-    double* Ux = ux.data();
-    double* Uy = uy.data();
-    double* Uz = uz.data();
-    double* Wx = vx.data();
-    double* Wy = vy.data();
-    double* Wz = vz.data();
     double S = 0, V = 0;
     #pragma omp simd reduction(+:S, V)
     for (std::size_t t = 0; t < nt; ++t)
     {
         const int a = 3*T[3*t], b = 3*T[3*t + 1], c = 3*T[3*t + 2];
-        const double u0 = X[b] - X[a], u1 = X[b + 1] - X[a + 1], u2 = X[b + 2] - X[a + 2];
-        const double v0 = X[c] - X[a], v1 = X[c + 1] - X[a + 1], v2 = X[c + 2] - X[a + 2];
-        Ux[t] = u0;
-        Uy[t] = u1;
-        Uz[t] = u2;
-        Wx[t] = v0;
-        Wy[t] = v1;
-        Wz[t] = v2;
-        const double m0 = u1*v2 - u2*v1;
-        const double m1 = u2*v0 - u0*v2;
-        const double m2 = u0*v1 - u1*v0;
+        const double ux = X[b] - X[a], uy = X[b + 1] - X[a + 1], uz = X[b + 2] - X[a + 2];
+        const double vx = X[c] - X[a], vy = X[c + 1] - X[a + 1], vz = X[c + 2] - X[a + 2];
+        const double m0 = uy*vz - uz*vy;
+        const double m1 = uz*vx - ux*vz;
+        const double m2 = ux*vy - uy*vx;
         Mx[t] = m0;
         My[t] = m1;
         Mz[t] = m2;
@@ -106,12 +93,7 @@ void ForceSum::apply(const TriMesh& mesh, const Shape& s)
         if (!hasNormal_) normal_.assign(nt, 0.0);
         work_.resize(9*nt);
         const int* T = triangleVertices(mesh);
-        const double* Ux = s.ux.data();
-        const double* Uy = s.uy.data();
-        const double* Uz = s.uz.data();
-        const double* Wx = s.vx.data();
-        const double* Wy = s.vy.data();
-        const double* Wz = s.vz.data();
+        const double* X = coordinates(*s.x);
         const double* c = area_.data();
         const double* d = normal_.data();
         const double* Mx = s.mx.data();
@@ -119,22 +101,17 @@ void ForceSum::apply(const TriMesh& mesh, const Shape& s)
         const double* Mz = s.mz.data();
         double* w = work_.data();
 
-        // c w_k + d m on vertex k, w_k = (x_k - centroid)/rms distance;
-        // from the sides u = B - A, v = C - A of the shape (no gathers):
-        // A - T = -(u + v)/3, B - T = (2u - v)/3, C - T = (2v - u)/3
+        // c w_k + d m on vertex k, w_k = (x_k - centroid)/rms distance
         #pragma omp simd
         for (std::size_t t = 0; t < nt; ++t)
         {
-            constexpr double third = 1.0/3;
-            const double d0x = -(Ux[t] + Wx[t])*third;
-            const double d0y = -(Uy[t] + Wy[t])*third;
-            const double d0z = -(Uz[t] + Wz[t])*third;
-            const double d1x = (2*Ux[t] - Wx[t])*third;
-            const double d1y = (2*Uy[t] - Wy[t])*third;
-            const double d1z = (2*Uz[t] - Wz[t])*third;
-            const double d2x = (2*Wx[t] - Ux[t])*third;
-            const double d2y = (2*Wy[t] - Uy[t])*third;
-            const double d2z = (2*Wz[t] - Uz[t])*third;
+            const int a = 3*T[3*t], b = 3*T[3*t + 1], e = 3*T[3*t + 2];
+            const double tx = (X[a] + X[b] + X[e])*(1.0/3);
+            const double ty = (X[a + 1] + X[b + 1] + X[e + 1])*(1.0/3);
+            const double tz = (X[a + 2] + X[b + 2] + X[e + 2])*(1.0/3);
+            const double d0x = X[a] - tx, d0y = X[a + 1] - ty, d0z = X[a + 2] - tz;
+            const double d1x = X[b] - tx, d1y = X[b + 1] - ty, d1z = X[b + 2] - tz;
+            const double d2x = X[e] - tx, d2y = X[e + 1] - ty, d2z = X[e + 2] - tz;
             const double q =
                 d0x*d0x + d0y*d0y + d0z*d0z + d1x*d1x + d1y*d1y + d1z*d1z
               + d2x*d2x + d2y*d2y + d2z*d2z;

@@ -76,9 +76,6 @@ struct Shape
     //- |m| = twice the triangle's area
     std::vector<double> twoS;
 
-    //- The triangle's sides u = B - A and v = C - A, by component
-    std::vector<double> ux, uy, uz, vx, vy, vz;
-
     //- Per edge AB (TriMesh::edges() order, which is the hinges' order
     //  too): e = B - A by component, and |e|^2
     std::vector<double> ex, ey, ez, le2;
