@@ -18,24 +18,7 @@ bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s)
     {
         if (!p.within[a][0] || !p.within[a][1]) return false;
     }
-    const double* f = p.f;
-    const double wx[2] = {1 - f[0], f[0]};
-    const double wyz[4] =
-        {(1 - f[1])*(1 - f[2]), f[1]*(1 - f[2]), (1 - f[1])*f[2], f[1]*f[2]};
-    const std::uint8_t* flags = L.blocks()[0].flags().data();
-    int c = 0;
-    for (int dk = 0; dk < 2; ++dk)
-    for (int dj = 0; dj < 2; ++dj)
-    {
-        const double w = wyz[2*dk + dj];
-        for (int di = 0; di < 2; ++di, ++c)
-        {
-            const std::size_t node = p.node(di, dj, dk);
-            s.node[c] = std::uint32_t(node);
-            s.w[c] = flags[node] == lbm::FLUID ? wx[di]*w : 0;
-        }
-        s.k[dk] = p.v[2][dk];
-    }
+    fillStencil(p.f, p.part, p.v[2][0], p.v[2][1], L.blocks()[0].flags().data(), s);
     return true;
 }
 

@@ -106,6 +106,38 @@ inline bool nodePairs(const lbm::Lattice& L, const Vec3& X, NodePairs& p)
 //- Stencil of position X; false if X is outside a non-periodic lattice
 bool ibStencil(const lbm::Lattice& L, const Vec3& X, Stencil& s);
 
+//- The stencil from each axis's fractions f, the two parts of the node
+//  index (NodePairs::part) and the two z indices: trilinear weights, 0 at
+//  nodes that are not fluid
+inline void fillStencil
+(
+    const double f[3],
+    const std::size_t part[3][2],
+    const int k0,
+    const int k1,
+    const std::uint8_t* flags,
+    Stencil& s
+)
+{
+    const double wx[2] = {1 - f[0], f[0]};
+    const double wy[2] = {1 - f[1], f[1]};
+    const double wz[2] = {1 - f[2], f[2]};
+    int c = 0;
+    for (int dk = 0; dk < 2; ++dk)
+    for (int dj = 0; dj < 2; ++dj)
+    {
+        const double w = wy[dj]*wz[dk];
+        for (int di = 0; di < 2; ++di, ++c)
+        {
+            const std::size_t node = part[0][di] + part[1][dj] + part[2][dk];
+            s.node[c] = std::uint32_t(node);
+            s.w[c] = flags[node] == lbm::FLUID ? wx[di]*w : 0;
+        }
+    }
+    s.k[0] = k0;
+    s.k[1] = k1;
+}
+
 //- ibStencil for many points of one lattice: its constants held, and the
 //  common case (floor(X) within [-1, n - 1] on every axis, one wrap at
 //  most) inline; the rest goes to ibStencil
@@ -148,23 +180,7 @@ public:
                 k[1] = i1;
             }
         }
-        const double wx[2] = {1 - f[0], f[0]};
-        const double wy[2] = {1 - f[1], f[1]};
-        const double wz[2] = {1 - f[2], f[2]};
-        int c = 0;
-        for (int dk = 0; dk < 2; ++dk)
-        for (int dj = 0; dj < 2; ++dj)
-        {
-            const double w = wy[dj]*wz[dk];
-            for (int di = 0; di < 2; ++di, ++c)
-            {
-                const std::size_t node = part[0][di] + part[1][dj] + part[2][dk];
-                s.node[c] = std::uint32_t(node);
-                s.w[c] = flags_[node] == lbm::FLUID ? wx[di]*w : 0;
-            }
-        }
-        s.k[0] = k[0];
-        s.k[1] = k[1];
+        fillStencil(f, part, k[0], k[1], flags_, s);
         return true;
     }
 };
