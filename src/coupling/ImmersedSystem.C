@@ -3,6 +3,7 @@
 #include <sstream>
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -32,32 +33,36 @@ ImmersedSystem::ImmersedSystem(lbm::LbmSolver& fluid)
 }
 
 
-void ImmersedSystem::updateStencils(std::size_t c, std::uint64_t* bits)
+void ImmersedSystem::updateStencils(std::size_t c, std::uint8_t* marks)
 {
     const membrane::Cell& cell = cells_[c];
     std::vector<Stencil>& st = stencils_[c];
-    st.resize(cell.size());
+    const std::size_t np = cell.size();
+    st.resize(np);
     const StencilMaker stencil(fluid_.lattice());
-    for (std::size_t j = 0; j < cell.size(); ++j)
+    const std::size_t spare = fluid_.lattice().blocks()[0].nNodes();
+    // (the arrays held in pointers: a byte store may alias anything, and
+    // the compiler would load them again after each mark)
+    const Vec3* x = cell.x.data();
+    Stencil* sp = st.data();
+    for (std::size_t j = 0; j < np; ++j)
     {
-        if (!stencil(cell.x[j], st[j]))
+        Stencil& s = sp[j];
+        if (!stencil(x[j], s))
         {
             std::ostringstream os;
             os  << "point " << j << " of cell " << cell.id << " ("
                 << cell.type->name() << ") at lattice position ("
-                << cell.x[j].transpose() << ") is outside the lattice "
+                << x[j].transpose() << ") is outside the lattice "
                 << fluid_.lattice().n()[0] << " x " << fluid_.lattice().n()[1]
                 << " x " << fluid_.lattice().n()[2];
             throw CouplingError(os.str());
         }
-        if (bits)
+        if (marks)
         {
-            const Stencil& s = st[j];
-            for (int k = 0; k < 8; ++k)
-            {
-                const std::uint64_t fluid = s.w[k] != 0;
-                bits[s.node[k] >> 6] |= fluid << (s.node[k] & 63);
-            }
+            // plain stores (no read-modify-write chains); a node of
+            // weight zero marks the spare byte past the end
+            for (int k = 0; k < 8; ++k) marks[s.w[k] != 0 ? s.node[k] : spare] = 1;
         }
     }
 }
@@ -228,11 +233,27 @@ void ImmersedSystem::cacheNodeVelocities()
     std::size_t first = 0, last = 0;    // the open run [first, last)
     for (std::size_t w = 0; w < nWords; ++w)
     {
+        // the word of nodes 64 w to 64 w + 63 from the threads' marks
+        // (cleared as read): most of the lattice is unmarked, 8 bytes at
+        // a time
+        const std::size_t n0 = 64*w, n1 = std::min(nn, n0 + 64);
         std::uint64_t b = 0;
-        for (std::vector<std::uint64_t>& bits : touchedBits_)
+        for (std::vector<std::uint8_t>& marks : touchedMarks_)
         {
-            b |= bits[w];
-            bits[w] = 0;
+            std::uint8_t* m = marks.data();
+            std::uint64_t any = 0;
+            for (std::size_t i = n0; i + 8 <= n1; i += 8)
+            {
+                std::uint64_t q;
+                std::memcpy(&q, m + i, 8);
+                any |= q;
+            }
+            if (!any && n1 - n0 == 64) continue;
+            for (std::size_t i = n0; i < n1; ++i)
+            {
+                b |= std::uint64_t(m[i] != 0) << (i - n0);
+                m[i] = 0;
+            }
         }
         while (b)
         {
@@ -329,11 +350,12 @@ void ImmersedSystem::advance()
         #ifdef _OPENMP
         nThreads = omp_get_max_threads();
         #endif
-        const std::size_t nWords = (fluid_.lattice().blocks()[0].nNodes() + 63)/64;
-        touchedBits_.resize(std::size_t(nThreads));
-        for (std::vector<std::uint64_t>& bits : touchedBits_)
+        const std::size_t nNodes = fluid_.lattice().blocks()[0].nNodes();
+        touchedMarks_.resize(std::size_t(nThreads));
+        for (std::vector<std::uint8_t>& marks : touchedMarks_)
         {
-            if (bits.size() != nWords) bits.assign(nWords, 0);
+            // (and the spare byte of updateStencils)
+            if (marks.size() != nNodes + 1) marks.assign(nNodes + 1, 0);
         }
     }
 
@@ -348,14 +370,21 @@ void ImmersedSystem::advance()
         #endif
         membrane::Cell& cell = cells_[c];
         const double h = 0.5/cell.type->mass();
-        for (std::size_t j = 0; j < cell.size(); ++j)
         {
-            cell.v[j] += h*cell.F[j];
-            cell.x[j] += cell.v[j];
+            double* x = cell.x.front().data();
+            double* v = cell.v.front().data();
+            const double* F = cell.F.front().data();
+            const std::size_t n = 3*cell.size();
+            #pragma omp simd
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                v[i] += h*F[i];
+                x[i] += v[i];
+            }
         }
         try
         {
-            updateStencils(c, touchedBits_[std::size_t(thread)].data());
+            updateStencils(c, touchedMarks_[std::size_t(thread)].data());
             elasticForces(c);
         }
         catch (const CouplingError& e)
@@ -366,9 +395,9 @@ void ImmersedSystem::advance()
     }
     if (!error.empty())
     {
-        for (std::vector<std::uint64_t>& bits : touchedBits_)
+        for (std::vector<std::uint8_t>& marks : touchedMarks_)
         {
-            std::fill(bits.begin(), bits.end(), 0);
+            std::fill(marks.begin(), marks.end(), 0);
         }
         throw CouplingError(error);
     }
@@ -387,18 +416,24 @@ void ImmersedSystem::advance()
         // forces, and the drag, implicit
         addExternalForces(c);
         const double denom = 1.0/(1 + xi*h);
-        for (std::size_t j = 0; j < cell.size(); ++j)
+        const Stencil* st = stencils_[c].data();
+        const Vec3* U = nodeVelocity_.data();
+        Vec3* v = cell.v.data();
+        Vec3* drag = cell.drag.data();
+        Vec3* F = cell.F.data();
+        const std::size_t np = cell.size();
+        for (std::size_t j = 0; j < np; ++j)
         {
-            const Stencil& st = stencils_[c][j];
+            const Stencil& s = st[j];
             Vec3 u = Vec3::Zero();
             for (int k = 0; k < 8; ++k)
             {
-                if (st.w[k] != 0) u += st.w[k]*nodeVelocity_[st.node[k]];
+                if (s.w[k] != 0) u += s.w[k]*U[s.node[k]];
             }
-            const Vec3 Fo = cell.F[j];
-            cell.v[j] = (cell.v[j] + h*(Fo + xi*u))*denom;
-            cell.drag[j] = -xi*(cell.v[j] - u);
-            cell.F[j] = Fo + cell.drag[j];
+            const Vec3 Fo = F[j];
+            v[j] = (v[j] + h*(Fo + xi*u))*denom;
+            drag[j] = -xi*(v[j] - u);
+            F[j] = Fo + drag[j];
         }
     }
     if (!error.empty()) throw CouplingError(error);

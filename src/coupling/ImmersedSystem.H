@@ -92,10 +92,12 @@ class ImmersedSystem
     // scattered loads
 
         std::vector<Vec3> nodeVelocity_;
-        //- One bit per node and thread: touched by a stencil this step
-        //  (marked by each thread as it updates its cells' stencils,
-        //  cleared as the runs are collected)
-        std::vector<std::vector<std::uint64_t>> touchedBits_;
+        //- One byte per node and thread (and a spare): touched by a
+        //  stencil this step (marked by each thread as it updates its
+        //  cells' stencils, cleared as the runs are collected; bytes, as
+        //  bits would chain each point's 8 marks through read-modify-
+        //  writes of the same words)
+        std::vector<std::vector<std::uint8_t>> touchedMarks_;
         //- The touched nodes as runs [first, last) in memory order, short
         //  gaps included: each run is one contiguous, vectorised loop over
         //  the 19 direction arrays
@@ -106,9 +108,9 @@ class ImmersedSystem
 
     void computeContact();
 
-    //- The stencils of cell c's points; with bits, their fluid nodes
-    //  marked there too (one bit per node, touchedBits_)
-    void updateStencils(std::size_t c, std::uint64_t* bits = nullptr);
+    //- The stencils of cell c's points; with marks, their fluid nodes
+    //  marked there too (one byte per node, touchedMarks_)
+    void updateStencils(std::size_t c, std::uint8_t* marks = nullptr);
 
     //- The elastic forces of cell c at its positions, as its F
     void elasticForces(std::size_t c);
