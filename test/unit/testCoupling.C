@@ -245,3 +245,52 @@ TEST(Coupling, externalForcesAddTheirMomentum)
     EXPECT_LT((dP - steps*F).norm(), 1e-12*steps*F.norm());
     EXPECT_GT(extent(), d0*1.001);
 }
+
+
+TEST(Coupling, nodeVelocityCacheMatchesInterpolation)
+{
+    // The coupled update takes each point's fluid velocity from a cache of
+    // node velocities, collected once per step over runs of touched nodes
+    // (ImmersedSystem::cacheNodeVelocities); the free interpolate() sums
+    // each node's streamed populations afresh. Both are the same sums, so
+    // they agree to rounding: for both schemes, on both parities of the
+    // AA pattern, in a flow stirred by a cell thrown through the fluid,
+    // on 1 and 2 threads. The velocity of point j in the update is
+    // u_j = v_j + drag_j/xi (F_d = -xi (v - u)); bound 1e-12 of the
+    // largest speed (rounding of sums of 19 values: about 1e-15)
+    const membrane::TriMesh mesh = membrane::evansFung(3.91, 400);
+    membrane::CellType type("rbc", mesh, 1.0, 0.05);
+    rbcTest::addFiveTerms(type, {0.02, 0.004, 0.02, 0.2, 0.05});
+    for (const lbm::Scheme scheme : {lbm::Scheme::AB, lbm::Scheme::AA})
+    for (const int threads : {1, 2})
+    {
+        #ifdef _OPENMP
+        omp_set_num_threads(threads);
+        #endif
+        lbm::Lattice lat({18, 16, 20}, {true, true, true}, lbm::Storage::Double, scheme);
+        auto solver = periodicBox(lat, 0.8);
+        coupling::ImmersedSystem sys(*solver);
+        // across the periodic boundaries in x and z
+        auto& cell = sys.addCell(type, placed(mesh, Vec3(16.5, 8.2, 18.7)), Vec3(0.02, -0.01, 0.015));
+        const double xi = type.friction();
+        for (int t = 0; t < 12; ++t)
+        {
+            sys.step();
+            double umax = 0, err = 0;
+            for (std::size_t j = 0; j < cell.size(); ++j)
+            {
+                const Vec3 uCache = cell.v[j] + cell.drag[j]/xi;
+                const Vec3 u = sys.velocity(cell.x[j]);
+                umax = std::max(umax, u.norm());
+                err = std::max(err, (uCache - u).norm());
+            }
+            ASSERT_GT(umax, 1e-4);
+            EXPECT_LT(err, 1e-12*umax)
+                << (scheme == lbm::Scheme::AA ? "AA" : "AB") << ", "
+                << threads << " thread(s), step " << t;
+        }
+    }
+    #ifdef _OPENMP
+    omp_set_num_threads(1);
+    #endif
+}
