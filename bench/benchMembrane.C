@@ -4,9 +4,10 @@
 //   env: RBC_BENCH_REPS (default 5), RBC_BENCH_THREADS ("1 2")
 //
 // Red cells (Evans-Fung, 400 points, the five terms; m_ib set for a stable
-// step) on a grid in a periodic lattice with a slow uniform flow. Per thread
-// count and cell count, the median over the repetitions of the nanoseconds
-// per point and step of:
+// step) on a grid in a periodic lattice (AA scheme, double, as the solver
+// runs by default) with a slow uniform flow. Per thread count and cell
+// count, the median over the repetitions of the nanoseconds per point and
+// step of:
 //   forces       the five elastic terms (CellType::addElasticForces)
 //   interpolate  the stencil and the fluid velocity at each point
 //   spread       the drag reaction to the lattice (ImmersedSystem::spreadForces)
@@ -64,7 +65,8 @@ int main(int argc, char* argv[])
             // cells on a grid 10 apart, in a periodic lattice
             const int side = int(std::ceil(std::cbrt(double(nc))));
             const int n = 10*side;
-            lbm::Lattice lat({n, n, n}, {true, true, true});
+            // (the solver's default scheme, AA)
+            lbm::Lattice lat({n, n, n}, {true, true, true}, lbm::Storage::Double, lbm::Scheme::AA);
             lbm::LbmSolver fluid(lat, lbm::CollisionModel::New("TRT", {{"tau", 1.0}}));
             lat.setAllFluid();
             lat.finaliseGeometry();
