@@ -290,48 +290,52 @@ void ImmersedSystem::cacheNodeVelocities()
             for (int q = 0; q < L::Q; ++q) src[q] = f.raw(q) - B.offset(q);
             double* U = nodeVelocity_.front().data();
             const double g0 = g[0], g1 = g[1], g2 = g[2];
+            // the velocities of nodes n0 .. n0 + W - 1, direction by
+            // direction (each a contiguous vector load when W = 8; the
+            // zero components of e_q add nothing and are left out)
+            auto nodes = [&](const std::size_t n0, auto width)
+            {
+                constexpr int W = decltype(width)::value;
+                double rho[W], mx[W], my[W], mz[W];
+                for (int t = 0; t < W; ++t)
+                {
+                    rho[t] = 1; mx[t] = 0; my[t] = 0; mz[t] = 0;
+                }
+                #pragma GCC unroll 19
+                for (int q = 0; q < L::Q; ++q)
+                {
+                    const T* sq = src[q] + n0;
+                    const double ex = L::cx[q], ey = L::cy[q], ez = L::cz[q];
+                    #pragma omp simd
+                    for (int t = 0; t < W; ++t)
+                    {
+                        const double d = double(sq[t]);
+                        rho[t] += d;
+                        if (ex != 0) mx[t] += ex*d;
+                        if (ey != 0) my[t] += ey*d;
+                        if (ez != 0) mz[t] += ez*d;
+                    }
+                }
+                for (int t = 0; t < W; ++t)
+                {
+                    const std::size_t n = n0 + std::size_t(t);
+                    const double invRho = 1/rho[t];
+                    const double Fx = g0 + (F ? F[n] : 0);
+                    const double Fy = g1 + (F ? F[nn + n] : 0);
+                    const double Fz = g2 + (F ? F[2*nn + n] : 0);
+                    U[3*n] = (mx[t] + 0.5*Fx)*invRho;
+                    U[3*n + 1] = (my[t] + 0.5*Fy)*invRho;
+                    U[3*n + 2] = (mz[t] + 0.5*Fz)*invRho;
+                }
+            };
             #pragma omp parallel for schedule(dynamic, 16)
             for (long r = 0; r < nRuns; ++r)
             {
-                // blocks of up to 16 nodes: direction by direction, each
-                // a contiguous vector load
-                constexpr long bs = 16;
+                // blocks of 8 nodes, then the rest one by one
                 const std::size_t end = runs_[std::size_t(r)].second;
-                for (std::size_t n0 = runs_[std::size_t(r)].first; n0 < end; n0 += bs)
-                {
-                    const long len = std::min(bs, long(end - n0));
-                    double rho[bs], mx[bs], my[bs], mz[bs];
-                    for (long t = 0; t < bs; ++t)
-                    {
-                        rho[t] = 1; mx[t] = 0; my[t] = 0; mz[t] = 0;
-                    }
-                    #pragma GCC unroll 19
-                    for (int q = 0; q < L::Q; ++q)
-                    {
-                        const T* sq = src[q] + n0;
-                        const double ex = L::cx[q], ey = L::cy[q], ez = L::cz[q];
-                        #pragma omp simd
-                        for (long t = 0; t < len; ++t)
-                        {
-                            const double d = double(sq[t]);
-                            rho[t] += d;
-                            mx[t] += ex*d;
-                            my[t] += ey*d;
-                            mz[t] += ez*d;
-                        }
-                    }
-                    for (long t = 0; t < len; ++t)
-                    {
-                        const std::size_t n = n0 + std::size_t(t);
-                        const double invRho = 1/rho[t];
-                        const double Fx = g0 + (F ? F[n] : 0);
-                        const double Fy = g1 + (F ? F[nn + n] : 0);
-                        const double Fz = g2 + (F ? F[2*nn + n] : 0);
-                        U[3*n] = (mx[t] + 0.5*Fx)*invRho;
-                        U[3*n + 1] = (my[t] + 0.5*Fy)*invRho;
-                        U[3*n + 2] = (mz[t] + 0.5*Fz)*invRho;
-                    }
-                }
+                std::size_t n0 = runs_[std::size_t(r)].first;
+                for (; n0 + 8 <= end; n0 += 8) nodes(n0, std::integral_constant<int, 8>());
+                for (; n0 < end; ++n0) nodes(n0, std::integral_constant<int, 1>());
             }
         }
     );
