@@ -130,6 +130,7 @@ membrane::Cell& ImmersedSystem::addCell
     fluid_.prepareStep();
     cells_.emplace_back(nextId_++, type, x0, v0);
     stencils_.emplace_back();
+    runsCover_ = false;
     const std::size_t c = cells_.size() - 1;
     try
     {
@@ -176,7 +177,27 @@ void ImmersedSystem::refreshForces()
 void ImmersedSystem::spreadForces()
 {
     lbm::Block& B = fluid_.lattice().blocks()[0];
-    B.clearForce();
+    if (spreadRunsValid_)
+    {
+        double* f = B.force().data();
+        const std::size_t nn = B.nNodes();
+        const long nRuns = long(spreadRuns_.size());
+        #pragma omp parallel for schedule(dynamic, 64)
+        for (long r = 0; r < nRuns; ++r)
+        {
+            const auto& run = spreadRuns_[std::size_t(r)];
+            for (int a = 0; a < 3; ++a)
+            {
+                std::fill(f + a*nn + run.first, f + a*nn + run.second, 0.0);
+            }
+        }
+    }
+    else
+    {
+        B.clearForce();
+    }
+    spreadRuns_ = runs_;
+    spreadRunsValid_ = runsCover_;
     const int nz = fluid_.lattice().n()[2];
 
     #pragma omp parallel
@@ -347,6 +368,8 @@ void ImmersedSystem::advance()
     // Streamed populations of the coming collision, read by interpolate
     fluid_.prepareStep();
     std::string error;
+    // (the stencils change from here until the runs are collected)
+    runsCover_ = false;
 
     // The node marks of the velocity cache, one set per thread
     {
@@ -407,6 +430,7 @@ void ImmersedSystem::advance()
     }
     if (contact_) computeContact();
     cacheNodeVelocities();
+    runsCover_ = true;
 
     #pragma omp parallel for schedule(dynamic)
     for (std::size_t c = 0; c < cells_.size(); ++c)

@@ -106,6 +106,19 @@ class ImmersedSystem
         //- Fill nodeVelocity_ for every node marked by updateStencils
         void cacheNodeVelocities();
 
+        //- True while runs_ hold the nodes of every stencil (from the last
+        //  advance until a cell is added)
+        bool runsCover_ = false;
+
+    // The per-node force density is nonzero only at the nodes of the
+    // stencils it was spread from: the next spread clears those, not the
+    // whole lattice (24 bytes per node and step)
+
+        //- The runs of the nodes given force by the last spreadForces
+        std::vector<std::pair<std::size_t, std::size_t>> spreadRuns_;
+        //- False until spreadRuns_ are known to hold them all
+        bool spreadRunsValid_ = false;
+
     void computeContact();
 
     //- The stencils of cell c's points; with marks, their fluid nodes

@@ -294,3 +294,69 @@ TEST(Coupling, nodeVelocityCacheMatchesInterpolation)
     omp_set_num_threads(1);
     #endif
 }
+
+
+TEST(Coupling, forceDensityOnlyAtTheStencilsOfItsStep)
+{
+    // Each spread clears only the nodes the previous spread gave force to
+    // (ImmersedSystem::spreadForces), not the whole lattice. A cell thrown
+    // through the fluid crosses several nodes; a second cell is added
+    // midway (its stencils are not yet in the runs of the last advance).
+    // After every spread the force density must be the reaction to this
+    // step's drag alone: zero at every node more than one node from every
+    // point (per axis), and summing to -sum F_d (to 1e-12 relative; a
+    // stale node left from an earlier step breaks both)
+    const membrane::TriMesh mesh = membrane::sphere(3, 200);
+    membrane::CellType type("sphere", mesh, 1.0, 0.05);
+    type.addForce("stretching", {{"ks", 0.01}});
+    type.addForce("volume", {{"kv", 0.01}});
+    lbm::Lattice lat({24, 16, 16}, {true, true, true});
+    auto solver = periodicBox(lat, 0.8);
+    coupling::ImmersedSystem sys(*solver);
+    sys.addCell(type, placed(mesh, Vec3(6, 8, 8)), Vec3(0.05, 0.01, 0));
+    const lbm::Block& B = lat.blocks()[0];
+    const std::size_t nn = B.nNodes();
+    for (int t = 0; t < 60; ++t)
+    {
+        if (t == 30) sys.addCell(type, placed(mesh, Vec3(17, 8, 8)), Vec3(0, -0.02, 0.01));
+        sys.spreadForces();
+        Vec3 sumF = Vec3::Zero(), sumDrag = Vec3::Zero();
+        for (const auto& cell : sys.cells())
+        {
+            for (const Vec3& d : cell.drag) sumDrag += d;
+        }
+        std::size_t far = 0;
+        const auto n = lat.n();
+        for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i)
+        {
+            const std::size_t idx = B.index(i, j, k);
+            const Vec3 F(B.force()[idx], B.force()[nn + idx], B.force()[2*nn + idx]);
+            if (F.isZero(0)) continue;
+            sumF += F;
+            bool near = false;
+            for (const auto& cell : sys.cells())
+            {
+                for (const Vec3& x : cell.x)
+                {
+                    bool within = true;
+                    const int c[3] = {i, j, k};
+                    for (int a = 0; a < 3; ++a)
+                    {
+                        // periodic distance along axis a
+                        double d = std::abs(x[a] - c[a]);
+                        d = std::min(d, n[a] - d);
+                        within = within && d < 1;
+                    }
+                    near = near || within;
+                }
+            }
+            if (!near) ++far;
+        }
+        EXPECT_EQ(far, 0u) << "step " << t;
+        EXPECT_LT((sumF + sumDrag).norm(), 1e-12*sumDrag.norm() + 1e-18) << "step " << t;
+        solver->step();
+        sys.advance();
+    }
+}
