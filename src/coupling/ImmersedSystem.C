@@ -198,6 +198,28 @@ void ImmersedSystem::spreadForces()
     }
     spreadRuns_ = runs_;
     spreadRunsValid_ = runsCover_;
+
+    // The rows that get force now, for the kernel (all of them while the
+    // runs do not cover the stencils)
+    {
+        std::vector<std::uint8_t>& rows = B.forceRows();
+        std::fill(rows.begin(), rows.end(), std::uint8_t(!runsCover_));
+        if (runsCover_)
+        {
+            const std::size_t ny = std::size_t(B.n()[1]);
+            for (const auto& run : runs_)
+            {
+                const auto a = B.coords(run.first), b = B.coords(run.second - 1);
+                for (int k = a[2]; k <= b[2]; ++k)
+                {
+                    for (int j = (k == a[2] ? a[1] : 0); j <= (k == b[2] ? b[1] : B.n()[1] - 1); ++j)
+                    {
+                        rows[std::size_t(k)*ny + std::size_t(j)] = 1;
+                    }
+                }
+            }
+        }
+    }
     const int nz = fluid_.lattice().n()[2];
 
     #pragma omp parallel

@@ -532,6 +532,7 @@ void streamCollideKernel
     const std::size_t nn = B.nNodes();
     const std::uint8_t* flag = B.flags().data();
     const double* Fn = B.hasForce() ? B.force().data() : nullptr;
+    const std::uint8_t* forced = B.hasForce() ? B.forceRows().data() : nullptr;
 
     std::ptrdiff_t off[Q];
     for (int q = 0; q < Q; ++q) off[q] = B.offset(q);
@@ -569,12 +570,14 @@ void streamCollideKernel
                     d[q] = dst + q*nn + row + off[q];
                 }
             }
-            const double* fx = Fn ? Fn + row : nullptr;
-            const double* fy = Fn ? Fn + nn + row : nullptr;
-            const double* fz = Fn ? Fn + 2*nn + row : nullptr;
+            // (the force of a row that holds none is not read)
+            const bool withForce = Fn && forced[std::size_t(k)*std::size_t(ny) + std::size_t(j)];
+            const double* fx = withForce ? Fn + row : nullptr;
+            const double* fy = withForce ? Fn + nn + row : nullptr;
+            const double* fz = withForce ? Fn + 2*nn + row : nullptr;
             if (aa == 0)
             {
-                if (Fn)
+                if (withForce)
                 {
                     streamCollideFullRow<Model, true, T>
                     (
@@ -591,7 +594,7 @@ void streamCollideKernel
                     );
                 }
             }
-            else if (Fn)
+            else if (withForce)
             {
                 streamCollideRowAA<Model, true, T>
                 (

@@ -103,6 +103,7 @@ void Block::enableForce()
     if (force_.empty())
     {
         force_.assign(3*nNodes_, 0.0);
+        forceRows_.assign(std::size_t(n_[1])*std::size_t(n_[2]), 1);
     }
 }
 

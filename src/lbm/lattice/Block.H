@@ -172,6 +172,11 @@ private:
     //- Per-node force (lattice units), SoA x,y,z; empty when unused
     std::vector<double> force_;
 
+    //- Per row (j, k) of the interior, at k n[1] + j: 1 if the row may
+    //  hold a nonzero per-node force, 0 if it holds none (the kernel then
+    //  reads no force there)
+    std::vector<std::uint8_t> forceRows_;
+
     static std::size_t paddedNodes(const std::size_t n, const std::size_t bytes);
 
     template<class T> T* copy(const int c);
@@ -327,8 +332,18 @@ public:
         std::vector<double>& force() { return force_; }
         const std::vector<double>& force() const { return force_; }
 
-        //- Allocate (zeroed) per-node force storage
+        //- Allocate (zeroed) per-node force storage, every row marked as
+        //  possibly forced
         void enableForce();
+
+        //- The rows that may hold a nonzero per-node force (1) and those
+        //  that hold none (0), at k n[1] + j: the kernel skips the force
+        //  of the latter (24 bytes per node and step). Every row is marked
+        //  by enableForce; a writer of the force that clears a row's mark
+        //  answers for it (ImmersedSystem keeps the marks to the rows it
+        //  spreads to)
+        std::vector<std::uint8_t>& forceRows() { return forceRows_; }
+        const std::vector<std::uint8_t>& forceRows() const { return forceRows_; }
 
         //- Zero the per-node force
         void clearForce();

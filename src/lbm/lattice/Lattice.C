@@ -215,18 +215,8 @@ void Lattice::exchangeHalos()
                 }
             }
         );
-        const std::size_t nd = D.nNodes();
-        const std::size_t ns = S.nNodes();
-        if (D.hasForce() && S.hasForce())
-        {
-            for (int a = 0; a < 3; ++a)
-            {
-                for (std::size_t p = 0; p < m; ++p)
-                {
-                    D.force()[a*nd + c.dst[p]] = S.force()[a*ns + c.src[p]];
-                }
-            }
-        }
+        // (the per-node force is not copied: the kernel, the boundaries
+        // and the coupling read it at interior nodes only)
     }
 }
 
