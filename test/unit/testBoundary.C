@@ -334,10 +334,13 @@ namespace
 // A developing channel with every boundary kind (velocity inlet, the
 // given pressure outlet, bounce-back walls), periodic in z (two nodes
 // deep), a body force and a per-node force: the velocity and density of
-// every node after `steps` steps
+// every node after `steps` steps. rows 0: the per-node force everywhere;
+// 1: only in the rows j = 1, 2, every row marked as forced; 2: the same,
+// only those rows marked (Block::forceRows); 3: everywhere, only those
+// rows marked
 std::vector<double> channelState
 (
-    Storage st, Scheme sc, const char* outlet, int steps
+    Storage st, Scheme sc, const char* outlet, int steps, int rows = 0
 )
 {
     const int nx = 20, ny = 7, nz = 2;
@@ -370,10 +373,15 @@ std::vector<double> channelState
     B.enableForce();
     for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
     {
-        B.force()[B.index(i, j, k)] = 1e-7*std::sin(0.3*i + j);
-        B.force()[B.nNodes() + B.index(i, j, k)] = 1e-7*std::cos(0.2*j + k);
+        const bool forced = rows == 0 || rows == 3 || j == 1 || j == 2;
+        if (rows >= 2) B.forceRows()[std::size_t(k*ny + j)] = j == 1 || j == 2;
+        if (!forced) continue;
+        for (int i = 0; i < nx; ++i)
+        {
+            B.force()[B.index(i, j, k)] = 1e-7*std::sin(0.3*i + j);
+            B.force()[B.nNodes() + B.index(i, j, k)] = 1e-7*std::cos(0.2*j + k);
+        }
     }
     for (int t = 0; t < steps; ++t) s.step();
     s.prepareStep();    // the streamed moments read the halo and ghosts
@@ -421,6 +429,36 @@ TEST(Boundary, AAPatternEqualsAB)
         EXPECT_GT(std::abs(ab[1]), 1e-4);   // the flow is going
     }
 }
+
+TEST(Boundary, ForceFreeRowsAsForcedWithZeroForce)
+{
+    // A row marked as holding no per-node force runs the kernel without
+    // it (body force only); with zero force there the result is the same
+    // to the last bit as running it with the force, in both schemes and
+    // storages. Marking a forced row as free changes the result (the
+    // marks are read).
+    for (const Storage st : {Storage::Double, Storage::Single})
+    for (const Scheme sc : {Scheme::AB, Scheme::AA})
+    {
+        const auto all = channelState(st, sc, "pressureNonEquilibrium", 301, 1);
+        const auto marked = channelState(st, sc, "pressureNonEquilibrium", 301, 2);
+        ASSERT_EQ(all.size(), marked.size());
+        double d = 0;
+        for (std::size_t m = 0; m < all.size(); ++m)
+        {
+            d = std::max(d, std::abs(all[m] - marked[m]));
+        }
+        EXPECT_EQ(d, 0.0);
+    }
+    {
+        const auto full = channelState(Storage::Double, Scheme::AA, "pressureNonEquilibrium", 301, 0);
+        const auto part = channelState(Storage::Double, Scheme::AA, "pressureNonEquilibrium", 301, 3);
+        double d = 0;
+        for (std::size_t m = 0; m < full.size(); ++m) d = std::max(d, std::abs(full[m] - part[m]));
+        EXPECT_GT(d, 0.0);
+    }
+}
+
 
 TEST(Boundary, SingleStorageFollowsDouble)
 {

@@ -305,7 +305,8 @@ TEST(Coupling, forceDensityOnlyAtTheStencilsOfItsStep)
     // After every spread the force density must be the reaction to this
     // step's drag alone: zero at every node more than one node from every
     // point (per axis), and summing to -sum F_d (to 1e-12 relative; a
-    // stale node left from an earlier step breaks both)
+    // stale node left from an earlier step breaks both); and every node
+    // with force in a row marked for the kernel (Block::forceRows)
     const membrane::TriMesh mesh = membrane::sphere(3, 200);
     membrane::CellType type("sphere", mesh, 1.0, 0.05);
     type.addForce("stretching", {{"ks", 0.01}});
@@ -325,7 +326,7 @@ TEST(Coupling, forceDensityOnlyAtTheStencilsOfItsStep)
         {
             for (const Vec3& d : cell.drag) sumDrag += d;
         }
-        std::size_t far = 0;
+        std::size_t far = 0, unmarked = 0;
         const auto n = lat.n();
         for (int k = 0; k < n[2]; ++k)
         for (int j = 0; j < n[1]; ++j)
@@ -335,6 +336,8 @@ TEST(Coupling, forceDensityOnlyAtTheStencilsOfItsStep)
             const Vec3 F(B.force()[idx], B.force()[nn + idx], B.force()[2*nn + idx]);
             if (F.isZero(0)) continue;
             sumF += F;
+            // the kernel reads the force of marked rows only
+            if (!B.forceRows()[std::size_t(k)*std::size_t(n[1]) + std::size_t(j)]) ++unmarked;
             bool near = false;
             for (const auto& cell : sys.cells())
             {
@@ -355,6 +358,7 @@ TEST(Coupling, forceDensityOnlyAtTheStencilsOfItsStep)
             if (!near) ++far;
         }
         EXPECT_EQ(far, 0u) << "step " << t;
+        EXPECT_EQ(unmarked, 0u) << "step " << t;
         EXPECT_LT((sumF + sumDrag).norm(), 1e-12*sumDrag.norm() + 1e-18) << "step " << t;
         solver->step();
         sys.advance();
