@@ -80,7 +80,8 @@ set_tests_properties(tutorialRestart PROPERTIES LABELS tutorial TIMEOUT 600
 
 # Flow past a micropost and past a row of three posts: rbcLbmFoam against
 # pimpleFoam on the same O-grid (velocity L2 difference <= 3% (micropost)
-# and <= 5% (row), pressure drop and the force on every post within 5%)
+# and <= 4% (row), pressure drop within 3%, the force on every post and on
+# the row within 5%: micropost/Allrun and compareForces)
 add_test(NAME tutorialMicropost
     COMMAND bash ${T}/runTutorial.sh ${TUT}/micropost ${W}/micropost)
 add_test(NAME tutorialPostRow

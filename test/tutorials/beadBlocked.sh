@@ -1,10 +1,13 @@
 #!/bin/bash
 # beadBlocked.sh <rbcConstriction dir> <work dir>: a stiff bead 6 um across
 # carried against the 4 um gap of the constriction case must stop in front
-# of it: its centre stays upstream of the gap entrance (x = 20 um; only
-# its front cap may enter the mouth, 0.76 um for a rigid sphere), it comes
-# to rest (below 2% of the 5 mm/s inlet velocity), its volume holds within
-# 1%, and no point enters a wall at any step
+# of it: its centre stays upstream of the gap entrance (x = 20 um) and its
+# leading edge less than its radius (3 um) into the slit (a rigid sphere's
+# front cap would reach 0.76 um into it; this bead, 500-5000 times as stiff
+# as a red cell but not rigid, is pressed 2 um in: measured centre
+# 18.96 um, leading edge 21.99 um), it comes to rest (below 2% of the
+# 5 mm/s inlet velocity), its volume holds within 1%, and no point enters
+# a wall at any step
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
 src=$1; work=$2
@@ -48,6 +51,7 @@ awk '!/^#/ { if (!n++) V0 = $10; last = $0; lx = $4 + 0.5*$12 } END {
     printf "bead: centroid x %.3f um, leading edge %.3f um, speed %.3g m/s, volume change %.3f%%\n",
         f[4]*1e6, lx*1e6, v, 100*(f[10]/V0 - 1)
     if (f[4] >= 20e-6) { print "the bead entered the gap"; exit 1 }
+    if (lx >= 23e-6) { print "the bead is squeezing into the gap"; exit 1 }
     if (v > 0.02*5e-3) { print "the bead is still moving"; exit 1 }
     d = f[10]/V0 - 1; if (d < 0) d = -d; if (d > 0.01) { print "volume not held"; exit 1 }
 }' "$stats"

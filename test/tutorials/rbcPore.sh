@@ -48,9 +48,10 @@ do
     st=$runs/RBC_$g/postProcessing/cells/0/cellStatistics.dat
     ds=$(awk '!/^#/ { if (S0 == "") S0 = $11; printf "%.6f\n", $11/S0 - 1 }' $st)
     last=$(echo "$ds" | tail -1)
-    read -r p99 top < <(echo "$ds" | sort -g \
+    # the percentiles of |S/S0 - 1|: growth and shrinkage alike
+    read -r p99 top < <(echo "$ds" | awk '{ print ($1 < 0 ? -$1 : $1) }' | sort -g \
         | awk '{ a[NR] = $1 } END { printf "%.4f %.4f\n", a[int(0.99*NR)], a[NR] }')
-    echo "pore $g um: surface change 99th percentile $p99, at the end $last, largest $top"
+    echo "pore $g um: |surface change| 99th percentile $p99, at the end $last, largest $top"
     awk -v p="$p99" -v l="$last" 'BEGIN { exit !(p < 0.03 && l < 0.02 && l > -0.02) }' \
         || { echo "the membrane's surface was not held at $g um"; exit 1; }
 done

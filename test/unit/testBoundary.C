@@ -203,7 +203,10 @@ TEST(Boundary, InletOutletMassBalance)
 {
     // Duct with velocity inlet (x = 0) and pressure outlet (x = L): in the
     // steady state the mass flux through every cross section equals the
-    // inlet's, to 1e-6 of it (the tolerance of the steady-state stop).
+    // inlet's, to 1e-6 of it. The run stops once the mid-section flux
+    // changes by less than 1e-9 of itself in 500 steps, far below that, and
+    // must get there within 40000 steps (a flow still developing would
+    // leave the sections' fluxes apart by more than the tolerance).
     const int nx = 24, ny = 8, nz = 8;
     Lattice lat({nx, ny, nz});
     LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.8}}));
@@ -243,16 +246,18 @@ TEST(Boundary, InletOutletMassBalance)
         return q;
     };
     double prev = 0;
-    for (int t = 0; t < 40000; ++t)
+    bool steady = false;
+    for (int t = 0; t < 40000 && !steady; ++t)
     {
         s.step();
         if (t % 500 == 0)
         {
             const double q = flux(nx/2);
-            if (std::abs(q - prev) < 1e-9*std::abs(q)) break;
+            steady = std::abs(q - prev) < 1e-9*std::abs(q);
             prev = q;
         }
     }
+    EXPECT_TRUE(steady) << "no steady state within 40000 steps";
     const double qIn = U*ny*nz;
     for (int i : {0, nx/2, nx - 1})
     {
@@ -320,6 +325,15 @@ TEST(Boundary, DevelopedOutflowIsUndisturbed)
         const double pLast = (rL - 1.0)/3.0;         // expected grad/2
         std::printf("%s: outlet profile deviation %.3e, last-node p %.4e vs %.4e\n",
                     outlet, maxDev, pLast, 0.5*grad);
+        // the flow arrived: mid-channel, the inlet's parabola (1.5 U at the
+        // centre line, y = 8.5 here), within 1% (20000 steps are some 12
+        // diffusion times across the channel, and TRT's magic 3/16 holds
+        // the parabola exactly)
+        {
+            const double y = ny/2 + 0.5;
+            s.moments(nx/2, ny/2, 0, rho, um);
+            EXPECT_NEAR(um[0], 1.5*U*4*y*(ny - y)/(ny*ny), 0.01*1.5*U) << outlet;
+        }
         if (std::string(outlet) == "pressureNonEquilibrium")
         {
             EXPECT_LT(maxDev, 1e-3);

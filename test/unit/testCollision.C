@@ -108,19 +108,36 @@ TEST(Collision, TRTWithSymmetricMagicIsBGK)
     for (int q = 0; q < 19; ++q) EXPECT_NEAR(f1[q], f2[q], 1e-15);
 }
 
-TEST(Collision, GuoForceMoments)
+namespace
 {
-    // The Guo source S_i = w_i[3(e-u) + 9(e.u)e].F: zeroth moment 0, first
-    // moment F, second moment u F + F u (Guo et al. 2002, Eq. 20)
+
+template<class Model>
+void checkForceMoments(const Model& m, const double omegaPlus, const double omegaMinus)
+{
+    // The force's share of the models' collision, Delta = collide(f, F) -
+    // collide(f, 0) at the same f, rho and u: the Guo source
+    // S = w[3(e - u) + 9(e.u)e].F relaxed as TRT relaxes, its even part by
+    // 1 - w+/2 and its odd part by 1 - w-/2 (BGK: both 1/tau). Moments
+    // (Guo et al. 2002, Eq. 20): zeroth 0, first (1 - w-/2) F, second
+    // (1 - w+/2)(u F + F u). Values of order 1e-3, rounding 1e-17: 1e-15.
+    // A model without the 9(e.u)e term misses the second moment by u F + F u
+    // (about 1e-3).
     const double u[3] = {0.05, -0.03, 0.02}, F[3] = {0.01, 0.02, -0.015};
+    const double zero[3] = {0, 0, 0};
+    const double rho = 1.02;
+    double f[19], g[19];
+    for (int q = 0; q < 19; ++q)
+    {
+        f[q] = g[q] = D3Q19::equilibrium(q, rho, u[0], u[1], u[2])
+                    + 1e-3*D3Q19::w[q]*((q*7) % 5 - 2);
+    }
+    m.collide(f, rho, u, F);
+    m.collide(g, rho, u, zero);
     double m0 = 0, m1[3] = {0, 0, 0}, m2[3][3] = {};
     const int* cc[3] = {D3Q19::cx, D3Q19::cy, D3Q19::cz};
     for (int q = 0; q < 19; ++q)
     {
-        const double eu = cc[0][q]*u[0] + cc[1][q]*u[1] + cc[2][q]*u[2];
-        const double eF = cc[0][q]*F[0] + cc[1][q]*F[1] + cc[2][q]*F[2];
-        const double uF = u[0]*F[0] + u[1]*F[1] + u[2]*F[2];
-        const double S = D3Q19::w[q]*(3.0*(eF - uF) + 9.0*eu*eF);
+        const double S = f[q] - g[q];
         m0 += S;
         for (int a = 0; a < 3; ++a)
         {
@@ -128,14 +145,38 @@ TEST(Collision, GuoForceMoments)
             for (int b = 0; b < 3; ++b) m2[a][b] += S*cc[a][q]*cc[b][q];
         }
     }
-    EXPECT_NEAR(m0, 0, 1e-16);
+    EXPECT_NEAR(m0, 0, 1e-15);
     for (int a = 0; a < 3; ++a)
     {
-        EXPECT_NEAR(m1[a], F[a], 1e-16);
+        EXPECT_NEAR(m1[a], (1 - 0.5*omegaMinus)*F[a], 1e-15);
         for (int b = 0; b < 3; ++b)
-            EXPECT_NEAR(m2[a][b], u[a]*F[b] + F[a]*u[b], 1e-16);
+        {
+            EXPECT_NEAR
+            (
+                m2[a][b], (1 - 0.5*omegaPlus)*(u[a]*F[b] + F[a]*u[b]), 1e-15
+            ) << "second moment " << a << b;
+        }
     }
 }
+
+}
+
+TEST(Collision, GuoForceMoments)
+{
+    for (double tau : {0.51, 0.8, 1.0, 2.5})
+    {
+        checkForceMoments(BGK({{"tau", tau}}), 1/tau, 1/tau);
+        for (double magic : {3.0/16.0, 0.25})
+        {
+            const TRT t({{"tau", tau}, {"magic", magic}});
+            // w- from the magic parameter (tau- - 1/2)(tau - 1/2) = magic
+            const double omegaMinus = 1/(0.5 + magic/(tau - 0.5));
+            EXPECT_NEAR(t.omegaMinus(), omegaMinus, 1e-15);
+            checkForceMoments(t, 1/tau, omegaMinus);
+        }
+    }
+}
+
 
 TEST(Collision, SelectionAndBadInput)
 {

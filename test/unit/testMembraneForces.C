@@ -176,7 +176,7 @@ TEST(MembraneForces, bendingIsTheAngleGradient)
     for (int i = 0; i < 4; ++i)
     {
         // central differences: error O(eps^2) ~ 1e-12, rounding 1e-10
-        EXPECT_LT((F[i] - expect[i]).norm(), 1e-7) << "point " << i;
+        EXPECT_LT((F[i] - expect[i]).norm(), 1e-9) << "point " << i;
     }
 }
 
@@ -236,8 +236,10 @@ TEST(MembraneForces, volumeRestoresCompressedCell)
 TEST(MembraneForces, stiffnessEstimate)
 {
     // A single term: stretching on a sphere, small strains: the largest
-    // eigenvalue of the edge-spring Laplacian is between the largest
-    // vertex stiffness sum (ks/L0 per edge) and twice it
+    // eigenvalue of the edge-spring Laplacian lies between a third of the
+    // largest vertex stiffness sum (ks/L0 per edge; the trace over 3 of that
+    // vertex's 3 x 3 diagonal block, a Rayleigh quotient) and twice it
+    // (Gershgorin)
     const TriMesh m = sphere(4, 300);
     CellType type("s", m, 1.0, 0.0);
     const double ks = 2.0;

@@ -66,7 +66,7 @@ void writeOBJFaces(const std::string& file, const Points& x,
 //     dV >= del_2/2 (int K^(1/4) dA)^2/n / V,  del_2 = 1/(2 sqrt 3),
 // K = k1 k2 the Gauss curvature; with k1 = a b/q^3, k2 = a/(b q),
 // q = sqrt(b^2 cos^2 t + a^2 sin^2 t), dA = 2 pi b sin(t) q dt.
-// For the sphere, 3 sqrt(3) pi/n (0.87 % at 624 nodes, the equilateral
+// For the sphere, sqrt(3) pi/n (0.87 % at 624 nodes, the equilateral
 // triangles of the hexagonal lattice; the 12 or more defects a closed
 // mesh needs add to it).
 static double inscribedVolumeBound(double a, double b, int n)
@@ -221,10 +221,11 @@ TEST(Meshes, EvansFungAnalytic)
     std::cout << std::setprecision(10) << "Evans-Fung R = 3.91: S = " << S
         << ", V = " << V << '\n';
 
-    // Published values for the 7.82 um cell: about 134.1 um^2, 94.1 um^3
-    // (the quoted figures have 4 digits, hence 0.5 %)
-    EXPECT_NEAR(S, 134.1, 0.005*134.1);
-    EXPECT_NEAR(V, 94.1, 0.005*94.1);
+    // Published values for the 7.82 um cell: 134.1 um^2, 94.1 um^3, quoted
+    // to one decimal: within half a unit of it, 0.05 (measured 134.082 and
+    // 94.065)
+    EXPECT_NEAR(S, 134.1, 0.05);
+    EXPECT_NEAR(V, 94.1, 0.05);
 
     // The volume in closed form, 2 pi R^3 (c0/3 + 2 c1/15 + 8 c2/105)
     // (u = cos theta turns the integral into a polynomial one): rounding
