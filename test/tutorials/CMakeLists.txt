@@ -37,6 +37,14 @@ add_test(NAME tutorialChannelVoxelised
 set_tests_properties(tutorialChannelVoxelised PROPERTIES LABELS tutorial TIMEOUT 300
     ENVIRONMENT "${RBC_TEST_ENV}")
 
+# The open-boundary types that read phi (inletOutlet,
+# pressureInletOutletVelocity, totalPressure) at the channel's outlet: the
+# reference run's interior U and p, evaluated outlet values
+add_test(NAME tutorialChannelOpenPatches
+    COMMAND bash ${T}/openPatches.sh ${TUT}/channel ${W}/openPatches)
+set_tests_properties(tutorialChannelOpenPatches PROPERTIES LABELS tutorial TIMEOUT 300
+    ENVIRONMENT "${RBC_TEST_ENV}")
+
 # Immersed cells, Sect. 4.1 of the paper: the sphere run and the m_ib
 # calibration (rbcDragCalibrate -check: one convex minimum per shape,
 # residual <= 5%, m_ib linear in volume with R^2 >= 0.98), and the

@@ -2,6 +2,8 @@
 #include "Time.H"
 #include "CollisionModel.H"
 #include "BoundaryCondition.H"
+#include "fvcFlux.H"
+#include "totalPressureFvPatchScalarField.H"
 
 #include <cmath>
 #include <stdexcept>
@@ -78,9 +80,14 @@ void Foam::lbmFluid::setBoundaries()
             }
             else if (pk.latticeType == "pressureNonEquilibrium")
             {
+                // totalPressure: its p0 (the lattice holds a static
+                // pressure; the dynamic pressure |U|^2/2 is left out)
+                const scalar pb = isA<totalPressureFvPatchScalarField>(pp)
+                  ? refCast<const totalPressureFvPatchScalarField>(pp).p0()[facei]
+                  : pp[facei];
                 bc.setGhostValue
                 (
-                    lmesh_.nodeIndex(g), {units_.pToRho(pp[facei]), 0, 0}
+                    lmesh_.nodeIndex(g), {units_.pToRho(pb), 0, 0}
                 );
             }
         }
@@ -91,6 +98,12 @@ void Foam::lbmFluid::setBoundaries()
         Info<< "    patch " << pbm[patchi].name() << ": " << pk.kind
             << " (U " << Up.type() << ", p " << pp.type() << ") -> "
             << pk.latticeType << nl;
+        if (isA<totalPressureFvPatchScalarField>(pp))
+        {
+            Info<< "        p0 held as the static pressure on the lattice"
+                << " (the dynamic pressure |U|^2/2 is left out, small at"
+                << " low Reynolds number)" << nl;
+        }
     }
 
     lat.finaliseGeometry();
@@ -297,6 +310,18 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
             IOobject::AUTO_WRITE
         ),
         mesh
+    ),
+    phi_
+    (
+        IOobject
+        (
+            "phi",
+            runTime.timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        fvc::flux(U_)
     ),
     lmesh_(mesh, lbmProperties_),
     units_(lmesh_.dx(), runTime.deltaTValue()),
@@ -551,6 +576,8 @@ void Foam::lbmFluid::updateFields()
         U[celli] = units_.uToSI(u);
         p[celli] = units_.rhoToP(rho);
     }
+    // (the flux first: inletOutlet and its kind decide by its sign)
+    phi_ = fvc::flux(U_);
     U_.correctBoundaryConditions();
     p_.correctBoundaryConditions();
     lastWritten_ = runTime_.timeName();

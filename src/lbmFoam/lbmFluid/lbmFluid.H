@@ -66,6 +66,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "volFields.H"
+#include "surfaceFields.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "latticeMesh.H"
@@ -98,6 +99,11 @@ class lbmFluid
 
     volVectorField U_;
     volScalarField p_;
+
+    //- Volumetric face flux of U (m3/s), kept with the written U for the
+    //  open-boundary conditions that read it (inletOutlet,
+    //  pressureInletOutletVelocity, totalPressure); not written
+    surfaceScalarField phi_;
 
     latticeMesh lmesh_;
     lbmUnits units_;
