@@ -32,6 +32,8 @@ Description
 #include "lbmFluid.H"
 #include "lbmCells.H"
 
+#include <cstdlib>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -46,54 +48,77 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
-    #include "createTime.H"
-    #include "createMesh.H"
 
-    lbmFluid fluid(mesh, runTime);
-    lbmCells cells(fluid, runTime);
-
-    cells.write();
-
-    Info<< "\nStarting time loop\n" << endl;
-
-    while (runTime.loop())
+    // From here a fatal error ends the run with its message and exit status
+    // 1, also one that OpenFOAM raises with abort (a stack trace and
+    // SIGABRT: an entry with the wrong dimensions, a constraint condition
+    // on a patch of another type)
+    FatalError.throwExceptions();
+    FatalIOError.throwExceptions();
+    try
     {
-        cells.spreadForces();
-        fluid.evolve();
-        cells.advance();
+        lbmFluid::checkControlDict(args.path());
+        #include "createTime.H"
+        #include "createMesh.H"
 
-        if (runTime.writeTime())
+        lbmFluid fluid(mesh, runTime);
+        lbmCells cells(fluid, runTime);
+
+        cells.write();
+
+        Info<< "\nStarting time loop\n" << endl;
+
+        while (runTime.loop())
         {
-            fluid.updateFields();
-            cells.write();
+            cells.spreadForces();
+            fluid.evolve();
+            cells.advance();
+
+            if (runTime.writeTime())
+            {
+                fluid.updateFields();
+                cells.write();
+            }
+
+            runTime.write();
+
+            fluid.report();
+
+            if (cells.stopRequested())
+            {
+                // the passage is decided: keep this state and end the run
+                fluid.updateFields();
+                cells.write();
+                runTime.writeAndEnd();
+                Info<< "Run ended at time " << runTime.timeName()
+                    << " (passage decided), state written" << nl << endl;
+                break;
+            }
         }
 
-        runTime.write();
+        cells.finish();
+        fluid.report(true);
 
-        fluid.report();
+        Info<< "Mean speed " << fluid.MLUPS() << " MLUPS over "
+            << fluid.lattice().lattice().nFluid() << " fluid nodes" << nl
+            << "ExecutionTime = " << runTime.elapsedCpuTime() << " s"
+            << "  ClockTime = " << runTime.elapsedClockTime() << " s"
+            << nl << endl;
 
-        if (cells.stopRequested())
-        {
-            // the passage is decided: keep this state and end the run
-            fluid.updateFields();
-            cells.write();
-            runTime.writeAndEnd();
-            Info<< "Run ended at time " << runTime.timeName()
-                << " (passage decided), state written" << nl << endl;
-            break;
-        }
+        Info<< "End\n" << endl;
     }
-
-    cells.finish();
-    fluid.report(true);
-
-    Info<< "Mean speed " << fluid.MLUPS() << " MLUPS over "
-        << fluid.lattice().lattice().nFluid() << " fluid nodes" << nl
-        << "ExecutionTime = " << runTime.elapsedCpuTime() << " s"
-        << "  ClockTime = " << runTime.elapsedClockTime() << " s"
-        << nl << endl;
-
-    Info<< "End\n" << endl;
+    // (exit, as FatalError's own exit does: the argList's destructor would
+    // end the process with status 0)
+    catch (const Foam::IOerror& e)
+    {
+        Perr<< nl << e << nl << "\nFOAM exiting\n" << endl;
+        std::exit(1);
+    }
+    catch (const Foam::error& e)
+    {
+        Perr<< nl << e << nl << "\nFOAM exiting\n" << endl;
+        std::exit(1);
+    }
 
     return 0;
 }

@@ -18,7 +18,9 @@ set_tests_properties(tutorialChannel PROPERTIES LABELS tutorial TIMEOUT 900
 
 # Bad input: each must stop with a clear fatal error (message checked)
 foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
-        missingEntry unknownCollision unknownStorage unknownScheme diverging)
+        missingEntry unknownCollision unknownStorage unknownScheme diverging
+        negativeDensity latticeVelocityLimit velocityDimensions
+        pressureInPascal writeIntervalZero viscosityDimensions)
     add_test(NAME badInput_${kind}
         COMMAND bash ${T}/badInput.sh ${kind} ${TUT}/channel ${W}/bad_${kind})
     set_tests_properties(badInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300
@@ -57,7 +59,7 @@ set_tests_properties(tutorialSphereDrag PROPERTIES LABELS tutorial TIMEOUT 1200
 foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
         unknownForce unstableModuli badUnits overlap unstableContact
         nucleusOutside nucleusHostMissing nucleusWithoutContact nucleusReinsert
-        passageUnknownCell)
+        passageUnknownCell cellTooFast)
     add_test(NAME badCellInput_${kind}
         COMMAND bash ${T}/badCellInput.sh ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
     set_tests_properties(badCellInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300

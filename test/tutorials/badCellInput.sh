@@ -34,6 +34,10 @@ unknownCellType)
     set_entry constant/cellProperties cells/sphere/type erythrocyte
     expect="cell type erythrocyte not found"
     ;;
+cellTooFast)      # 100 m/s: 5 lattice spacings per step
+    set_entry constant/cellProperties cells/sphere/velocity "(100 0 0)"
+    expect="lattice spacings per step, above maxLatticeVelocity 0.1"
+    ;;
 cellOutside)      # centroid 2 um from a wall: the sphere (r = 4 um) cuts it
     set_entry constant/cellProperties cells/sphere/position "(20e-6 2e-6 12.5e-6)"
     expect="points outside the fluid"

@@ -53,6 +53,34 @@ diverging)        # tau = 0.5015 at lattice velocity 0.09 (Re about 2900 on
     set_entry system/controlDict endTime 1e-6
     expect="diverged at time"
     ;;
+negativeDensity)  # rho < 0 flipped the sign of the wall force silently
+    set_entry constant/lbmProperties rho "[1 -3 0 0 0 0 0] -1025"
+    expect="rho = -1025 kg/m3 must be > 0"
+    ;;
+latticeVelocityLimit)
+    set_entry constant/lbmProperties maxLatticeVelocity -1
+    expect="maxLatticeVelocity -1 must be in \\(0, 0.3\\]"
+    ;;
+velocityDimensions)
+    set_entry 0/U dimensions "[0 1 0 0 0 0 0]"
+    expect="dimensions \\[0 1 0 0 0 0 0\\] must be those of a velocity"
+    ;;
+pressureInPascal)  # p is kinematic (m2/s2), as for pimpleFoam
+    set_entry 0/p dimensions "[1 -1 -2 0 0 0 0]"
+    expect="must be those of the kinematic pressure p/rho"
+    ;;
+writeIntervalZero) # OpenFOAM's Time divides by it (SIGFPE before; blockMesh
+                   # still does, so the mesh is made first)
+    blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
+    meshed=1
+    set_entry system/controlDict writeControl runTime
+    set_entry system/controlDict writeInterval 0
+    expect="writeInterval 0 must be > 0"
+    ;;
+viscosityDimensions)  # OpenFOAM aborts on it (a stack trace before)
+    set_entry constant/transportProperties nu "[0 1 -1 0 0 0 0] 1e-6"
+    expect="dimensions \\[0 1 -1 0 0 0 0\\] provided do not match the expected dimensions \\[0 2 -1 0 0 0 0\\]"
+    ;;
 narrowGap)        # micropost case: two posts 0.4 um apart (0.2 um at the
                   # side walls) on a 0.5 um lattice
     ./makeMesh -posts 2 -pitch 10.4 -radius 5 -cells 8 > /dev/null || exit 1

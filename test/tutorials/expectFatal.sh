@@ -1,12 +1,13 @@
 # expectFatal.sh, sourced by the bad-input tests:
 #   expect_fatal <test name> <kind> <message regex>
-# meshes the case in the current directory, runs rbcLbmFoam and checks that
-# it stopped with a fatal error (non-zero status, not a timeout or a
-# signal) whose log matches the message
+# meshes the case in the current directory (unless meshed is set), runs
+# rbcLbmFoam and checks that it stopped with a fatal error (non-zero
+# status, not a timeout or a signal) whose log matches the message
 expect_fatal()
 {
     local name=$1 kind=$2 expect=$3
-    blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
+    [ -n "${meshed:-}" ] \
+        || blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
     timeout 120 rbcLbmFoam > log.rbcLbmFoam 2>&1
     status=$?
     tail -25 log.rbcLbmFoam

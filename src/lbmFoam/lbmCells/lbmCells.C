@@ -313,6 +313,17 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
     }
     checkOverlap(x, where, host);
     const vector vl = velocity/velocityToSI();
+    if (mag(vl) > fluid_.maxLatticeVelocity())
+    {
+        FatalErrorInFunction
+            << where << ": the cell's velocity " << velocity << " m/s is "
+            << mag(vl) << " lattice spacings per step, above"
+            << " maxLatticeVelocity " << fluid_.maxLatticeVelocity()
+            << " (constant/lbmProperties)." << nl
+            << "    Allowed: |velocity| <= "
+            << fluid_.maxLatticeVelocity()*velocityToSI() << " m/s with"
+            << " this deltaT and lattice spacing." << exit(FatalError);
+    }
     mb::Cell& cell = system_->addCell(t, x, mb::Vec3(vl.x(), vl.y(), vl.z()));
     if (host >= 0) hostOf_[cell.id] = host;
     placements_[cell.id] = placement{typeName, position, rotationDeg, velocity};

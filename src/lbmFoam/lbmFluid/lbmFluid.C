@@ -3,12 +3,53 @@
 #include "CollisionModel.H"
 #include "BoundaryCondition.H"
 #include "fvcFlux.H"
+#include "IFstream.H"
 #include "totalPressureFvPatchScalarField.H"
 
 #include <cmath>
 #include <stdexcept>
 
 // * * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * //
+
+namespace
+{
+
+//- What to change after a divergence, by tau
+const char* divergenceAdvice(const double tau)
+{
+    if (tau < 0.55)
+    {
+        return "tau is close to 0.5; a larger deltaT or a coarser mesh raises"
+            " it (and the lattice velocity with it).";
+    }
+    if (tau > 2)
+    {
+        return "tau is large; a smaller deltaT lowers it, and the lattice"
+            " velocity with it.";
+    }
+    return "lower the lattice velocity: a smaller deltaT, or a weaker"
+        " drive or inflow.";
+}
+
+}
+
+
+void Foam::lbmFluid::checkControlDict(const fileName& caseDir)
+{
+    const fileName f = caseDir/"system"/"controlDict";
+    IFstream is(f);
+    if (!is.good()) return;     // Time names the missing file itself
+    const dictionary d(is);
+    scalar w = 0;
+    if (d.readIfPresent("writeInterval", w) && !(w > 0))
+    {
+        FatalIOErrorInFunction(d)
+            << "writeInterval " << w << " must be > 0 (in "
+            << d.getOrDefault<word>("writeControl", "timeStep")
+            << " units)" << exit(FatalIOError);
+    }
+}
+
 
 void Foam::lbmFluid::checkRelaxation() const
 {
@@ -17,6 +58,12 @@ void Foam::lbmFluid::checkRelaxation() const
     const scalar dx = units_.dx();
     const dictionary& controlDict = runTime_.controlDict();
 
+    if (!(dt > 0))
+    {
+        FatalIOErrorInFunction(controlDict)
+            << "deltaT = " << dt << " s must be > 0 (the lattice time step)"
+            << exit(FatalIOError);
+    }
     const scalar minTau =
         lbmProperties_.getOrDefault<scalar>("minTau", 0.501);
     if (!(tau >= minTau) || !std::isfinite(tau))
@@ -39,6 +86,13 @@ void Foam::lbmFluid::checkRelaxation() const
             << "tau = " << tau << " is close to 0.5: the run may be unstable."
             << " deltaT >= " << units_.dtForTau(0.55, nu_.value())
             << " s gives tau >= 0.55." << endl;
+    }
+    if (tau > 2)
+    {
+        WarningInFunction
+            << "tau = " << tau << " is large: the lattice loses accuracy and"
+            << " the run may be unstable. deltaT = "
+            << units_.dtForTau(1.0, nu_.value()) << " s gives tau = 1." << endl;
     }
 }
 
@@ -238,6 +292,8 @@ void Foam::lbmFluid::checkVelocity() const
         }
     }
     const scalar uLb = uMax*units_.dt()/units_.dx();
+    const scalar minTau =
+        lbmProperties_.getOrDefault<scalar>("minTau", 0.501);
     if (uLb > maxLatticeVelocity_)
     {
         FatalIOErrorInField(U_)
@@ -247,8 +303,9 @@ void Foam::lbmFluid::checkVelocity() const
             << uLb/std::sqrt(1.0/3.0) << ")." << nl
             << "    Allowed: deltaT < "
             << maxLatticeVelocity_*units_.dx()/uMax
-            << " s in system/controlDict (with tau > 0.5: deltaT > "
-            << units_.dtForTau(0.5, nu_.value()) << " s), or a finer mesh."
+            << " s in system/controlDict (with tau >= minTau = " << minTau
+            << ": deltaT >= " << units_.dtForTau(minTau, nu_.value())
+            << " s), or a finer mesh."
             << exit(FatalIOError);
     }
     Info<< "    max |U| " << uMax << " m/s, lattice velocity " << uLb
@@ -342,6 +399,34 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
         FatalIOErrorInFunction(transportProperties_)
             << "nu = " << nu_.value() << " m2/s must be > 0"
             << exit(FatalIOError);
+    }
+    if (!(rho_.value() > 0))
+    {
+        FatalIOErrorInFunction(lbmProperties_)
+            << "rho = " << rho_.value() << " kg/m3 must be > 0 (the fluid's"
+            << " density: forces and cell masses scale with it)"
+            << exit(FatalIOError);
+    }
+    if (!(maxLatticeVelocity_ > 0 && maxLatticeVelocity_ <= 0.3))
+    {
+        FatalIOErrorInFunction(lbmProperties_)
+            << "maxLatticeVelocity " << maxLatticeVelocity_ << " must be in"
+            << " (0, 0.3] (|u| deltaT/dx; the lattice Mach number is"
+            << " sqrt(3) times it, and the scheme fails as it nears 1)"
+            << exit(FatalIOError);
+    }
+    if (U_.dimensions() != dimVelocity)
+    {
+        FatalIOErrorInField(U_)
+            << "dimensions " << U_.dimensions() << " must be those of a"
+            << " velocity, " << dimVelocity << " (m/s)" << exit(FatalIOError);
+    }
+    if (p_.dimensions() != dimPressure/dimDensity)
+    {
+        FatalIOErrorInField(p_)
+            << "dimensions " << p_.dimensions() << " must be those of the"
+            << " kinematic pressure p/rho, " << dimPressure/dimDensity
+            << " (m2/s2), as pimpleFoam reads it" << exit(FatalIOError);
     }
     if (checkInterval_ < 1)
     {
@@ -460,8 +545,10 @@ void Foam::lbmFluid::checkHealth() const
             << "    at lattice node " << g << ", position "
             << lmesh_.nodePosition(g) << " m." << nl
             << "    The last written time, " << lastWritten_
-            << ", is kept. Lower the velocity (lattice velocity now up to "
-            << h.uMax << ") or deltaT, or raise tau." << exit(FatalError);
+            << ", is kept. Lattice velocity now up to " << h.uMax
+            << " (maxLatticeVelocity " << maxLatticeVelocity_ << "), tau "
+            << units_.tau(nu_.value()) << ": "
+            << divergenceAdvice(units_.tau(nu_.value())) << exit(FatalError);
     }
 }
 

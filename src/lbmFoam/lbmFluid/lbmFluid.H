@@ -158,7 +158,14 @@ public:
 
     lbmFluid(const fvMesh& mesh, const Time& runTime);
 
+    //- Fatal unless the case's system/controlDict has a writeInterval > 0
+    //  (before the Time is made: OpenFOAM's Time divides by it)
+    static void checkControlDict(const fileName& caseDir);
+
     const lbmUnits& units() const { return units_; }
+
+    //- The largest lattice velocity |u| deltaT/dx allowed
+    scalar maxLatticeVelocity() const { return maxLatticeVelocity_; }
 
     //- Fluid density (kg/m3)
     scalar rho() const { return rho_.value(); }
