@@ -737,10 +737,21 @@ void Foam::lbmCells::advance()
     }
     catch (const rbc::coupling::CouplingError& e)
     {
+        OStringStream names;
+        for (const auto& kv : nameOf_)
+        {
+            names << ' ' << kv.first << " = " << kv.second.c_str();
+        }
         FatalErrorInFunction
             << "at time " << runTime_.timeName() << ": " << e.what() << nl
-            << "    A point with a non-finite position means the cell"
-            << " diverged (moduli too stiff for deltaT?)."
+            << "    (cells by id:" << names.str().c_str() << ")" << nl
+            << "    The last written time, " << fluid_.lastWritten()
+            << ", is kept." << nl
+            << "    A point far outside or with a non-finite position:"
+            << " the membrane diverged (moduli too stiff for its mass and"
+            << " deltaT), or a force or the flow carried it out of the"
+            << " domain (a cell leaving through the outlet needs the"
+            << " outlet entry of constant/cellProperties)."
             << exit(FatalError);
     }
     ++steps_;

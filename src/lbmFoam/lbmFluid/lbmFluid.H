@@ -164,6 +164,9 @@ public:
 
     const lbmUnits& units() const { return units_; }
 
+    //- The time last written (the one a stopped run keeps)
+    const word& lastWritten() const { return lastWritten_; }
+
     //- The largest lattice velocity |u| deltaT/dx allowed
     scalar maxLatticeVelocity() const { return maxLatticeVelocity_; }
 
