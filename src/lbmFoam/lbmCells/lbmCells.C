@@ -1,4 +1,6 @@
 #include "lbmCells.H"
+
+#include <set>
 #include "OSspecific.H"
 
 #include <cmath>
@@ -613,6 +615,35 @@ void Foam::lbmCells::readContact(const dictionary& cd)
         }
         walls_.reset(new cp::WallDistance(fluid_.lattice().lattice(), max(range, maxCut + 1)));
         contact_.setWalls(*walls_);
+        // a misnamed type repels nothing, and the cells it was meant for
+        // feel no walls
+        // (a nucleus stays inside its host and needs no walls)
+        std::set<std::string> used, free;
+        for (const mb::Cell& c : system_->cells())
+        {
+            used.insert(c.type->name());
+            if (!hostOf_.count(c.id)) free.insert(c.type->name());
+        }
+        for (const entry& e : cd.subDict("walls"))
+        {
+            if (!used.count(e.keyword()))
+            {
+                // (a note: a study's shared dictionary may list types
+                // that one run does not use)
+                Info<< "Contact: walls/" << e.keyword() << ": no cell of"
+                    << " type " << e.keyword() << " in this case" << nl;
+            }
+        }
+        for (const std::string& t : free)
+        {
+            if (!cd.subDict("walls").found(word(t)))
+            {
+                WarningInFunction
+                    << cd.subDict("walls").name() << ": no entry for cell"
+                    << " type " << t.c_str() << ", whose cells get no wall"
+                    << " repulsion." << endl;
+            }
+        }
     }
     if (cd.found("cells"))
     {
