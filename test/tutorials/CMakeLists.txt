@@ -59,7 +59,8 @@ set_tests_properties(tutorialSphereDrag PROPERTIES LABELS tutorial TIMEOUT 1200
 foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
         unknownForce unstableModuli badUnits overlap unstableContact
         nucleusOutside nucleusHostMissing nucleusWithoutContact nucleusReinsert
-        passageUnknownCell cellTooFast)
+        passageUnknownCell cellTooFast outsidePeriodic emptyCellType
+        emptyCellProperties)
     add_test(NAME badCellInput_${kind}
         COMMAND bash ${T}/badCellInput.sh ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
     set_tests_properties(badCellInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300

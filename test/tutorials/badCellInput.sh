@@ -38,6 +38,19 @@ cellTooFast)      # 100 m/s: 5 lattice spacings per step
     set_entry constant/cellProperties cells/sphere/velocity "(100 0 0)"
     expect="lattice spacings per step, above maxLatticeVelocity 0.1"
     ;;
+outsidePeriodic)  # x = 200 um in the 40 um long periodic box (um taken
+                  # for m would wrap into a valid position)
+    set_entry constant/cellProperties cells/sphere/position "(200e-6 12.5e-6 12.5e-6)"
+    expect="position \\(0.0002 1.25e-05 1.25e-05\\) m lies outside the domain along x: allowed 0 to 4e-05 m"
+    ;;
+emptyCellType)    # the file is there but empty
+    : > $type
+    expect="ellipsoid\" is there but not an OpenFOAM dictionary"
+    ;;
+emptyCellProperties)  # not a run without cells
+    : > constant/cellProperties
+    expect="cellProperties\" is there but not an OpenFOAM dictionary"
+    ;;
 cellOutside)      # centroid 2 um from a wall: the sphere (r = 4 um) cuts it
     set_entry constant/cellProperties cells/sphere/position "(20e-6 2e-6 12.5e-6)"
     expect="points outside the fluid"

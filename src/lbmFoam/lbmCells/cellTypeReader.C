@@ -54,6 +54,13 @@ Foam::IOdictionary Foam::readCellTypeDict(const Time& runTime, const word& name)
         io.readOpt() = IOobject::NO_READ;
         return IOdictionary(io, d);
     }
+    if (isFile(io.objectPath()))
+    {
+        FatalErrorInFunction
+            << "cell type " << name << ": " << io.objectPath() << " is there"
+            << " but not an OpenFOAM dictionary (empty, or without its"
+            << " FoamFile header)" << exit(FatalError);
+    }
     fileNameList ready;
     if (!lib.empty()) ready = readDir(lib, fileName::FILE);
     FatalErrorInFunction

@@ -55,6 +55,14 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
         }
         readCells(IOdictionary(io));
     }
+    else if (readCase && isFile(io.objectPath()))
+    {
+        // an empty file, or one without its header, is not "no cells"
+        FatalErrorInFunction
+            << io.objectPath() << " is there but not an OpenFOAM dictionary"
+            << " (empty, or without its FoamFile header); remove it for a"
+            << " run without cells" << exit(FatalError);
+    }
 }
 
 
@@ -290,6 +298,24 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
 )
 {
     const mb::CellType& t = type(typeName);
+    {
+        // the centroid inside the domain (a periodic axis would wrap a
+        // position given in the wrong units into a valid one)
+        const latticeMesh& lm = fluid_.lattice();
+        for (direction a = 0; a < 3; ++a)
+        {
+            const scalar lo = lm.origin()[a] - 0.5*lm.dx();
+            const scalar hi = lo + lm.n()[a]*lm.dx();
+            if (!(position[a] >= lo && position[a] <= hi))
+            {
+                FatalErrorInFunction
+                    << where << ": position " << position << " m lies outside"
+                    << " the domain along " << vector::componentNames[a]
+                    << ": allowed " << lo << " to " << hi << " m."
+                    << exit(FatalError);
+            }
+        }
+    }
     const vector r = rotationDeg*M_PI/180;
     const Eigen::Matrix3d R =
         (

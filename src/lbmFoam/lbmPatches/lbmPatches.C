@@ -38,8 +38,9 @@ Foam::lbmPatchKind Foam::classifyPatch
             FatalIOErrorInField(p)
                 << "boundaryField/" << name << ": patch '" << name << "': U is '" << Ut << "', so p must"
                 << " be one of " << pFreeTypes << ", not '" << pt << "'."
-                << nl << "    (A pressure-driven inlet is not supported;"
-                << " give the inlet velocity, or the outlet pressure.)"
+                << nl << "    (A wall or a velocity inlet leaves p free; a"
+                << " pressure-driven inlet or outlet fixes p with an open U"
+                << " condition: one of " << UopenTypes << ".)"
                 << exit(FatalIOError);
         }
         if (Ut == "noSlip")
