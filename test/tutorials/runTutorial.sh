@@ -11,6 +11,7 @@ last=$(foamListTimes -latestTime 2>/dev/null | tail -1)
     || { echo "no U and p in the latest time '$last'"; exit 1; }
 foamToVTK -latestTime > log.foamToVTK 2>&1 \
     || { tail -20 log.foamToVTK; exit 1; }
-ls VTK/*.vtk VTK/*/*.vtk > /dev/null 2>&1 \
-    || { echo "foamToVTK wrote no VTK file"; ls -R VTK | head; exit 1; }
+# (v1912 writes the cells as VTK/<case>_<step>/internal.vtu, XML)
+[ -n "$(find VTK -name 'internal.vtu' -size +0 2>/dev/null | head -1)" ] \
+    || { echo "foamToVTK wrote no internal.vtu"; ls -R VTK | head; exit 1; }
 echo "runTutorial: $src passed; latest time $last converted by foamToVTK"
