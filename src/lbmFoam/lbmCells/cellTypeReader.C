@@ -226,6 +226,21 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
             << " (lattice)" << nl;
     }
 
+    // Immersed-boundary points further apart than about a lattice spacing
+    // let the fluid through the membrane between them
+    {
+        const scalar edge = q.edgeMean*cu.length/units.dx();
+        if (edge > 2)
+        {
+            WarningInFunction
+                << "cell type " << name << ": the mean edge of its mesh, "
+                << q.edgeMean*cu.length << " m, is " << edge << " lattice"
+                << " spacings: fluid passes between its points. Give the mesh"
+                << " more nodes (or a smaller surfacePerNode) for edges of"
+                << " about one spacing, " << units.dx() << " m." << endl;
+        }
+    }
+
     const dictionary& fd = dict.subDict("forces");
     for (const entry& e : fd)
     {
