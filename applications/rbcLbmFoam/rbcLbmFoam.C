@@ -33,6 +33,9 @@ Description
 #include "lbmCells.H"
 
 #include <cstdlib>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -44,6 +47,11 @@ int main(int argc, char *argv[])
         " Reads the case as pimpleFoam does (mesh, 0/U, 0/p,"
         " transportProperties) plus constant/lbmProperties, and immersed"
         " cells from constant/cellProperties and constant/cellTypes/."
+    );
+    argList::addNote
+    (
+        "Shared-memory parallel (OpenMP): the threads are OMP_NUM_THREADS"
+        " (default: one per core); no decomposePar or -parallel."
     );
     argList::noParallel();
 
@@ -58,6 +66,10 @@ int main(int argc, char *argv[])
     try
     {
         lbmFluid::checkControlDict(args.path());
+        #ifdef _OPENMP
+        Info<< "Threads : " << omp_get_max_threads()
+            << " (OpenMP, OMP_NUM_THREADS)" << nl;
+        #endif
         #include "createTime.H"
         #include "createMesh.H"
 

@@ -47,6 +47,12 @@ add_test(NAME tutorialChannelOpenPatches
 set_tests_properties(tutorialChannelOpenPatches PROPERTIES LABELS tutorial TIMEOUT 300
     ENVIRONMENT "${RBC_TEST_ENV}")
 
+# rbcGapStudy on bad input: a fatal error, no traceback, no runs
+add_test(NAME gapStudyBadInput
+    COMMAND bash ${T}/gapStudyBadInput.sh ${TUT} ${W}/gapStudyBadInput)
+set_tests_properties(gapStudyBadInput PROPERTIES LABELS badInput TIMEOUT 120
+    ENVIRONMENT "${RBC_TEST_ENV}")
+
 # Immersed cells, Sect. 4.1 of the paper: the sphere run and the m_ib
 # calibration (rbcDragCalibrate -check: one convex minimum per shape,
 # residual <= 5%, m_ib linear in volume with R^2 >= 0.98), and the

@@ -88,8 +88,8 @@ int main(int argc, char *argv[])
         "Positions (m) of the two sections of the pressure drop"
         " (default: 1/4 and 3/4 of the domain)"
     );
-    argList::addOption("tolU", "value", "Fail above this U L2 difference");
-    argList::addOption("tolDp", "value", "Fail above this pressure-drop difference");
+    argList::addOption("tolU", "value", "Fail above this relative U L2 difference (0.02: 2%)");
+    argList::addOption("tolDp", "value", "Fail above this relative pressure-drop difference (0.03: 3%)");
 
     #include "setRootCase.H"
     #include "createTime.H"

@@ -681,8 +681,10 @@ void Foam::lbmFluid::report(bool force)
 
     const scalar rate = (steps_ - stepsAtLastReport_)/max(since, SMALL);
     const scalar mlups = rate*lmesh_.lattice().nFluid()/1e6;
-    const scalar left =
-        (runTime_.endTime().value() - runTime_.value())/units_.dt();
+    // steps to endTime (0 at the end: the difference of two times rounds)
+    scalar left =
+        std::round((runTime_.endTime().value() - runTime_.value())/units_.dt());
+    if (!(left > 0)) left = 0;
     Info<< "Time = " << runTime_.timeName() << "  step " << steps_
         << "  " << label(rate) << " steps/s  " << mlups << " MLUPS  ETA "
         << (rate > 0 ? left/rate : 0) << " s" << endl;
