@@ -51,6 +51,12 @@ void Foam::lbmFluid::checkControlDict(const fileName& caseDir)
 }
 
 
+Foam::scalar Foam::lbmFluid::minTau() const
+{
+    return lbmProperties_.getOrDefault<scalar>("minTau", 0.501);
+}
+
+
 void Foam::lbmFluid::checkRelaxation() const
 {
     const scalar tau = units_.tau(nu_.value());
@@ -64,8 +70,7 @@ void Foam::lbmFluid::checkRelaxation() const
             << "deltaT = " << dt << " s must be > 0 (the lattice time step)"
             << exit(FatalIOError);
     }
-    const scalar minTau =
-        lbmProperties_.getOrDefault<scalar>("minTau", 0.501);
+    const scalar minTau = this->minTau();
     if (!(tau >= minTau) || !std::isfinite(tau))
     {
         FatalIOErrorInFunction(controlDict)
@@ -292,8 +297,7 @@ void Foam::lbmFluid::checkVelocity() const
         }
     }
     const scalar uLb = uMax*units_.dt()/units_.dx();
-    const scalar minTau =
-        lbmProperties_.getOrDefault<scalar>("minTau", 0.501);
+    const scalar minTau = this->minTau();
     if (uLb > maxLatticeVelocity_)
     {
         FatalIOErrorInField(U_)

@@ -150,6 +150,9 @@ class lbmFluid
     void initialise();
     void checkVelocity() const;
 
+    //- The smallest tau allowed (lbmProperties minTau, default 0.501)
+    scalar minTau() const;
+
     //- Density and velocity (lattice units) at a cell centre: the node on
     //  a lattice mesh, interpolated on a voxelised one
     void cellValue(const label celli, scalar& rho, vector& u) const;
