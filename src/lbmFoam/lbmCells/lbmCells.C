@@ -1,9 +1,8 @@
 #include "lbmCells.H"
-
-#include <set>
 #include "OSspecific.H"
 
 #include <cmath>
+#include <set>
 
 namespace mb = rbc::membrane;
 
