@@ -39,6 +39,13 @@ add_test(NAME tutorialChannelVoxelised
 set_tests_properties(tutorialChannelVoxelised PROPERTIES LABELS tutorial TIMEOUT 300
     ENVIRONMENT "${RBC_TEST_ENV}")
 
+# rbcCompareCases, the comparison the pimpleFoam tests rest on: passes a case
+# against itself, fails (status 1) against a 20% faster inlet
+add_test(NAME compareCases
+    COMMAND bash ${T}/compareCases.sh ${TUT}/channel ${W}/compareCases)
+set_tests_properties(compareCases PROPERTIES LABELS tutorial TIMEOUT 300
+    ENVIRONMENT "${RBC_TEST_ENV}")
+
 # The open-boundary types that read phi (inletOutlet,
 # pressureInletOutletVelocity, totalPressure) at the channel's outlet: the
 # reference run's interior U and p, evaluated outlet values

@@ -183,13 +183,21 @@ int main(int argc, char *argv[])
             << args.get<scalar>("tolDp") << nl;
         ok = false;
     }
-    if (ok && (args.found("tolU") || args.found("tolDp")))
+    if (!ok)
+    {
+        // (a FatalError's exit, status 1: a status returned from main is
+        // lost, the argList's destructor ends the process with 0)
+        FatalErrorInFunction
+            << "the cases differ by more than the tolerances"
+            << exit(FatalError);
+    }
+    if (args.found("tolU") || args.found("tolDp"))
     {
         Info<< "PASSED: within tolerances" << nl;
     }
 
     Info<< "End\n" << endl;
-    return ok ? 0 : 1;
+    return 0;
 }
 
 // ************************************************************************* //

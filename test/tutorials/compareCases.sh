@@ -1,0 +1,35 @@
+#!/bin/bash
+# compareCases.sh <channel case> <work dir>: rbcCompareCases, on which the
+# channel, micropost and postRow tests rest, passes a case compared with
+# itself (differences 0, status 0) and fails, with status 1 and FAILED,
+# a case compared with the same channel at a 20% faster inlet (U differs
+# from the reference's by a sixth, 0.166 measured, above -tolU 0.02). Short
+# runs: 200 steps. (It returned status 0 on failure until it exited through
+# a FatalError.)
+source "$(dirname "$0")/caseCopy.sh" || exit 1
+src=$1; work=$2
+rm -rf "$work"; mkdir -p "$work"
+for v in slow fast
+do
+    cp -r "$src" "$work/$v"
+    ( cd "$work/$v" || exit 1
+      rm -rf [0-9]*.[0-9]* pimpleFoam log.*
+      foamDictionary -entry endTime -set 2e-5 system/controlDict > /dev/null
+      foamDictionary -entry writeInterval -set 2e-5 system/controlDict > /dev/null
+      [ $v = fast ] && foamDictionary -entry boundaryField/inlet/value \
+          -set "uniform (0.012 0 0)" 0/U > /dev/null
+      blockMesh > log.blockMesh 2>&1 && rbcLbmFoam > log.rbcLbmFoam 2>&1
+    ) || { tail -20 "$work/$v/log.rbcLbmFoam"; exit 1; }
+done
+cd "$work/slow" || exit 1
+rbcCompareCases -reference ../slow -tolU 0.02 -tolDp 0.03 > log.self 2>&1
+status=$?
+grep -E "relative|PASSED|FAILED" log.self
+[ $status -eq 0 ] && grep -q "PASSED: within tolerances" log.self \
+    || { echo "a case against itself: status $status, not passed"; exit 1; }
+rbcCompareCases -reference ../fast -tolU 0.02 -tolDp 0.03 > log.fast 2>&1
+status=$?
+grep -E "relative|PASSED|FAILED" log.fast
+[ $status -eq 1 ] && grep -q "FAILED: U L2 difference" log.fast \
+    || { echo "against the faster inlet: status $status, expected 1 and FAILED"; exit 1; }
+echo "compareCases: passed"
