@@ -31,8 +31,8 @@ Description
 #include "fvCFD.H"
 #include "lbmFluid.H"
 #include "lbmCells.H"
+#include "fatalExit.H"
 
-#include <cstdlib>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -57,12 +57,9 @@ int main(int argc, char *argv[])
 
     #include "setRootCase.H"
 
-    // From here a fatal error ends the run with its message and exit status
-    // 1, also one that OpenFOAM raises with abort (a stack trace and
-    // SIGABRT: an entry with the wrong dimensions, a constraint condition
-    // on a patch of another type)
-    FatalError.throwExceptions();
-    FatalIOError.throwExceptions();
+    // From here every fatal error ends the run with its message and
+    // status 1 (fatalExit.H)
+    rbcFatal::throwing();
     try
     {
         lbmFluid::checkControlDict(args.path());
@@ -119,17 +116,9 @@ int main(int argc, char *argv[])
 
         Info<< "End\n" << endl;
     }
-    // (exit, as FatalError's own exit does: the argList's destructor would
-    // end the process with status 0)
-    catch (const Foam::IOerror& e)
+    catch (const error& e)
     {
-        Perr<< nl << e << nl << "\nFOAM exiting\n" << endl;
-        std::exit(1);
-    }
-    catch (const Foam::error& e)
-    {
-        Perr<< nl << e << nl << "\nFOAM exiting\n" << endl;
-        std::exit(1);
+        rbcFatal::exit(e);
     }
 
     return 0;

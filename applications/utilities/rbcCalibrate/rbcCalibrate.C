@@ -47,6 +47,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "fatalExit.H"
 #include "lbmFluid.H"
 #include "lbmCells.H"
 #include "equilibrium.H"
@@ -82,398 +83,410 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
-    #include "createTime.H"
-    #include "createMesh.H"
 
-    auto readSystem = [&](const word& name)
+    // every fatal error ends the run with its message and status 1
+    // (fatalExit.H)
+    rbcFatal::throwing();
+    try
     {
-        return IOdictionary
-        (
-            IOobject
+        #include "createTime.H"
+        #include "createMesh.H"
+
+        auto readSystem = [&](const word& name)
+        {
+            return IOdictionary
             (
-                name, runTime.system(), mesh,
-                IOobject::MUST_READ, IOobject::NO_WRITE
-            )
-        );
-    };
-    const IOdictionary cd = readSystem("calibrationDict");
-    const IOdictionary sd = readSystem("stretchingDict");
+                IOobject
+                (
+                    name, runTime.system(), mesh,
+                    IOobject::MUST_READ, IOobject::NO_WRITE
+                )
+            );
+        };
+        const IOdictionary cd = readSystem("calibrationDict");
+        const IOdictionary sd = readSystem("stretchingDict");
 
-    const word typeName = cd.get<word>("cellType");
-    const wordList params = cd.getOrDefault<wordList>("parameters", wordList({"ks", "kb"}));
-    const word method = cd.getOrDefault<word>("method", "nelderMead");
-    const label maxEval = cd.getOrDefault<label>("maxEvaluations", 80);
-    const scalar holdS = cd.getOrDefault<scalar>("holdSurface", 0.02);
-    const scalar holdV = cd.getOrDefault<scalar>("holdVolume", 0.01);
-    const scalar residual = sd.getOrDefault<scalar>("residual", 3e-4);
-    const List<vector> measured = sd.get<List<vector>>("measured");
-    if (method != "nelderMead" && method != "grid")
-    {
-        FatalIOErrorInFunction(cd) << "method " << method
-            << " unknown; valid: nelderMead grid" << exit(FatalIOError);
-    }
-
-    lbmFluid fluid(mesh, runTime);
-    lbmCells cells(fluid, runTime, false);
-    IOdictionary typeDict = readCellTypeDict(runTime, typeName);
-    const scalar dx = fluid.units().dx();
-    const scalar rho = fluid.rho();
-    // Where each fitted modulus lives: forces/<term>/<name>
-    wordList terms(params.size());
-    forAll(params, i)
-    {
-        for (const entry& e : typeDict.subDict("forces"))
+        const word typeName = cd.get<word>("cellType");
+        const wordList params = cd.getOrDefault<wordList>("parameters", wordList({"ks", "kb"}));
+        const word method = cd.getOrDefault<word>("method", "nelderMead");
+        const label maxEval = cd.getOrDefault<label>("maxEvaluations", 80);
+        const scalar holdS = cd.getOrDefault<scalar>("holdSurface", 0.02);
+        const scalar holdV = cd.getOrDefault<scalar>("holdVolume", 0.01);
+        const scalar residual = sd.getOrDefault<scalar>("residual", 3e-4);
+        const List<vector> measured = sd.get<List<vector>>("measured");
+        if (method != "nelderMead" && method != "grid")
         {
-            if (e.isDict() && e.dict().found(params[i])) terms[i] = e.keyword();
+            FatalIOErrorInFunction(cd) << "method " << method
+                << " unknown; valid: nelderMead grid" << exit(FatalIOError);
         }
-        if (terms[i].empty())
-        {
-            FatalIOErrorInFunction(cd)
-                << "parameter " << params[i] << " is no modulus of a force term"
-                << " of cell type " << typeName << exit(FatalIOError);
-        }
-    }
 
-    // Placement and patches, from the type as read
-    const mb::CellType& type0 = cells.type(typeName);
-    const stretchSetup setup(sd, cells, typeName);
-    const mb::Vec3& ax = setup.axis;
-    const mb::Vec3& tr = setup.transverse;
-    const mb::Points& x0 = setup.x0;
-    const mb::StretchPatches& patches = setup.patches;
-    const scalar V0 = type0.mesh().volume(x0);
-    const scalar S0 = type0.mesh().surface(x0);
-
-    std::vector<double> forcesLat;
-    for (const vector& m : measured)
-    {
-        forcesLat.push_back(fluid.units().forceToLattice(m.x(), rho));
-    }
-
-    dictionary work(typeDict);
-    auto setModuli = [&](const std::vector<scalar>& k)
-    {
+        lbmFluid fluid(mesh, runTime);
+        lbmCells cells(fluid, runTime, false);
+        IOdictionary typeDict = readCellTypeDict(runTime, typeName);
+        const scalar dx = fluid.units().dx();
+        const scalar rho = fluid.rho();
+        // Where each fitted modulus lives: forces/<term>/<name>
+        wordList terms(params.size());
         forAll(params, i)
         {
-            work.subDict("forces").subDict(terms[i]).set(params[i], k[i]);
-        }
-    };
-    std::vector<mb::Points> warm(measured.size());
-    label nEval = 0;
-    const auto start = std::chrono::steady_clock::now();
-
-    // Equilibria of a type at the measured forces, in parallel
-    auto equilibria = [&](const mb::CellType& t, std::vector<mb::Points>& from)
-    {
-        std::vector<mb::StretchState> out(measured.size());
-        #pragma omp parallel for schedule(dynamic)
-        for (label i = 0; i < label(measured.size()); ++i)
-        {
-            std::vector<mb::Points> s(1, from[i]);
-            out[i] = mb::stretchEquilibria
-            (
-                t, x0, patches, ax, tr, {forcesLat[i]}, residual, &s
-            )[0];
-        }
-        for (std::size_t i = 0; i < out.size(); ++i) from[i] = out[i].x;
-        return out;
-    };
-    auto costOf = [&](const std::vector<mb::StretchState>& st)
-    {
-        scalar c = 0;
-        for (std::size_t i = 0; i < st.size(); ++i)
-        {
-            c += sqr((st[i].axial*dx - measured[i].y())*1e6)
-               + sqr((st[i].transverse*dx - measured[i].z())*1e6);
-        }
-        return c;
-    };
-    auto evaluate = [&](const std::vector<scalar>& k)
-    {
-        setModuli(k);
-        auto t = buildCellType(typeName, work, runTime, fluid.units(), rho, false);
-        evaluation e;
-        e.k = k;
-        e.states = equilibria(*t, warm);
-        e.cost = costOf(e.states);
-        ++nEval;
-        Info<< "  evaluation " << nEval << ':';
-        forAll(params, i) Info<< ' ' << params[i] << ' ' << k[i];
-        Info<< "  cost " << e.cost << " um2, rms " << std::sqrt(e.cost/(2*measured.size()))
-            << " um  (" << std::chrono::duration<scalar>
-               (std::chrono::steady_clock::now() - start).count() << " s)" << endl;
-        return e;
-    };
-
-    std::vector<scalar> k0;
-    forAll(params, i)
-    {
-        k0.push_back(typeDict.subDict("forces").subDict(terms[i]).get<scalar>(params[i]));
-    }
-
-    evaluation best;
-    for (label hold = 0; hold <= 4; ++hold)
-    {
-        Info<< nl << "Fitting (" << method << ") from";
-        forAll(params, i) Info<< ' ' << params[i] << ' ' << k0[i];
-        Info<< endl;
-        if (method == "nelderMead")
-        {
-            // Simplex in log10 of the moduli
-            const label n = params.size();
-            std::vector<std::vector<scalar>> X(n + 1, std::vector<scalar>(n));
-            for (label j = 0; j < n; ++j) X[0][j] = std::log10(k0[j]);
-            for (label i = 1; i <= n; ++i) { X[i] = X[0]; X[i][i - 1] += 0.3; }
-            auto toK = [](const std::vector<scalar>& x)
+            for (const entry& e : typeDict.subDict("forces"))
             {
-                std::vector<scalar> k;
-                for (const scalar v : x) k.push_back(std::pow(10.0, v));
-                return k;
-            };
-            std::vector<evaluation> E;
-            for (const auto& x : X) E.push_back(evaluate(toK(x)));
-            const label evalStart = nEval;
-            while (nEval - evalStart < maxEval)
+                if (e.isDict() && e.dict().found(params[i])) terms[i] = e.keyword();
+            }
+            if (terms[i].empty())
             {
-                std::vector<label> o(n + 1);
-                for (label i = 0; i <= n; ++i) o[i] = i;
-                std::sort(o.begin(), o.end(), [&](label a, label b) { return E[a].cost < E[b].cost; });
-                std::vector<std::vector<scalar>> Xs; std::vector<evaluation> Es;
-                for (const label i : o) { Xs.push_back(X[i]); Es.push_back(E[i]); }
-                X = Xs; E = Es;
-                scalar size = 0;
-                for (label i = 1; i <= n; ++i)
-                    for (label j = 0; j < n; ++j) size = max(size, mag(X[i][j] - X[0][j]));
-                if (size < 2e-3 || E[n].cost - E[0].cost < 1e-6*max(E[0].cost, 1e-3)) break;
+                FatalIOErrorInFunction(cd)
+                    << "parameter " << params[i] << " is no modulus of a force term"
+                    << " of cell type " << typeName << exit(FatalIOError);
+            }
+        }
 
-                std::vector<scalar> c(n, 0);
-                for (label i = 0; i < n; ++i) for (label j = 0; j < n; ++j) c[j] += X[i][j]/n;
-                auto along = [&](scalar t)
+        // Placement and patches, from the type as read
+        const mb::CellType& type0 = cells.type(typeName);
+        const stretchSetup setup(sd, cells, typeName);
+        const mb::Vec3& ax = setup.axis;
+        const mb::Vec3& tr = setup.transverse;
+        const mb::Points& x0 = setup.x0;
+        const mb::StretchPatches& patches = setup.patches;
+        const scalar V0 = type0.mesh().volume(x0);
+        const scalar S0 = type0.mesh().surface(x0);
+
+        std::vector<double> forcesLat;
+        for (const vector& m : measured)
+        {
+            forcesLat.push_back(fluid.units().forceToLattice(m.x(), rho));
+        }
+
+        dictionary work(typeDict);
+        auto setModuli = [&](const std::vector<scalar>& k)
+        {
+            forAll(params, i)
+            {
+                work.subDict("forces").subDict(terms[i]).set(params[i], k[i]);
+            }
+        };
+        std::vector<mb::Points> warm(measured.size());
+        label nEval = 0;
+        const auto start = std::chrono::steady_clock::now();
+
+        // Equilibria of a type at the measured forces, in parallel
+        auto equilibria = [&](const mb::CellType& t, std::vector<mb::Points>& from)
+        {
+            std::vector<mb::StretchState> out(measured.size());
+            #pragma omp parallel for schedule(dynamic)
+            for (label i = 0; i < label(measured.size()); ++i)
+            {
+                std::vector<mb::Points> s(1, from[i]);
+                out[i] = mb::stretchEquilibria
+                (
+                    t, x0, patches, ax, tr, {forcesLat[i]}, residual, &s
+                )[0];
+            }
+            for (std::size_t i = 0; i < out.size(); ++i) from[i] = out[i].x;
+            return out;
+        };
+        auto costOf = [&](const std::vector<mb::StretchState>& st)
+        {
+            scalar c = 0;
+            for (std::size_t i = 0; i < st.size(); ++i)
+            {
+                c += sqr((st[i].axial*dx - measured[i].y())*1e6)
+                   + sqr((st[i].transverse*dx - measured[i].z())*1e6);
+            }
+            return c;
+        };
+        auto evaluate = [&](const std::vector<scalar>& k)
+        {
+            setModuli(k);
+            auto t = buildCellType(typeName, work, runTime, fluid.units(), rho, false);
+            evaluation e;
+            e.k = k;
+            e.states = equilibria(*t, warm);
+            e.cost = costOf(e.states);
+            ++nEval;
+            Info<< "  evaluation " << nEval << ':';
+            forAll(params, i) Info<< ' ' << params[i] << ' ' << k[i];
+            Info<< "  cost " << e.cost << " um2, rms " << std::sqrt(e.cost/(2*measured.size()))
+                << " um  (" << std::chrono::duration<scalar>
+                   (std::chrono::steady_clock::now() - start).count() << " s)" << endl;
+            return e;
+        };
+
+        std::vector<scalar> k0;
+        forAll(params, i)
+        {
+            k0.push_back(typeDict.subDict("forces").subDict(terms[i]).get<scalar>(params[i]));
+        }
+
+        evaluation best;
+        for (label hold = 0; hold <= 4; ++hold)
+        {
+            Info<< nl << "Fitting (" << method << ") from";
+            forAll(params, i) Info<< ' ' << params[i] << ' ' << k0[i];
+            Info<< endl;
+            if (method == "nelderMead")
+            {
+                // Simplex in log10 of the moduli
+                const label n = params.size();
+                std::vector<std::vector<scalar>> X(n + 1, std::vector<scalar>(n));
+                for (label j = 0; j < n; ++j) X[0][j] = std::log10(k0[j]);
+                for (label i = 1; i <= n; ++i) { X[i] = X[0]; X[i][i - 1] += 0.3; }
+                auto toK = [](const std::vector<scalar>& x)
                 {
-                    std::vector<scalar> x(n);
-                    for (label j = 0; j < n; ++j) x[j] = c[j] + t*(X[n][j] - c[j]);
-                    return x;
+                    std::vector<scalar> k;
+                    for (const scalar v : x) k.push_back(std::pow(10.0, v));
+                    return k;
                 };
-                const auto xr = along(-1);
-                evaluation er = evaluate(toK(xr));
-                if (er.cost < E[0].cost)
+                std::vector<evaluation> E;
+                for (const auto& x : X) E.push_back(evaluate(toK(x)));
+                const label evalStart = nEval;
+                while (nEval - evalStart < maxEval)
                 {
-                    const auto xe = along(-2);
-                    evaluation ee = evaluate(toK(xe));
-                    if (ee.cost < er.cost) { X[n] = xe; E[n] = ee; }
-                    else { X[n] = xr; E[n] = er; }
-                }
-                else if (er.cost < E[n - 1].cost)
-                {
-                    X[n] = xr; E[n] = er;
-                }
-                else
-                {
-                    const bool outside = er.cost < E[n].cost;
-                    const auto xc = along(outside ? -0.5 : 0.5);
-                    evaluation ec = evaluate(toK(xc));
-                    if (ec.cost < (outside ? er.cost : E[n].cost)) { X[n] = xc; E[n] = ec; }
+                    std::vector<label> o(n + 1);
+                    for (label i = 0; i <= n; ++i) o[i] = i;
+                    std::sort(o.begin(), o.end(), [&](label a, label b) { return E[a].cost < E[b].cost; });
+                    std::vector<std::vector<scalar>> Xs; std::vector<evaluation> Es;
+                    for (const label i : o) { Xs.push_back(X[i]); Es.push_back(E[i]); }
+                    X = Xs; E = Es;
+                    scalar size = 0;
+                    for (label i = 1; i <= n; ++i)
+                        for (label j = 0; j < n; ++j) size = max(size, mag(X[i][j] - X[0][j]));
+                    if (size < 2e-3 || E[n].cost - E[0].cost < 1e-6*max(E[0].cost, 1e-3)) break;
+
+                    std::vector<scalar> c(n, 0);
+                    for (label i = 0; i < n; ++i) for (label j = 0; j < n; ++j) c[j] += X[i][j]/n;
+                    auto along = [&](scalar t)
+                    {
+                        std::vector<scalar> x(n);
+                        for (label j = 0; j < n; ++j) x[j] = c[j] + t*(X[n][j] - c[j]);
+                        return x;
+                    };
+                    const auto xr = along(-1);
+                    evaluation er = evaluate(toK(xr));
+                    if (er.cost < E[0].cost)
+                    {
+                        const auto xe = along(-2);
+                        evaluation ee = evaluate(toK(xe));
+                        if (ee.cost < er.cost) { X[n] = xe; E[n] = ee; }
+                        else { X[n] = xr; E[n] = er; }
+                    }
+                    else if (er.cost < E[n - 1].cost)
+                    {
+                        X[n] = xr; E[n] = er;
+                    }
                     else
                     {
-                        for (label i = 1; i <= n; ++i)
+                        const bool outside = er.cost < E[n].cost;
+                        const auto xc = along(outside ? -0.5 : 0.5);
+                        evaluation ec = evaluate(toK(xc));
+                        if (ec.cost < (outside ? er.cost : E[n].cost)) { X[n] = xc; E[n] = ec; }
+                        else
                         {
-                            for (label j = 0; j < n; ++j) X[i][j] = X[0][j] + 0.5*(X[i][j] - X[0][j]);
-                            E[i] = evaluate(toK(X[i]));
+                            for (label i = 1; i <= n; ++i)
+                            {
+                                for (label j = 0; j < n; ++j) X[i][j] = X[0][j] + 0.5*(X[i][j] - X[0][j]);
+                                E[i] = evaluate(toK(X[i]));
+                            }
                         }
                     }
                 }
+                label b = 0;
+                for (label i = 1; i <= n; ++i) if (E[i].cost < E[b].cost) b = i;
+                best = E[b];
             }
-            label b = 0;
-            for (label i = 1; i <= n; ++i) if (E[i].cost < E[b].cost) b = i;
-            best = E[b];
-        }
-        else
-        {
-            const dictionary& gd = cd.subDict("grid");
-            const label pts = gd.getOrDefault<label>("points", 7);
-            const label refinements = gd.getOrDefault<label>("refinements", 2);
-            std::vector<scalar> lo, hi;
-            for (const word& p : params)
+            else
             {
-                const Pair<scalar> r = gd.get<Pair<scalar>>(p);
-                lo.push_back(std::log10(r.first()));
-                hi.push_back(std::log10(r.second()));
-            }
-            if (params.size() != 2)
-            {
-                FatalIOErrorInFunction(cd) << "the grid method fits two moduli"
-                    << exit(FatalIOError);
-            }
-            best.cost = GREAT;
-            for (label level = 0; level <= refinements; ++level)
-            {
-                // Types built one by one (OpenFOAM), equilibria in parallel
-                std::vector<std::vector<scalar>> K;
-                std::vector<std::unique_ptr<mb::CellType>> T;
-                for (label a = 0; a < pts; ++a)
-                for (label b = 0; b < pts; ++b)
+                const dictionary& gd = cd.subDict("grid");
+                const label pts = gd.getOrDefault<label>("points", 7);
+                const label refinements = gd.getOrDefault<label>("refinements", 2);
+                std::vector<scalar> lo, hi;
+                for (const word& p : params)
                 {
-                    std::vector<scalar> k =
+                    const Pair<scalar> r = gd.get<Pair<scalar>>(p);
+                    lo.push_back(std::log10(r.first()));
+                    hi.push_back(std::log10(r.second()));
+                }
+                if (params.size() != 2)
+                {
+                    FatalIOErrorInFunction(cd) << "the grid method fits two moduli"
+                        << exit(FatalIOError);
+                }
+                best.cost = GREAT;
+                for (label level = 0; level <= refinements; ++level)
+                {
+                    // Types built one by one (OpenFOAM), equilibria in parallel
+                    std::vector<std::vector<scalar>> K;
+                    std::vector<std::unique_ptr<mb::CellType>> T;
+                    for (label a = 0; a < pts; ++a)
+                    for (label b = 0; b < pts; ++b)
                     {
-                        std::pow(10.0, lo[0] + (hi[0] - lo[0])*a/(pts - 1)),
-                        std::pow(10.0, lo[1] + (hi[1] - lo[1])*b/(pts - 1))
-                    };
-                    setModuli(k);
-                    T.push_back(buildCellType(typeName, work, runTime, fluid.units(), rho, false));
-                    K.push_back(k);
-                }
-                std::vector<scalar> cost(K.size());
-                std::vector<std::vector<mb::StretchState>> S(K.size());
-                #pragma omp parallel for schedule(dynamic)
-                for (label g = 0; g < label(K.size()); ++g)
-                {
-                    S[g] = mb::stretchEquilibria
-                    (
-                        *T[g], x0, patches, ax, tr, forcesLat, residual
-                    );
-                    cost[g] = costOf(S[g]);
-                }
-                nEval += K.size();
-                label bg = 0;
-                for (std::size_t g = 1; g < K.size(); ++g) if (cost[g] < cost[bg]) bg = g;
-                if (cost[bg] < best.cost)
-                {
-                    best.k = K[bg]; best.cost = cost[bg]; best.states = S[bg];
-                }
-                Info<< "  grid level " << level << ": best ks " << best.k[0]
-                    << " kb " << best.k[1] << " cost " << best.cost << " um2 ("
-                    << nEval << " evaluations, " << std::chrono::duration<scalar>
-                       (std::chrono::steady_clock::now() - start).count()
-                    << " s)" << endl;
-                for (label j = 0; j < 2; ++j)
-                {
-                    const scalar h = (hi[j] - lo[j])/(pts - 1);
-                    const scalar c = std::log10(best.k[j]);
-                    lo[j] = c - h; hi[j] = c + h;
+                        std::vector<scalar> k =
+                        {
+                            std::pow(10.0, lo[0] + (hi[0] - lo[0])*a/(pts - 1)),
+                            std::pow(10.0, lo[1] + (hi[1] - lo[1])*b/(pts - 1))
+                        };
+                        setModuli(k);
+                        T.push_back(buildCellType(typeName, work, runTime, fluid.units(), rho, false));
+                        K.push_back(k);
+                    }
+                    std::vector<scalar> cost(K.size());
+                    std::vector<std::vector<mb::StretchState>> S(K.size());
+                    #pragma omp parallel for schedule(dynamic)
+                    for (label g = 0; g < label(K.size()); ++g)
+                    {
+                        S[g] = mb::stretchEquilibria
+                        (
+                            *T[g], x0, patches, ax, tr, forcesLat, residual
+                        );
+                        cost[g] = costOf(S[g]);
+                    }
+                    nEval += K.size();
+                    label bg = 0;
+                    for (std::size_t g = 1; g < K.size(); ++g) if (cost[g] < cost[bg]) bg = g;
+                    if (cost[bg] < best.cost)
+                    {
+                        best.k = K[bg]; best.cost = cost[bg]; best.states = S[bg];
+                    }
+                    Info<< "  grid level " << level << ": best ks " << best.k[0]
+                        << " kb " << best.k[1] << " cost " << best.cost << " um2 ("
+                        << nEval << " evaluations, " << std::chrono::duration<scalar>
+                           (std::chrono::steady_clock::now() - start).count()
+                        << " s)" << endl;
+                    for (label j = 0; j < 2; ++j)
+                    {
+                        const scalar h = (hi[j] - lo[j])/(pts - 1);
+                        const scalar c = std::log10(best.k[j]);
+                        lo[j] = c - h; hi[j] = c + h;
+                    }
                 }
             }
-        }
 
-        // Surface and volume held at the largest force?
-        const mb::StretchState& top = best.states.back();
-        const scalar dS = top.surface/S0 - 1, dV = top.volume/V0 - 1;
-        if (mag(dS) <= holdS && mag(dV) <= holdV) break;
-        Info<< "surface change " << 100*dS << "%, volume change " << 100*dV
-            << "% at the largest force: raising kal, kag, kv three times" << endl;
-        const std::pair<word, word> areaVolume[] =
-            {{"localArea", "kal"}, {"globalArea", "kag"}, {"volume", "kv"}};
-        for (const auto& tk : areaVolume)
-        {
-            const word& t = tk.first;
-            const word& key = tk.second;
-            if (work.subDict("forces").found(t))
+            // Surface and volume held at the largest force?
+            const mb::StretchState& top = best.states.back();
+            const scalar dS = top.surface/S0 - 1, dV = top.volume/V0 - 1;
+            if (mag(dS) <= holdS && mag(dV) <= holdV) break;
+            Info<< "surface change " << 100*dS << "%, volume change " << 100*dV
+                << "% at the largest force: raising kal, kag, kv three times" << endl;
+            const std::pair<word, word> areaVolume[] =
+                {{"localArea", "kal"}, {"globalArea", "kag"}, {"volume", "kv"}};
+            for (const auto& tk : areaVolume)
             {
-                dictionary& d = work.subDict("forces").subDict(t);
-                d.set(key, 3*d.get<scalar>(key));
+                const word& t = tk.first;
+                const word& key = tk.second;
+                if (work.subDict("forces").found(t))
+                {
+                    dictionary& d = work.subDict("forces").subDict(t);
+                    d.set(key, 3*d.get<scalar>(key));
+                }
+            }
+            k0 = best.k;
+        }
+        setModuli(best.k);
+
+        // Report, curve, dictionary, plot
+        const fileName dir = runTime.globalPath()/"postProcessing"/"calibration";
+        mkDir(dir);
+        const scalar rms = std::sqrt(best.cost/(2*measured.size()));
+        scalar dSmax = 0, dVmax = 0;
+        {
+            OFstream r(dir/"report.dat");
+            r   << "# rbcCalibrate (" << method << "), cell type " << typeName
+                << ", " << nEval << " evaluations" << nl << "# fitted:";
+            forAll(params, i) r << ' ' << params[i] << ' ' << best.k[i];
+            r   << nl << "# cost " << best.cost << " um2, rms diameter error " << rms
+                << " um" << nl
+                << "# force(pN) axial(um) axialMeasured axialError transverse(um)"
+                << " transverseMeasured transverseError dS(%) dV(%)" << nl;
+            forAll(measured, i)
+            {
+                const auto& s = best.states[i];
+                const scalar dS = s.surface/S0 - 1, dV = s.volume/V0 - 1;
+                dSmax = max(dSmax, mag(dS)); dVmax = max(dVmax, mag(dV));
+                r   << measured[i].x()*1e12 << ' ' << s.axial*dx*1e6 << ' '
+                    << measured[i].y()*1e6 << ' ' << s.axial*dx*1e6 - measured[i].y()*1e6
+                    << ' ' << s.transverse*dx*1e6 << ' ' << measured[i].z()*1e6 << ' '
+                    << s.transverse*dx*1e6 - measured[i].z()*1e6 << ' ' << 100*dS
+                    << ' ' << 100*dV << nl;
             }
         }
-        k0 = best.k;
-    }
-    setModuli(best.k);
+        auto t = buildCellType(typeName, work, runTime, fluid.units(), rho, false);
+        std::vector<double> curveF;
+        const scalar fMax = measured.last().x();
+        for (label i = 0; i <= 10; ++i) curveF.push_back(fluid.units().forceToLattice(fMax*i/10, rho));
+        const auto curve = mb::stretchEquilibria(*t, x0, patches, ax, tr, curveF, residual);
+        bool monotonic = true;
+        {
+            OFstream c(dir/"curve.dat");
+            c << "# force(pN) axial(um) transverse(um)" << nl;
+            for (std::size_t i = 0; i < curve.size(); ++i)
+            {
+                c   << fMax*i/10*1e12 << ' ' << curve[i].axial*dx*1e6 << ' '
+                    << curve[i].transverse*dx*1e6 << nl;
+                if (i > 0 && (curve[i].axial <= curve[i - 1].axial
+                 || curve[i].transverse >= curve[i - 1].transverse)) monotonic = false;
+            }
+            OFstream m(dir/"measured.dat");
+            for (const vector& v : measured) m << v.x()*1e12 << ' ' << v.y()*1e6 << ' ' << v.z()*1e6 << nl;
+            OFstream gp(dir/"calibration.gp");
+            gp  << "set terminal pngcairo size 800,600" << nl
+                << "set output 'calibration.png'" << nl
+                << "set xlabel 'force (pN)'; set ylabel 'diameter (um)'; set key left center" << nl
+                << "set title sprintf('" << typeName << " calibrated: rms error %.3f um', " << rms << ")" << nl
+                << "plot 'curve.dat' u 1:2 w l lw 2 t 'axial (fit)', 'curve.dat' u 1:3 w l lw 2 t 'transverse (fit)', "
+                << "'measured.dat' u 1:2 w p pt 7 ps 1.5 t 'axial (Mills et al.)', "
+                << "'measured.dat' u 1:3 w p pt 5 ps 1.5 t 'transverse (Mills et al.)'" << nl;
+        }
+        std::system(("cd '" + dir + "' && gnuplot calibration.gp 2> /dev/null").c_str());
 
-    // Report, curve, dictionary, plot
-    const fileName dir = runTime.globalPath()/"postProcessing"/"calibration";
-    mkDir(dir);
-    const scalar rms = std::sqrt(best.cost/(2*measured.size()));
-    scalar dSmax = 0, dVmax = 0;
-    {
-        OFstream r(dir/"report.dat");
-        r   << "# rbcCalibrate (" << method << "), cell type " << typeName
-            << ", " << nEval << " evaluations" << nl << "# fitted:";
-        forAll(params, i) r << ' ' << params[i] << ' ' << best.k[i];
-        r   << nl << "# cost " << best.cost << " um2, rms diameter error " << rms
-            << " um" << nl
-            << "# force(pN) axial(um) axialMeasured axialError transverse(um)"
-            << " transverseMeasured transverseError dS(%) dV(%)" << nl;
+        const word outName = cd.getOrDefault<word>("output", typeName + "Calibrated");
+        {
+            const fileName f = runTime.constant()/"cellTypes"/outName;
+            OFstream os(f);
+            os  << "/*--- written by rbcCalibrate ---*/" << nl
+                << "FoamFile { version 2.0; format ascii; class dictionary; object "
+                << outName << "; }" << nl << nl
+                << "// Calibrated from " << typeName << " against system/stretchingDict's"
+                << " measurements (" << method << ", " << nEval << " evaluations):" << nl
+                << "// cost " << best.cost << " um2, rms diameter error " << rms << " um;"
+                << " see postProcessing/calibration/report.dat" << nl << nl;
+            for (const entry& e : work)
+            {
+                e.write(os);
+            }
+            Info<< nl << "Calibrated cell type written to " << f << endl;
+        }
+
+        Info<< nl << "Fitted";
+        forAll(params, i) Info<< ' ' << params[i] << ' ' << best.k[i];
+        Info<< ": rms diameter error " << rms << " um, largest surface change "
+            << 100*dSmax << "%, volume change " << 100*dVmax << "%, "
+            << (monotonic ? "" : "NOT ") << "monotonic in force" << nl;
         forAll(measured, i)
         {
-            const auto& s = best.states[i];
-            const scalar dS = s.surface/S0 - 1, dV = s.volume/V0 - 1;
-            dSmax = max(dSmax, mag(dS)); dVmax = max(dVmax, mag(dV));
-            r   << measured[i].x()*1e12 << ' ' << s.axial*dx*1e6 << ' '
-                << measured[i].y()*1e6 << ' ' << s.axial*dx*1e6 - measured[i].y()*1e6
-                << ' ' << s.transverse*dx*1e6 << ' ' << measured[i].z()*1e6 << ' '
-                << s.transverse*dx*1e6 - measured[i].z()*1e6 << ' ' << 100*dS
-                << ' ' << 100*dV << nl;
+            Info<< "    " << measured[i].x()*1e12 << " pN: axial "
+                << best.states[i].axial*dx*1e6 << " (" << measured[i].y()*1e6
+                << ") um, transverse " << best.states[i].transverse*dx*1e6 << " ("
+                << measured[i].z()*1e6 << ") um" << nl;
         }
-    }
-    auto t = buildCellType(typeName, work, runTime, fluid.units(), rho, false);
-    std::vector<double> curveF;
-    const scalar fMax = measured.last().x();
-    for (label i = 0; i <= 10; ++i) curveF.push_back(fluid.units().forceToLattice(fMax*i/10, rho));
-    const auto curve = mb::stretchEquilibria(*t, x0, patches, ax, tr, curveF, residual);
-    bool monotonic = true;
-    {
-        OFstream c(dir/"curve.dat");
-        c << "# force(pN) axial(um) transverse(um)" << nl;
-        for (std::size_t i = 0; i < curve.size(); ++i)
-        {
-            c   << fMax*i/10*1e12 << ' ' << curve[i].axial*dx*1e6 << ' '
-                << curve[i].transverse*dx*1e6 << nl;
-            if (i > 0 && (curve[i].axial <= curve[i - 1].axial
-             || curve[i].transverse >= curve[i - 1].transverse)) monotonic = false;
-        }
-        OFstream m(dir/"measured.dat");
-        for (const vector& v : measured) m << v.x()*1e12 << ' ' << v.y()*1e6 << ' ' << v.z()*1e6 << nl;
-        OFstream gp(dir/"calibration.gp");
-        gp  << "set terminal pngcairo size 800,600" << nl
-            << "set output 'calibration.png'" << nl
-            << "set xlabel 'force (pN)'; set ylabel 'diameter (um)'; set key left center" << nl
-            << "set title sprintf('" << typeName << " calibrated: rms error %.3f um', " << rms << ")" << nl
-            << "plot 'curve.dat' u 1:2 w l lw 2 t 'axial (fit)', 'curve.dat' u 1:3 w l lw 2 t 'transverse (fit)', "
-            << "'measured.dat' u 1:2 w p pt 7 ps 1.5 t 'axial (Mills et al.)', "
-            << "'measured.dat' u 1:3 w p pt 5 ps 1.5 t 'transverse (Mills et al.)'" << nl;
-    }
-    std::system(("cd '" + dir + "' && gnuplot calibration.gp 2> /dev/null").c_str());
+        Info<< "Results in " << dir << endl;
 
-    const word outName = cd.getOrDefault<word>("output", typeName + "Calibrated");
-    {
-        const fileName f = runTime.constant()/"cellTypes"/outName;
-        OFstream os(f);
-        os  << "/*--- written by rbcCalibrate ---*/" << nl
-            << "FoamFile { version 2.0; format ascii; class dictionary; object "
-            << outName << "; }" << nl << nl
-            << "// Calibrated from " << typeName << " against system/stretchingDict's"
-            << " measurements (" << method << ", " << nEval << " evaluations):" << nl
-            << "// cost " << best.cost << " um2, rms diameter error " << rms << " um;"
-            << " see postProcessing/calibration/report.dat" << nl << nl;
-        for (const entry& e : work)
+        if (args.found("check"))
         {
-            e.write(os);
+            if (!(rms <= 0.3 && dSmax <= 0.02 && dVmax <= 0.01 && monotonic))
+            {
+                FatalErrorInFunction
+                    << "calibration outside its bounds: rms " << rms << " um (0.3),"
+                    << " surface change " << dSmax << " (0.02), volume change "
+                    << dVmax << " (0.01), monotonic " << monotonic << exit(FatalError);
+            }
+            Info<< "check passed" << endl;
         }
-        Info<< nl << "Calibrated cell type written to " << f << endl;
+        Info<< "End\n" << endl;
+    }
+    catch (const error& e)
+    {
+        rbcFatal::exit(e);
     }
 
-    Info<< nl << "Fitted";
-    forAll(params, i) Info<< ' ' << params[i] << ' ' << best.k[i];
-    Info<< ": rms diameter error " << rms << " um, largest surface change "
-        << 100*dSmax << "%, volume change " << 100*dVmax << "%, "
-        << (monotonic ? "" : "NOT ") << "monotonic in force" << nl;
-    forAll(measured, i)
-    {
-        Info<< "    " << measured[i].x()*1e12 << " pN: axial "
-            << best.states[i].axial*dx*1e6 << " (" << measured[i].y()*1e6
-            << ") um, transverse " << best.states[i].transverse*dx*1e6 << " ("
-            << measured[i].z()*1e6 << ") um" << nl;
-    }
-    Info<< "Results in " << dir << endl;
-
-    if (args.found("check"))
-    {
-        if (!(rms <= 0.3 && dSmax <= 0.02 && dVmax <= 0.01 && monotonic))
-        {
-            FatalErrorInFunction
-                << "calibration outside its bounds: rms " << rms << " um (0.3),"
-                << " surface change " << dSmax << " (0.02), volume change "
-                << dVmax << " (0.01), monotonic " << monotonic << exit(FatalError);
-        }
-        Info<< "check passed" << endl;
-    }
-    Info<< "End\n" << endl;
     return 0;
 }

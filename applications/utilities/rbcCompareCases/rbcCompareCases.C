@@ -22,6 +22,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "fatalExit.H"
 #include "IFstream.H"
 #include "OFstream.H"
 
@@ -92,111 +93,123 @@ int main(int argc, char *argv[])
     argList::addOption("tolDp", "value", "Fail above this relative pressure-drop difference (0.03: 3%)");
 
     #include "setRootCase.H"
-    #include "createTime.H"
 
-    if (!args.found("reference"))
+    // every fatal error ends the run with its message and status 1
+    // (fatalExit.H)
+    rbcFatal::throwing();
+    try
     {
-        FatalErrorInFunction
-            << "Option -reference <case> is required" << exit(FatalError);
+        #include "createTime.H"
+
+        if (!args.found("reference"))
+        {
+            FatalErrorInFunction
+                << "Option -reference <case> is required" << exit(FatalError);
+        }
+        const fileName refCase = args.get<fileName>("reference");
+
+        instantList times = runTime.times();
+        word timeName = times.last().name();
+        if (args.found("time"))
+        {
+            timeName = Time::timeName(args.get<scalar>("time"));
+        }
+        runTime.setTime(instant(readScalar(IStringStream(timeName)())), 0);
+
+        #include "createMesh.H"
+
+        const label n = mesh.nCells();
+        const fileName here = runTime.path()/timeName;
+        const fileName there = refCase/timeName;
+
+        const vectorField U(readInternal<vector>(here/"U", n));
+        const vectorField Uref(readInternal<vector>(there/"U", n));
+        const scalarField p(readInternal<scalar>(here/"p", n));
+        const scalarField pref(readInternal<scalar>(there/"p", n));
+
+        // Volume-weighted, so that a mesh refined near a post compares the
+        // same flow as a uniform one (on a uniform mesh: the plain cell sum)
+        const scalarField& V = mesh.V().field();
+        const scalar l2U =
+            Foam::sqrt(gSum(V*magSqr(U - Uref))/gSum(V*magSqr(Uref)));
+        const scalar maxU = gMax(mag(U - Uref))/gMax(mag(Uref));
+
+        const word axisName = args.getOrDefault<word>("axis", "x");
+        const direction a = (axisName == "y" ? 1 : axisName == "z" ? 2 : 0);
+        const boundBox& bb = mesh.bounds();
+        scalarList sections
+        {
+            bb.min()[a] + 0.25*bb.span()[a],
+            bb.min()[a] + 0.75*bb.span()[a]
+        };
+        if (args.found("sections"))
+        {
+            sections = args.get<scalarList>("sections");
+        }
+        // Snap to the nearest cell centre layer
+        const scalar h = Foam::cbrt(gAverage(mesh.V().field()));
+        for (scalar& x : sections)
+        {
+            x = bb.min()[a] + h*(std::floor((x - bb.min()[a])/h) + 0.5);
+        }
+
+        const scalar dp =
+            sectionMean(mesh, p, a, sections[0]) - sectionMean(mesh, p, a, sections[1]);
+        const scalar dpRef =
+            sectionMean(mesh, pref, a, sections[0])
+          - sectionMean(mesh, pref, a, sections[1]);
+        const scalar dpErr = mag(dp - dpRef)/mag(dpRef);
+
+        Info<< "Comparing " << runTime.path() << " with " << refCase
+            << " at time " << timeName << nl
+            << "    U: relative L2 difference " << l2U
+            << ", max difference " << maxU << " of max |Uref|" << nl
+            << "    pressure drop between " << axisName << " = " << sections[0]
+            << " and " << sections[1] << " m: " << dp << " vs " << dpRef
+            << " m2/s2 (reference), relative difference " << dpErr << nl;
+
+        const fileName outDir =
+            runTime.path()/"postProcessing"/"rbcCompareCases"/timeName;
+        mkDir(outDir);
+        OFstream os(outDir/"compare.dat");
+        os  << "# reference " << refCase << nl
+            << "# L2U maxU dp dpRef dpRelDiff" << nl
+            << l2U << ' ' << maxU << ' ' << dp << ' ' << dpRef << ' ' << dpErr
+            << nl;
+
+        bool ok = true;
+        if (args.found("tolU") && !(l2U <= args.get<scalar>("tolU")))
+        {
+            Info<< "FAILED: U L2 difference " << l2U << " > tolerance "
+                << args.get<scalar>("tolU") << nl;
+            ok = false;
+        }
+        if (args.found("tolDp") && !(dpErr <= args.get<scalar>("tolDp")))
+        {
+            Info<< "FAILED: pressure drop difference " << dpErr << " > tolerance "
+                << args.get<scalar>("tolDp") << nl;
+            ok = false;
+        }
+        if (!ok)
+        {
+            // (a FatalError's exit, status 1: a status returned from main is
+            // lost, the argList's destructor ends the process with 0)
+            FatalErrorInFunction
+                << "the cases differ by more than the tolerances"
+                << exit(FatalError);
+        }
+        if (args.found("tolU") || args.found("tolDp"))
+        {
+            Info<< "PASSED: within tolerances" << nl;
+        }
+
+        Info<< "End\n" << endl;
     }
-    const fileName refCase = args.get<fileName>("reference");
-
-    instantList times = runTime.times();
-    word timeName = times.last().name();
-    if (args.found("time"))
+    catch (const error& e)
     {
-        timeName = Time::timeName(args.get<scalar>("time"));
-    }
-    runTime.setTime(instant(readScalar(IStringStream(timeName)())), 0);
-
-    #include "createMesh.H"
-
-    const label n = mesh.nCells();
-    const fileName here = runTime.path()/timeName;
-    const fileName there = refCase/timeName;
-
-    const vectorField U(readInternal<vector>(here/"U", n));
-    const vectorField Uref(readInternal<vector>(there/"U", n));
-    const scalarField p(readInternal<scalar>(here/"p", n));
-    const scalarField pref(readInternal<scalar>(there/"p", n));
-
-    // Volume-weighted, so that a mesh refined near a post compares the
-    // same flow as a uniform one (on a uniform mesh: the plain cell sum)
-    const scalarField& V = mesh.V().field();
-    const scalar l2U =
-        Foam::sqrt(gSum(V*magSqr(U - Uref))/gSum(V*magSqr(Uref)));
-    const scalar maxU = gMax(mag(U - Uref))/gMax(mag(Uref));
-
-    const word axisName = args.getOrDefault<word>("axis", "x");
-    const direction a = (axisName == "y" ? 1 : axisName == "z" ? 2 : 0);
-    const boundBox& bb = mesh.bounds();
-    scalarList sections
-    {
-        bb.min()[a] + 0.25*bb.span()[a],
-        bb.min()[a] + 0.75*bb.span()[a]
-    };
-    if (args.found("sections"))
-    {
-        sections = args.get<scalarList>("sections");
-    }
-    // Snap to the nearest cell centre layer
-    const scalar h = Foam::cbrt(gAverage(mesh.V().field()));
-    for (scalar& x : sections)
-    {
-        x = bb.min()[a] + h*(std::floor((x - bb.min()[a])/h) + 0.5);
+        rbcFatal::exit(e);
     }
 
-    const scalar dp =
-        sectionMean(mesh, p, a, sections[0]) - sectionMean(mesh, p, a, sections[1]);
-    const scalar dpRef =
-        sectionMean(mesh, pref, a, sections[0])
-      - sectionMean(mesh, pref, a, sections[1]);
-    const scalar dpErr = mag(dp - dpRef)/mag(dpRef);
-
-    Info<< "Comparing " << runTime.path() << " with " << refCase
-        << " at time " << timeName << nl
-        << "    U: relative L2 difference " << l2U
-        << ", max difference " << maxU << " of max |Uref|" << nl
-        << "    pressure drop between " << axisName << " = " << sections[0]
-        << " and " << sections[1] << " m: " << dp << " vs " << dpRef
-        << " m2/s2 (reference), relative difference " << dpErr << nl;
-
-    const fileName outDir =
-        runTime.path()/"postProcessing"/"rbcCompareCases"/timeName;
-    mkDir(outDir);
-    OFstream os(outDir/"compare.dat");
-    os  << "# reference " << refCase << nl
-        << "# L2U maxU dp dpRef dpRelDiff" << nl
-        << l2U << ' ' << maxU << ' ' << dp << ' ' << dpRef << ' ' << dpErr
-        << nl;
-
-    bool ok = true;
-    if (args.found("tolU") && !(l2U <= args.get<scalar>("tolU")))
-    {
-        Info<< "FAILED: U L2 difference " << l2U << " > tolerance "
-            << args.get<scalar>("tolU") << nl;
-        ok = false;
-    }
-    if (args.found("tolDp") && !(dpErr <= args.get<scalar>("tolDp")))
-    {
-        Info<< "FAILED: pressure drop difference " << dpErr << " > tolerance "
-            << args.get<scalar>("tolDp") << nl;
-        ok = false;
-    }
-    if (!ok)
-    {
-        // (a FatalError's exit, status 1: a status returned from main is
-        // lost, the argList's destructor ends the process with 0)
-        FatalErrorInFunction
-            << "the cases differ by more than the tolerances"
-            << exit(FatalError);
-    }
-    if (args.found("tolU") || args.found("tolDp"))
-    {
-        Info<< "PASSED: within tolerances" << nl;
-    }
-
-    Info<< "End\n" << endl;
     return 0;
 }
 

@@ -48,6 +48,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "fatalExit.H"
 #include "lbmFluid.H"
 #include "lbmCells.H"
 #include "meshGenerators.H"
@@ -87,326 +88,338 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
-    #include "createTime.H"
-    #include "createMesh.H"
 
-    IOdictionary calib
-    (
-        IOobject
+    // every fatal error ends the run with its message and status 1
+    // (fatalExit.H)
+    rbcFatal::throwing();
+    try
+    {
+        #include "createTime.H"
+        #include "createMesh.H"
+
+        IOdictionary calib
         (
-            "dragCalibrationDict", runTime.system(), mesh,
-            IOobject::MUST_READ, IOobject::NO_WRITE
-        )
-    );
-    const word typeName = calib.get<word>("cellType");
-    const scalar b = calib.get<scalar>("transverseRadius");
-    const scalarList radii = calib.get<scalarList>("axialRadii");
-    const point position = calib.get<point>("position");
-    const vector rotation = calib.getOrDefault<vector>("rotation", Zero);
-    const vector velocity = calib.get<vector>("velocity");
-    const label samples = calib.getOrDefault<label>("samples", 300);
-    const Pair<scalar> range = calib.get<Pair<scalar>>("massRange");
-    const label scanPoints = calib.getOrDefault<label>("scanPoints", 13);
-    const scalarList paper =
-        calib.getOrDefault<scalarList>("paperMass", scalarList());
-    if (range.first() <= 0 || range.second() <= range.first() || scanPoints < 3)
-    {
-        FatalIOErrorInFunction(calib)
-            << "massRange must be 0 < low < high and scanPoints >= 3"
-            << exit(FatalIOError);
-    }
-
-    lbmFluid fluid(mesh, runTime);
-    lbmCells cells(fluid, runTime, false);
-
-    const IOdictionary typeDict = readCellTypeDict(runTime, typeName);
-    const cellUnits cu = cellUnits::New(typeDict);
-    const scalar rho = fluid.rho();
-    const scalar mu = rho*fluid.nu();
-    const scalar dt = fluid.units().dt();
-    const scalar v0 = mag(velocity);
-    const vector motion = velocity/v0;
-    const scalar toSI = fluid.units().dx()/dt;
-
-    std::vector<shapeResult> results;
-    const auto start = std::chrono::steady_clock::now();
-    label evaluations = 0;
-
-    for (const scalar a : radii)
-    {
-        dictionary d(typeDict);
-        dictionary& md = d.subDict("mesh");
-        md.set("shape", word("spheroid"));
-        md.set("axialRadius", a);
-        md.set("transverseRadius", b);
-        Info<< "\nSpheroid a = " << a << ", b = " << b << ' '
-            << cu.lengthName() << nl;
-        cells.clearCells();
-        rbc::membrane::CellType& type =
-            cells.addType(typeName, d, results.empty());
-
-        shapeResult r;
-        r.a = a;
-        r.K = stokesShapeFactor(a, b);
-        const scalar L = cu.length;
-        r.exactVolume = rbc::membrane::spheroidVolume(a, b);
-        const scalar dx = fluid.units().dx();
-        r.nodes = label(type.mesh().nPoints());
-        r.surface = type.mesh().surface()*sqr(dx)/cu.area();
-        r.volume = type.mesh().volume()*pow3(dx)/cu.volume();
-        r.paper = label(results.size()) < paper.size() ? paper[results.size()] : 0;
-
-        const scalar m = rho*r.exactVolume*pow3(L);
-        const scalar rate = 6*M_PI*mu*b*L*r.K/m;
-        for (label i = 1; i <= samples; ++i)
-        {
-            r.vex.push_back(v0*std::exp(-rate*i*dt));
-        }
-        scalar vexNorm = 0;
-        for (const scalar v : r.vex) vexNorm += sqr(v);
-        vexNorm = std::sqrt(vexNorm);
-
-        auto simulate = [&](const scalar mib)
-        {
-            type.setMass(fluid.units().massToLattice(mib*cu.mass, rho));
-            fluid.reset();
-            cells.clearCells();
-            rbc::membrane::Cell& c = cells.addCell
+            IOobject
             (
-                typeName, position, rotation, velocity, calib.name()
-            );
-            std::vector<scalar> v;
+                "dragCalibrationDict", runTime.system(), mesh,
+                IOobject::MUST_READ, IOobject::NO_WRITE
+            )
+        );
+        const word typeName = calib.get<word>("cellType");
+        const scalar b = calib.get<scalar>("transverseRadius");
+        const scalarList radii = calib.get<scalarList>("axialRadii");
+        const point position = calib.get<point>("position");
+        const vector rotation = calib.getOrDefault<vector>("rotation", Zero);
+        const vector velocity = calib.get<vector>("velocity");
+        const label samples = calib.getOrDefault<label>("samples", 300);
+        const Pair<scalar> range = calib.get<Pair<scalar>>("massRange");
+        const label scanPoints = calib.getOrDefault<label>("scanPoints", 13);
+        const scalarList paper =
+            calib.getOrDefault<scalarList>("paperMass", scalarList());
+        if (range.first() <= 0 || range.second() <= range.first() || scanPoints < 3)
+        {
+            FatalIOErrorInFunction(calib)
+                << "massRange must be 0 < low < high and scanPoints >= 3"
+                << exit(FatalIOError);
+        }
+
+        lbmFluid fluid(mesh, runTime);
+        lbmCells cells(fluid, runTime, false);
+
+        const IOdictionary typeDict = readCellTypeDict(runTime, typeName);
+        const cellUnits cu = cellUnits::New(typeDict);
+        const scalar rho = fluid.rho();
+        const scalar mu = rho*fluid.nu();
+        const scalar dt = fluid.units().dt();
+        const scalar v0 = mag(velocity);
+        const vector motion = velocity/v0;
+        const scalar toSI = fluid.units().dx()/dt;
+
+        std::vector<shapeResult> results;
+        const auto start = std::chrono::steady_clock::now();
+        label evaluations = 0;
+
+        for (const scalar a : radii)
+        {
+            dictionary d(typeDict);
+            dictionary& md = d.subDict("mesh");
+            md.set("shape", word("spheroid"));
+            md.set("axialRadius", a);
+            md.set("transverseRadius", b);
+            Info<< "\nSpheroid a = " << a << ", b = " << b << ' '
+                << cu.lengthName() << nl;
+            cells.clearCells();
+            rbc::membrane::CellType& type =
+                cells.addType(typeName, d, results.empty());
+
+            shapeResult r;
+            r.a = a;
+            r.K = stokesShapeFactor(a, b);
+            const scalar L = cu.length;
+            r.exactVolume = rbc::membrane::spheroidVolume(a, b);
+            const scalar dx = fluid.units().dx();
+            r.nodes = label(type.mesh().nPoints());
+            r.surface = type.mesh().surface()*sqr(dx)/cu.area();
+            r.volume = type.mesh().volume()*pow3(dx)/cu.volume();
+            r.paper = label(results.size()) < paper.size() ? paper[results.size()] : 0;
+
+            const scalar m = rho*r.exactVolume*pow3(L);
+            const scalar rate = 6*M_PI*mu*b*L*r.K/m;
             for (label i = 1; i <= samples; ++i)
             {
-                cells.step();
-                const auto vm = c.meanVelocity();
-                v.push_back(toSI*(vm[0]*motion.x() + vm[1]*motion.y() + vm[2]*motion.z()));
+                r.vex.push_back(v0*std::exp(-rate*i*dt));
             }
-            return v;
-        };
-        auto distance = [&](const scalar mib)
-        {
-            const std::vector<scalar> v = simulate(mib);
-            scalar D = 0;
-            for (label i = 0; i < samples; ++i) D += sqr(r.vex[i] - v[i]);
-            ++evaluations;
-            return std::sqrt(D);
-        };
+            scalar vexNorm = 0;
+            for (const scalar v : r.vex) vexNorm += sqr(v);
+            vexNorm = std::sqrt(vexNorm);
 
-        // Logarithmic scan
-        const scalar q = std::pow(range.second()/range.first(), 1.0/(scanPoints - 1));
-        label best = 0;
-        for (label i = 0; i < scanPoints; ++i)
-        {
-            const scalar mib = range.first()*std::pow(q, scalar(i));
-            const scalar D = distance(mib);
-            r.scan.push_back({mib, D});
-            if (D < r.scan[best].second) best = i;
-            Info<< "    m_ib " << mib << ' ' << cu.massName() << "  D "
-                << D/vexNorm << " |v_ex|" << endl;
-        }
-        r.minima = 0;
-        for (label i = 0; i < scanPoints; ++i)
-        {
-            const bool left = i == 0 || r.scan[i].second < r.scan[i - 1].second;
-            const bool right =
-                i == scanPoints - 1 || r.scan[i].second < r.scan[i + 1].second;
-            if (left && right) ++r.minima;
-        }
-        // Golden-section search in log m_ib on the bracket of the minimum
-        scalar lo = std::log(r.scan[max(label(0), best - 1)].first);
-        scalar hi = std::log(r.scan[min(scanPoints - 1, best + 1)].first);
-        const scalar g = (std::sqrt(5.0) - 1)/2;
-        scalar x1 = hi - g*(hi - lo), x2 = lo + g*(hi - lo);
-        scalar f1 = distance(std::exp(x1)), f2 = distance(std::exp(x2));
-        while (hi - lo > 2e-3)
-        {
-            if (f1 < f2)
+            auto simulate = [&](const scalar mib)
             {
-                hi = x2; x2 = x1; f2 = f1;
-                x1 = hi - g*(hi - lo); f1 = distance(std::exp(x1));
-            }
-            else
+                type.setMass(fluid.units().massToLattice(mib*cu.mass, rho));
+                fluid.reset();
+                cells.clearCells();
+                rbc::membrane::Cell& c = cells.addCell
+                (
+                    typeName, position, rotation, velocity, calib.name()
+                );
+                std::vector<scalar> v;
+                for (label i = 1; i <= samples; ++i)
+                {
+                    cells.step();
+                    const auto vm = c.meanVelocity();
+                    v.push_back(toSI*(vm[0]*motion.x() + vm[1]*motion.y() + vm[2]*motion.z()));
+                }
+                return v;
+            };
+            auto distance = [&](const scalar mib)
             {
-                lo = x1; x1 = x2; f1 = f2;
-                x2 = lo + g*(hi - lo); f2 = distance(std::exp(x2));
-            }
-        }
-        r.mass = std::exp(0.5*(lo + hi));
+                const std::vector<scalar> v = simulate(mib);
+                scalar D = 0;
+                for (label i = 0; i < samples; ++i) D += sqr(r.vex[i] - v[i]);
+                ++evaluations;
+                return std::sqrt(D);
+            };
 
-        // Convex around the minimum: D at m_ib (1 + k/8), k = -2..2, has
-        // non-negative second differences. (Far from the minimum D is
-        // bounded, D -> |v_ex| as m_ib -> 0, so it cannot be convex there:
-        // the scan checks that it has one minimum.)
-        r.convexLow = 0.75*r.mass;
-        r.convexHigh = 1.25*r.mass;
-        scalar Dk[5];
-        for (label k = -2; k <= 2; ++k)
-        {
-            Dk[k + 2] = distance(r.mass*(1 + k/8.0));
-        }
-        r.convex = best > 0 && best < scanPoints - 1;
-        for (label k = 1; k <= 3; ++k)
-        {
-            if (Dk[k - 1] - 2*Dk[k] + Dk[k + 1] < 0) r.convex = false;
-        }
-        for (label k = 0; k < 5; ++k)
-        {
-            r.scan.push_back({r.mass*(1 + (k - 2)/8.0), Dk[k]});
-        }
-        std::sort(r.scan.begin(), r.scan.end());
-
-        r.vsim = simulate(r.mass);
-        r.D = 0;
-        for (label i = 0; i < samples; ++i) r.D += sqr(r.vex[i] - r.vsim[i]);
-        r.D = std::sqrt(r.D);
-        r.residual = r.D/vexNorm;
-
-        const scalar elapsed = std::chrono::duration<scalar>
-            (std::chrono::steady_clock::now() - start).count();
-        Info<< "    fitted m_ib " << r.mass << ' ' << cu.massName()
-            << " (paper " << r.paper << "), relative L2 residual "
-            << r.residual << ", " << r.minima << " minimum on the scan, "
-            << (r.convex ? "convex" : "NOT convex") << " on [" << r.convexLow
-            << ", " << r.convexHigh << "]" << nl
-            << "    " << evaluations << " runs, " << elapsed << " s, ETA "
-            << elapsed/(results.size() + 1)*(radii.size() - results.size() - 1)
-            << " s" << endl;
-        results.push_back(std::move(r));
-    }
-
-    // m_ib against volume: least-squares line and R^2
-    scalar sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-    const scalar n = results.size();
-    for (const auto& r : results)
-    {
-        sx += r.exactVolume; sy += r.mass;
-        sxx += sqr(r.exactVolume); sxy += r.exactVolume*r.mass;
-        syy += sqr(r.mass);
-    }
-    scalar slope = 0, intercept = n > 0 ? sy/n : 0, R2 = 1;
-    if (n >= 2)
-    {
-        slope = (n*sxy - sx*sy)/(n*sxx - sqr(sx));
-        intercept = (sy - slope*sx)/n;
-        scalar ssRes = 0, ssTot = 0;
-        for (const auto& r : results)
-        {
-            ssRes += sqr(r.mass - (slope*r.exactVolume + intercept));
-            ssTot += sqr(r.mass - sy/n);
-        }
-        R2 = ssTot > 0 ? 1 - ssRes/ssTot : 1;
-    }
-
-    const fileName dir = runTime.globalPath()/"postProcessing"/"dragCalibration";
-    mkDir(dir);
-    {
-        OFstream t(dir/"table1.dat");
-        t   << "# Table 1 analogue (Cimrak et al. 2012, Sect. 4.1), units "
-            << cu.name << " (" << cu.lengthName() << ", " << cu.massName()
-            << ")" << nl
-            << "# m_ib = " << slope << " volume + " << intercept
-            << "   R2 = " << R2 << "   (paper: 6.58e-5 volume + 5.61e-3)" << nl
-            << "# a b K surface volume exactVolume nodes m_ib residual"
-            << " minima convex convexLow convexHigh paper_m_ib" << nl;
-        for (const auto& r : results)
-        {
-            t   << r.a << ' ' << b << ' ' << r.K << ' ' << r.surface << ' '
-                << r.volume << ' ' << r.exactVolume << ' ' << r.nodes << ' '
-                << r.mass << ' ' << r.residual << ' ' << r.minima << ' '
-                << label(r.convex) << ' ' << r.convexLow << ' '
-                << r.convexHigh << ' ' << r.paper << nl;
-        }
-        OFstream s(dir/"distance.dat");
-        s   << "# a m_ib D/|v_ex|" << nl;
-        for (const auto& r : results)
-        {
-            scalar vn = 0;
-            for (const scalar v : r.vex) vn += sqr(v);
-            for (const auto& p : r.scan)
+            // Logarithmic scan
+            const scalar q = std::pow(range.second()/range.first(), 1.0/(scanPoints - 1));
+            label best = 0;
+            for (label i = 0; i < scanPoints; ++i)
             {
-                s << r.a << ' ' << p.first << ' ' << p.second/std::sqrt(vn) << nl;
+                const scalar mib = range.first()*std::pow(q, scalar(i));
+                const scalar D = distance(mib);
+                r.scan.push_back({mib, D});
+                if (D < r.scan[best].second) best = i;
+                Info<< "    m_ib " << mib << ' ' << cu.massName() << "  D "
+                    << D/vexNorm << " |v_ex|" << endl;
             }
-            s << nl << nl;
-        }
-        for (const auto& r : results)
-        {
-            OFstream v(dir/("velocity_a" + name(r.a) + ".dat"));
-            v   << "# t(s) v_sim(m/s) v_ex(m/s), m_ib = " << r.mass << nl;
-            for (label i = 0; i < samples; ++i)
+            r.minima = 0;
+            for (label i = 0; i < scanPoints; ++i)
             {
-                v << (i + 1)*dt << ' ' << r.vsim[i] << ' ' << r.vex[i] << nl;
+                const bool left = i == 0 || r.scan[i].second < r.scan[i - 1].second;
+                const bool right =
+                    i == scanPoints - 1 || r.scan[i].second < r.scan[i + 1].second;
+                if (left && right) ++r.minima;
             }
+            // Golden-section search in log m_ib on the bracket of the minimum
+            scalar lo = std::log(r.scan[max(label(0), best - 1)].first);
+            scalar hi = std::log(r.scan[min(scanPoints - 1, best + 1)].first);
+            const scalar g = (std::sqrt(5.0) - 1)/2;
+            scalar x1 = hi - g*(hi - lo), x2 = lo + g*(hi - lo);
+            scalar f1 = distance(std::exp(x1)), f2 = distance(std::exp(x2));
+            while (hi - lo > 2e-3)
+            {
+                if (f1 < f2)
+                {
+                    hi = x2; x2 = x1; f2 = f1;
+                    x1 = hi - g*(hi - lo); f1 = distance(std::exp(x1));
+                }
+                else
+                {
+                    lo = x1; x1 = x2; f1 = f2;
+                    x2 = lo + g*(hi - lo); f2 = distance(std::exp(x2));
+                }
+            }
+            r.mass = std::exp(0.5*(lo + hi));
+
+            // Convex around the minimum: D at m_ib (1 + k/8), k = -2..2, has
+            // non-negative second differences. (Far from the minimum D is
+            // bounded, D -> |v_ex| as m_ib -> 0, so it cannot be convex there:
+            // the scan checks that it has one minimum.)
+            r.convexLow = 0.75*r.mass;
+            r.convexHigh = 1.25*r.mass;
+            scalar Dk[5];
+            for (label k = -2; k <= 2; ++k)
+            {
+                Dk[k + 2] = distance(r.mass*(1 + k/8.0));
+            }
+            r.convex = best > 0 && best < scanPoints - 1;
+            for (label k = 1; k <= 3; ++k)
+            {
+                if (Dk[k - 1] - 2*Dk[k] + Dk[k + 1] < 0) r.convex = false;
+            }
+            for (label k = 0; k < 5; ++k)
+            {
+                r.scan.push_back({r.mass*(1 + (k - 2)/8.0), Dk[k]});
+            }
+            std::sort(r.scan.begin(), r.scan.end());
+
+            r.vsim = simulate(r.mass);
+            r.D = 0;
+            for (label i = 0; i < samples; ++i) r.D += sqr(r.vex[i] - r.vsim[i]);
+            r.D = std::sqrt(r.D);
+            r.residual = r.D/vexNorm;
+
+            const scalar elapsed = std::chrono::duration<scalar>
+                (std::chrono::steady_clock::now() - start).count();
+            Info<< "    fitted m_ib " << r.mass << ' ' << cu.massName()
+                << " (paper " << r.paper << "), relative L2 residual "
+                << r.residual << ", " << r.minima << " minimum on the scan, "
+                << (r.convex ? "convex" : "NOT convex") << " on [" << r.convexLow
+                << ", " << r.convexHigh << "]" << nl
+                << "    " << evaluations << " runs, " << elapsed << " s, ETA "
+                << elapsed/(results.size() + 1)*(radii.size() - results.size() - 1)
+                << " s" << endl;
+            results.push_back(std::move(r));
         }
-    }
 
-    Info<< nl << "    a      K      surface  volume  nodes  m_ib      residual"
-        << "  paper m_ib" << nl;
-    for (const auto& r : results)
-    {
-        Info<< "    " << r.a << "  " << r.K << "  " << r.surface << "  "
-            << r.volume << "  " << r.nodes << "  " << r.mass << "  "
-            << r.residual << "  " << r.paper << nl;
-    }
-    Info<< "m_ib = " << slope << " volume + " << intercept << ", R^2 = " << R2
-        << nl << "Results in " << dir << endl;
-
-    // Plots (gnuplot, when installed)
-    {
-        OFstream gp(dir/"plots.gp");
-        gp  << "set terminal pngcairo size 900,600" << nl
-            << "set output 'velocity.png'" << nl
-            << "set xlabel 't (us)'; set ylabel 'v (m/s)'" << nl
-            << "set title 'Drag decay: v_{sim} (points) against v_{ex} (lines)'" << nl
-            << "plot \\" << nl;
-        for (std::size_t k = 0; k < results.size(); ++k)
-        {
-            const word f = "velocity_a" + name(results[k].a) + ".dat";
-            gp  << "  '" << f << "' u ($1*1e6):2 every 10 w p pt 7 ps 0.6 lc "
-                << k + 1 << " t 'a = " << results[k].a << "', '" << f
-                << "' u ($1*1e6):3 w l lc " << k + 1 << " notitle"
-                << (k + 1 < results.size() ? ", \\" : "") << nl;
-        }
-        gp  << "set output 'massVolume.png'" << nl
-            << "set xlabel 'volume (" << cu.lengthName() << "^3)'; set ylabel 'm_{ib} ("
-            << cu.massName() << ")'" << nl
-            << "set title sprintf('m_{ib} = %.3g vol + %.3g, R^2 = %.4f', "
-            << slope << ", " << intercept << ", " << R2 << ")" << nl
-            << "set key left" << nl
-            << "plot 'table1.dat' u 6:8 w p pt 7 t 'fitted (rbcLbmFoam)', "
-            << slope << "*x+" << intercept << " w l t 'linear fit', "
-            << "'table1.dat' u 6:14 w p pt 5 t 'paper Table 1'" << nl
-            << "set output 'distance.png'" << nl
-            << "set logscale x; set xlabel 'm_{ib} (" << cu.massName()
-            << ")'; set ylabel 'D/|v_{ex}|'" << nl
-            << "set title 'Distance function of each spheroid'" << nl
-            << "plot for [i=0:" << results.size() - 1
-            << "] 'distance.dat' index i u 2:3 w lp t sprintf('a = %d', i+2)" << nl;
-    }
-    if (std::system(("cd '" + dir + "' && gnuplot plots.gp 2> /dev/null").c_str()) == 0)
-    {
-        Info<< "Plots " << dir/"velocity.png" << ", massVolume.png, distance.png"
-            << endl;
-    }
-
-    if (args.found("check"))
-    {
-        bool ok = R2 >= 0.98;
+        // m_ib against volume: least-squares line and R^2
+        scalar sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+        const scalar n = results.size();
         for (const auto& r : results)
         {
-            ok = ok && r.minima == 1 && r.convex && r.residual <= 0.05;
+            sx += r.exactVolume; sy += r.mass;
+            sxx += sqr(r.exactVolume); sxy += r.exactVolume*r.mass;
+            syy += sqr(r.mass);
         }
-        if (!ok)
+        scalar slope = 0, intercept = n > 0 ? sy/n : 0, R2 = 1;
+        if (n >= 2)
         {
-            FatalErrorInFunction
-                << "calibration outside its bounds: every shape needs one"
-                << " convex minimum and a relative residual <= 0.05, and"
-                << " R^2 >= 0.98 (got " << R2 << ")" << exit(FatalError);
+            slope = (n*sxy - sx*sy)/(n*sxx - sqr(sx));
+            intercept = (sy - slope*sx)/n;
+            scalar ssRes = 0, ssTot = 0;
+            for (const auto& r : results)
+            {
+                ssRes += sqr(r.mass - (slope*r.exactVolume + intercept));
+                ssTot += sqr(r.mass - sy/n);
+            }
+            R2 = ssTot > 0 ? 1 - ssRes/ssTot : 1;
         }
-        Info<< "check passed: one convex minimum per shape, residuals <= 5%,"
-            << " R^2 = " << R2 << endl;
+
+        const fileName dir = runTime.globalPath()/"postProcessing"/"dragCalibration";
+        mkDir(dir);
+        {
+            OFstream t(dir/"table1.dat");
+            t   << "# Table 1 analogue (Cimrak et al. 2012, Sect. 4.1), units "
+                << cu.name << " (" << cu.lengthName() << ", " << cu.massName()
+                << ")" << nl
+                << "# m_ib = " << slope << " volume + " << intercept
+                << "   R2 = " << R2 << "   (paper: 6.58e-5 volume + 5.61e-3)" << nl
+                << "# a b K surface volume exactVolume nodes m_ib residual"
+                << " minima convex convexLow convexHigh paper_m_ib" << nl;
+            for (const auto& r : results)
+            {
+                t   << r.a << ' ' << b << ' ' << r.K << ' ' << r.surface << ' '
+                    << r.volume << ' ' << r.exactVolume << ' ' << r.nodes << ' '
+                    << r.mass << ' ' << r.residual << ' ' << r.minima << ' '
+                    << label(r.convex) << ' ' << r.convexLow << ' '
+                    << r.convexHigh << ' ' << r.paper << nl;
+            }
+            OFstream s(dir/"distance.dat");
+            s   << "# a m_ib D/|v_ex|" << nl;
+            for (const auto& r : results)
+            {
+                scalar vn = 0;
+                for (const scalar v : r.vex) vn += sqr(v);
+                for (const auto& p : r.scan)
+                {
+                    s << r.a << ' ' << p.first << ' ' << p.second/std::sqrt(vn) << nl;
+                }
+                s << nl << nl;
+            }
+            for (const auto& r : results)
+            {
+                OFstream v(dir/("velocity_a" + name(r.a) + ".dat"));
+                v   << "# t(s) v_sim(m/s) v_ex(m/s), m_ib = " << r.mass << nl;
+                for (label i = 0; i < samples; ++i)
+                {
+                    v << (i + 1)*dt << ' ' << r.vsim[i] << ' ' << r.vex[i] << nl;
+                }
+            }
+        }
+
+        Info<< nl << "    a      K      surface  volume  nodes  m_ib      residual"
+            << "  paper m_ib" << nl;
+        for (const auto& r : results)
+        {
+            Info<< "    " << r.a << "  " << r.K << "  " << r.surface << "  "
+                << r.volume << "  " << r.nodes << "  " << r.mass << "  "
+                << r.residual << "  " << r.paper << nl;
+        }
+        Info<< "m_ib = " << slope << " volume + " << intercept << ", R^2 = " << R2
+            << nl << "Results in " << dir << endl;
+
+        // Plots (gnuplot, when installed)
+        {
+            OFstream gp(dir/"plots.gp");
+            gp  << "set terminal pngcairo size 900,600" << nl
+                << "set output 'velocity.png'" << nl
+                << "set xlabel 't (us)'; set ylabel 'v (m/s)'" << nl
+                << "set title 'Drag decay: v_{sim} (points) against v_{ex} (lines)'" << nl
+                << "plot \\" << nl;
+            for (std::size_t k = 0; k < results.size(); ++k)
+            {
+                const word f = "velocity_a" + name(results[k].a) + ".dat";
+                gp  << "  '" << f << "' u ($1*1e6):2 every 10 w p pt 7 ps 0.6 lc "
+                    << k + 1 << " t 'a = " << results[k].a << "', '" << f
+                    << "' u ($1*1e6):3 w l lc " << k + 1 << " notitle"
+                    << (k + 1 < results.size() ? ", \\" : "") << nl;
+            }
+            gp  << "set output 'massVolume.png'" << nl
+                << "set xlabel 'volume (" << cu.lengthName() << "^3)'; set ylabel 'm_{ib} ("
+                << cu.massName() << ")'" << nl
+                << "set title sprintf('m_{ib} = %.3g vol + %.3g, R^2 = %.4f', "
+                << slope << ", " << intercept << ", " << R2 << ")" << nl
+                << "set key left" << nl
+                << "plot 'table1.dat' u 6:8 w p pt 7 t 'fitted (rbcLbmFoam)', "
+                << slope << "*x+" << intercept << " w l t 'linear fit', "
+                << "'table1.dat' u 6:14 w p pt 5 t 'paper Table 1'" << nl
+                << "set output 'distance.png'" << nl
+                << "set logscale x; set xlabel 'm_{ib} (" << cu.massName()
+                << ")'; set ylabel 'D/|v_{ex}|'" << nl
+                << "set title 'Distance function of each spheroid'" << nl
+                << "plot for [i=0:" << results.size() - 1
+                << "] 'distance.dat' index i u 2:3 w lp t sprintf('a = %d', i+2)" << nl;
+        }
+        if (std::system(("cd '" + dir + "' && gnuplot plots.gp 2> /dev/null").c_str()) == 0)
+        {
+            Info<< "Plots " << dir/"velocity.png" << ", massVolume.png, distance.png"
+                << endl;
+        }
+
+        if (args.found("check"))
+        {
+            bool ok = R2 >= 0.98;
+            for (const auto& r : results)
+            {
+                ok = ok && r.minima == 1 && r.convex && r.residual <= 0.05;
+            }
+            if (!ok)
+            {
+                FatalErrorInFunction
+                    << "calibration outside its bounds: every shape needs one"
+                    << " convex minimum and a relative residual <= 0.05, and"
+                    << " R^2 >= 0.98 (got " << R2 << ")" << exit(FatalError);
+            }
+            Info<< "check passed: one convex minimum per shape, residuals <= 5%,"
+                << " R^2 = " << R2 << endl;
+        }
+
+        Info<< "End\n" << endl;
+    }
+    catch (const error& e)
+    {
+        rbcFatal::exit(e);
     }
 
-    Info<< "End\n" << endl;
     return 0;
 }

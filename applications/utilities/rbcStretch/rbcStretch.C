@@ -50,6 +50,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "fatalExit.H"
 #include "lbmFluid.H"
 #include "lbmCells.H"
 #include "equilibrium.H"
@@ -104,231 +105,243 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
-    #include "createTime.H"
-    #include "createMesh.H"
 
-    IOdictionary sd
-    (
-        IOobject
+    // every fatal error ends the run with its message and status 1
+    // (fatalExit.H)
+    rbcFatal::throwing();
+    try
+    {
+        #include "createTime.H"
+        #include "createMesh.H"
+
+        IOdictionary sd
         (
-            "stretchingDict", runTime.system(), mesh,
-            IOobject::MUST_READ, IOobject::NO_WRITE
-        )
-    );
-    const word mode = args.getOrDefault<word>("mode", sd.get<word>("mode"));
-    if (mode != "fluid" && mode != "membrane" && mode != "both")
-    {
-        FatalIOErrorInFunction(sd)
-            << "mode " << mode << " unknown; valid: fluid membrane both"
-            << exit(FatalIOError);
-    }
-    const word typeName = sd.get<word>("cellType");
-    const point position = sd.get<point>("position");
-    const vector rotation = sd.getOrDefault<vector>("rotation", Zero);
-    // forces: a list, or sweep { from; to; steps; } (steps + 1 forces)
-    scalarList forces;
-    if (sd.found("sweep"))
-    {
-        const dictionary& sw = sd.subDict("sweep");
-        const scalar from = sw.get<scalar>("from");
-        const scalar to = sw.get<scalar>("to");
-        const label steps = sw.get<label>("steps");
-        if (steps < 1)
+            IOobject
+            (
+                "stretchingDict", runTime.system(), mesh,
+                IOobject::MUST_READ, IOobject::NO_WRITE
+            )
+        );
+        const word mode = args.getOrDefault<word>("mode", sd.get<word>("mode"));
+        if (mode != "fluid" && mode != "membrane" && mode != "both")
         {
-            FatalIOErrorInFunction(sw) << "steps " << steps << " must be >= 1"
+            FatalIOErrorInFunction(sd)
+                << "mode " << mode << " unknown; valid: fluid membrane both"
                 << exit(FatalIOError);
         }
-        for (label i = 0; i <= steps; ++i) forces.append(from + (to - from)*i/steps);
-    }
-    else
-    {
-        forces = sd.get<scalarList>("forces");
-    }
-    lbmFluid fluid(mesh, runTime);
-    lbmCells cells(fluid, runTime, false);
-    const mb::CellType& type = cells.type(typeName);
-    const scalar dx = fluid.units().dx();
-    const scalar rho = fluid.rho();
-    const stretchSetup setup(sd, cells, typeName);
-    const mb::Vec3& ax = setup.axis;
-    const mb::Vec3& tr = setup.transverse;
-    const mb::Points& x0 = setup.x0;
-    const mb::StretchPatches& patches = setup.patches;
-    const scalar V0 = type.mesh().volume(x0);
-    const scalar S0 = type.mesh().surface(x0);
-    Info<< "Stretching " << typeName << ": " << x0.size() << " points, patches of "
-        << label(patches.minus.size()) << " and " << label(patches.plus.size())
-        << " points, rest diameters " << mb::extent(x0, ax)*dx*1e6 << " and "
-        << mb::extent(x0, tr)*dx*1e6 << " um" << nl << endl;
-
-    const fileName dir = runTime.globalPath()/"postProcessing"/"stretching";
-    mkDir(dir);
-    std::vector<row> membraneRows, fluidRows;
-
-    if (mode != "fluid")
-    {
-        const auto start = std::chrono::steady_clock::now();
-        std::vector<double> fl;
-        for (const scalar f : forces) fl.push_back(fluid.units().forceToLattice(f, rho));
-        const auto states = mb::stretchEquilibria
-        (
-            type, x0, patches, ax, tr, fl,
-            sd.getOrDefault<scalar>("residual", 1e-4)
-        );
-        for (const auto& s : states)
+        const word typeName = sd.get<word>("cellType");
+        const point position = sd.get<point>("position");
+        const vector rotation = sd.getOrDefault<vector>("rotation", Zero);
+        // forces: a list, or sweep { from; to; steps; } (steps + 1 forces)
+        scalarList forces;
+        if (sd.found("sweep"))
         {
-            membraneRows.push_back
-            ({
-                s.force/fluid.units().forceToLattice(1, rho), s.axial*dx,
-                s.transverse*dx, s.volume/V0 - 1, s.surface/S0 - 1,
-                scalar(s.relax.iterations), s.relax.converged
-            });
-            Info<< "membrane: F = " << membraneRows.back().force*1e12
-                << " pN: axial " << s.axial*dx*1e6 << " um, transverse "
-                << s.transverse*dx*1e6 << " um, dV "
-                << 100*membraneRows.back().dV << "%, dS "
-                << 100*membraneRows.back().dS << "%, "
-                << s.relax.iterations << " iterations"
-                << (s.relax.converged ? "" : " (NOT converged)") << endl;
-        }
-        Info<< "membrane mode: "
-            << std::chrono::duration<scalar>
-               (std::chrono::steady_clock::now() - start).count()
-            << " s" << nl << endl;
-        writeTable(dir/"membrane.dat", "membrane", membraneRows);
-    }
-
-    if (mode != "membrane")
-    {
-        const auto start = std::chrono::steady_clock::now();
-        const scalar dt = fluid.units().dt();
-        const label rampSteps = label(sd.get<scalar>("rampTime")/dt + 0.5);
-        const label checkSteps = max(1, label(sd.get<scalar>("checkTime")/dt + 0.5));
-        const scalar tol = sd.get<scalar>("tolerance");
-        const label maxSteps = label(sd.get<scalar>("maxTime")/dt + 0.5);
-
-        fluid.reset();
-        mb::Cell& cell = cells.addCell(typeName, position, rotation, Zero, sd.name());
-        label step = 0;
-        scalar fPrev = 0;
-        const scalarList fluidForces =
-            sd.getOrDefault<scalarList>("fluidForces", forces);
-        for (const scalar f : fluidForces)
-        {
-            const scalar fl = fluid.units().forceToLattice(f, rho);
-            const scalar flPrev = fluid.units().forceToLattice(fPrev, rho);
-            scalar dAxPrev = -1, dTrPrev = -1;
-            bool converged = false;
-            label s = 0;
-            for (; s < maxSteps; ++s)
+            const dictionary& sw = sd.subDict("sweep");
+            const scalar from = sw.get<scalar>("from");
+            const scalar to = sw.get<scalar>("to");
+            const label steps = sw.get<label>("steps");
+            if (steps < 1)
             {
-                const scalar w = rampSteps > 0 ? min(1.0, scalar(s + 1)/rampSteps) : 1;
-                cell.pointForce = mb::stretchForces
-                (
-                    cell.size(), patches, ax, flPrev + w*(fl - flPrev)
-                );
-                cells.step();
-                ++step;
-                if (s >= rampSteps && (s - rampSteps) % checkSteps == 0)
+                FatalIOErrorInFunction(sw) << "steps " << steps << " must be >= 1"
+                    << exit(FatalIOError);
+            }
+            for (label i = 0; i <= steps; ++i) forces.append(from + (to - from)*i/steps);
+        }
+        else
+        {
+            forces = sd.get<scalarList>("forces");
+        }
+        lbmFluid fluid(mesh, runTime);
+        lbmCells cells(fluid, runTime, false);
+        const mb::CellType& type = cells.type(typeName);
+        const scalar dx = fluid.units().dx();
+        const scalar rho = fluid.rho();
+        const stretchSetup setup(sd, cells, typeName);
+        const mb::Vec3& ax = setup.axis;
+        const mb::Vec3& tr = setup.transverse;
+        const mb::Points& x0 = setup.x0;
+        const mb::StretchPatches& patches = setup.patches;
+        const scalar V0 = type.mesh().volume(x0);
+        const scalar S0 = type.mesh().surface(x0);
+        Info<< "Stretching " << typeName << ": " << x0.size() << " points, patches of "
+            << label(patches.minus.size()) << " and " << label(patches.plus.size())
+            << " points, rest diameters " << mb::extent(x0, ax)*dx*1e6 << " and "
+            << mb::extent(x0, tr)*dx*1e6 << " um" << nl << endl;
+
+        const fileName dir = runTime.globalPath()/"postProcessing"/"stretching";
+        mkDir(dir);
+        std::vector<row> membraneRows, fluidRows;
+
+        if (mode != "fluid")
+        {
+            const auto start = std::chrono::steady_clock::now();
+            std::vector<double> fl;
+            for (const scalar f : forces) fl.push_back(fluid.units().forceToLattice(f, rho));
+            const auto states = mb::stretchEquilibria
+            (
+                type, x0, patches, ax, tr, fl,
+                sd.getOrDefault<scalar>("residual", 1e-4)
+            );
+            for (const auto& s : states)
+            {
+                membraneRows.push_back
+                ({
+                    s.force/fluid.units().forceToLattice(1, rho), s.axial*dx,
+                    s.transverse*dx, s.volume/V0 - 1, s.surface/S0 - 1,
+                    scalar(s.relax.iterations), s.relax.converged
+                });
+                Info<< "membrane: F = " << membraneRows.back().force*1e12
+                    << " pN: axial " << s.axial*dx*1e6 << " um, transverse "
+                    << s.transverse*dx*1e6 << " um, dV "
+                    << 100*membraneRows.back().dV << "%, dS "
+                    << 100*membraneRows.back().dS << "%, "
+                    << s.relax.iterations << " iterations"
+                    << (s.relax.converged ? "" : " (NOT converged)") << endl;
+            }
+            Info<< "membrane mode: "
+                << std::chrono::duration<scalar>
+                   (std::chrono::steady_clock::now() - start).count()
+                << " s" << nl << endl;
+            writeTable(dir/"membrane.dat", "membrane", membraneRows);
+        }
+
+        if (mode != "membrane")
+        {
+            const auto start = std::chrono::steady_clock::now();
+            const scalar dt = fluid.units().dt();
+            const label rampSteps = label(sd.get<scalar>("rampTime")/dt + 0.5);
+            const label checkSteps = max(1, label(sd.get<scalar>("checkTime")/dt + 0.5));
+            const scalar tol = sd.get<scalar>("tolerance");
+            const label maxSteps = label(sd.get<scalar>("maxTime")/dt + 0.5);
+
+            fluid.reset();
+            mb::Cell& cell = cells.addCell(typeName, position, rotation, Zero, sd.name());
+            label step = 0;
+            scalar fPrev = 0;
+            const scalarList fluidForces =
+                sd.getOrDefault<scalarList>("fluidForces", forces);
+            for (const scalar f : fluidForces)
+            {
+                const scalar fl = fluid.units().forceToLattice(f, rho);
+                const scalar flPrev = fluid.units().forceToLattice(fPrev, rho);
+                scalar dAxPrev = -1, dTrPrev = -1;
+                bool converged = false;
+                label s = 0;
+                for (; s < maxSteps; ++s)
                 {
-                    const scalar dAx = mb::extent(cell.x, ax);
-                    const scalar dTr = mb::extent(cell.x, tr);
-                    if
+                    const scalar w = rampSteps > 0 ? min(1.0, scalar(s + 1)/rampSteps) : 1;
+                    cell.pointForce = mb::stretchForces
                     (
-                        dAxPrev > 0
-                     && mag(dAx - dAxPrev) < tol*dAx
-                     && mag(dTr - dTrPrev) < tol*dTr
-                    )
+                        cell.size(), patches, ax, flPrev + w*(fl - flPrev)
+                    );
+                    cells.step();
+                    ++step;
+                    if (s >= rampSteps && (s - rampSteps) % checkSteps == 0)
                     {
-                        converged = true;
-                        break;
+                        const scalar dAx = mb::extent(cell.x, ax);
+                        const scalar dTr = mb::extent(cell.x, tr);
+                        if
+                        (
+                            dAxPrev > 0
+                         && mag(dAx - dAxPrev) < tol*dAx
+                         && mag(dTr - dTrPrev) < tol*dTr
+                        )
+                        {
+                            converged = true;
+                            break;
+                        }
+                        dAxPrev = dAx;
+                        dTrPrev = dTr;
+                        fluid.report();
                     }
-                    dAxPrev = dAx;
-                    dTrPrev = dTr;
-                    fluid.report();
+                }
+                fluidRows.push_back
+                ({
+                    f, mb::extent(cell.x, ax)*dx, mb::extent(cell.x, tr)*dx,
+                    cell.volume()/V0 - 1, cell.surface()/S0 - 1,
+                    (s + 1)*dt*1e6, converged
+                });
+                runTime.setTime(step*dt, step);
+                cells.write();
+                Info<< "fluid: F = " << f*1e12 << " pN: axial "
+                    << fluidRows.back().axial*1e6 << " um, transverse "
+                    << fluidRows.back().transverse*1e6 << " um, dV "
+                    << 100*fluidRows.back().dV << "%, dS "
+                    << 100*fluidRows.back().dS << "%, after "
+                    << fluidRows.back().cost << " us"
+                    << (converged ? "" : " (NOT converged)") << endl;
+                fPrev = f;
+            }
+            Info<< "fluid mode: "
+                << std::chrono::duration<scalar>
+                   (std::chrono::steady_clock::now() - start).count()
+                << " s" << nl << endl;
+            writeTable(dir/"fluid.dat", "fluid", fluidRows);
+        }
+
+        // Plot with the measured points
+        {
+            OFstream m(dir/"measured.dat");
+            m << "# force(pN) axial(um) transverse(um)" << nl;
+            const List<vector> meas = sd.getOrDefault<List<vector>>("measured", List<vector>());
+            for (const vector& v : meas)
+            {
+                m << v.x()*1e12 << ' ' << v.y()*1e6 << ' ' << v.z()*1e6 << nl;
+            }
+            OFstream gp(dir/"stretching.gp");
+            gp  << "set terminal pngcairo size 800,600" << nl
+                << "set output 'stretching.png'" << nl
+                << "set xlabel 'force (pN)'; set ylabel 'diameter (um)'" << nl
+                << "set title 'Optical-tweezers stretching of " << typeName << "'" << nl
+                << "set key left center" << nl << "plot \\" << nl;
+            if (!membraneRows.empty())
+            {
+                gp  << "  'membrane.dat' u 1:2 w lp lc 1 t 'axial (membrane)', "
+                    << "'membrane.dat' u 1:3 w lp lc 2 t 'transverse (membrane)', \\" << nl;
+            }
+            if (!fluidRows.empty())
+            {
+                gp  << "  'fluid.dat' u 1:2 w p pt 6 ps 2 lc 1 t 'axial (fluid)', "
+                    << "'fluid.dat' u 1:3 w p pt 6 ps 2 lc 2 t 'transverse (fluid)', \\" << nl;
+            }
+            gp  << "  'measured.dat' u 1:2 w p pt 7 lc 7 t 'Mills et al. (Table 2)', "
+                << "'measured.dat' u 1:3 w p pt 7 lc 7 notitle" << nl;
+        }
+        if (std::system(("cd '" + dir + "' && gnuplot stretching.gp 2> /dev/null").c_str()) == 0)
+        {
+            Info<< "Plot " << dir/"stretching.png" << endl;
+        }
+
+        if (mode == "both")
+        {
+            scalar worst = 0;
+            for (const row& fr : fluidRows)
+            {
+                for (const row& mr : membraneRows)
+                {
+                    if (mag(mr.force - fr.force) > 1e-6*fr.force) continue;
+                    worst = max(worst, mag(fr.axial/mr.axial - 1));
+                    worst = max(worst, mag(fr.transverse/mr.transverse - 1));
+                    Info<< "F = " << fr.force*1e12 << " pN: fluid/membrane - 1 ="
+                        << " axial " << fr.axial/mr.axial - 1 << ", transverse "
+                        << fr.transverse/mr.transverse - 1 << endl;
                 }
             }
-            fluidRows.push_back
-            ({
-                f, mb::extent(cell.x, ax)*dx, mb::extent(cell.x, tr)*dx,
-                cell.volume()/V0 - 1, cell.surface()/S0 - 1,
-                (s + 1)*dt*1e6, converged
-            });
-            runTime.setTime(step*dt, step);
-            cells.write();
-            Info<< "fluid: F = " << f*1e12 << " pN: axial "
-                << fluidRows.back().axial*1e6 << " um, transverse "
-                << fluidRows.back().transverse*1e6 << " um, dV "
-                << 100*fluidRows.back().dV << "%, dS "
-                << 100*fluidRows.back().dS << "%, after "
-                << fluidRows.back().cost << " us"
-                << (converged ? "" : " (NOT converged)") << endl;
-            fPrev = f;
-        }
-        Info<< "fluid mode: "
-            << std::chrono::duration<scalar>
-               (std::chrono::steady_clock::now() - start).count()
-            << " s" << nl << endl;
-        writeTable(dir/"fluid.dat", "fluid", fluidRows);
-    }
-
-    // Plot with the measured points
-    {
-        OFstream m(dir/"measured.dat");
-        m << "# force(pN) axial(um) transverse(um)" << nl;
-        const List<vector> meas = sd.getOrDefault<List<vector>>("measured", List<vector>());
-        for (const vector& v : meas)
-        {
-            m << v.x()*1e12 << ' ' << v.y()*1e6 << ' ' << v.z()*1e6 << nl;
-        }
-        OFstream gp(dir/"stretching.gp");
-        gp  << "set terminal pngcairo size 800,600" << nl
-            << "set output 'stretching.png'" << nl
-            << "set xlabel 'force (pN)'; set ylabel 'diameter (um)'" << nl
-            << "set title 'Optical-tweezers stretching of " << typeName << "'" << nl
-            << "set key left center" << nl << "plot \\" << nl;
-        if (!membraneRows.empty())
-        {
-            gp  << "  'membrane.dat' u 1:2 w lp lc 1 t 'axial (membrane)', "
-                << "'membrane.dat' u 1:3 w lp lc 2 t 'transverse (membrane)', \\" << nl;
-        }
-        if (!fluidRows.empty())
-        {
-            gp  << "  'fluid.dat' u 1:2 w p pt 6 ps 2 lc 1 t 'axial (fluid)', "
-                << "'fluid.dat' u 1:3 w p pt 6 ps 2 lc 2 t 'transverse (fluid)', \\" << nl;
-        }
-        gp  << "  'measured.dat' u 1:2 w p pt 7 lc 7 t 'Mills et al. (Table 2)', "
-            << "'measured.dat' u 1:3 w p pt 7 lc 7 notitle" << nl;
-    }
-    if (std::system(("cd '" + dir + "' && gnuplot stretching.gp 2> /dev/null").c_str()) == 0)
-    {
-        Info<< "Plot " << dir/"stretching.png" << endl;
-    }
-
-    if (mode == "both")
-    {
-        scalar worst = 0;
-        for (const row& fr : fluidRows)
-        {
-            for (const row& mr : membraneRows)
+            Info<< "fluid against membrane-only equilibrium: largest diameter"
+                << " difference " << 100*worst << "%" << endl;
+            if (args.found("check") && !(worst <= 0.01))
             {
-                if (mag(mr.force - fr.force) > 1e-6*fr.force) continue;
-                worst = max(worst, mag(fr.axial/mr.axial - 1));
-                worst = max(worst, mag(fr.transverse/mr.transverse - 1));
-                Info<< "F = " << fr.force*1e12 << " pN: fluid/membrane - 1 ="
-                    << " axial " << fr.axial/mr.axial - 1 << ", transverse "
-                    << fr.transverse/mr.transverse - 1 << endl;
+                FatalErrorInFunction
+                    << "the fluid run and the membrane-only equilibrium differ by "
+                    << 100*worst << "% (more than 1%)" << exit(FatalError);
             }
         }
-        Info<< "fluid against membrane-only equilibrium: largest diameter"
-            << " difference " << 100*worst << "%" << endl;
-        if (args.found("check") && !(worst <= 0.01))
-        {
-            FatalErrorInFunction
-                << "the fluid run and the membrane-only equilibrium differ by "
-                << 100*worst << "% (more than 1%)" << exit(FatalError);
-        }
+        Info<< "Results in " << dir << nl << "End\n" << endl;
     }
-    Info<< "Results in " << dir << nl << "End\n" << endl;
+    catch (const error& e)
+    {
+        rbcFatal::exit(e);
+    }
+
     return 0;
 }
