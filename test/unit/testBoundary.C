@@ -444,6 +444,31 @@ TEST(Boundary, AAPatternEqualsAB)
     }
 }
 
+TEST(Boundary, WideCopyIndicesAsNarrow)
+{
+    // The bounce-back copies index the populations in 32 bits where the
+    // block allows, in 64 bits beyond (some 226 million nodes): both give
+    // the same state to the last bit (walls, a velocity inlet with adds,
+    // AA and A-B). A lattice large enough for the 64-bit path does not fit
+    // here: the limit is lowered instead.
+    for (const Scheme sc : {Scheme::AB, Scheme::AA})
+    {
+        const auto narrow = channelState(Storage::Double, sc, "pressureNonEquilibrium", 301);
+        const std::size_t limit = BoundaryCondition::narrowIndexLimit;
+        BoundaryCondition::narrowIndexLimit = 0;
+        const auto wide = channelState(Storage::Double, sc, "pressureNonEquilibrium", 301);
+        BoundaryCondition::narrowIndexLimit = limit;
+        ASSERT_EQ(narrow.size(), wide.size());
+        double d = 0;
+        for (std::size_t m = 0; m < narrow.size(); ++m)
+        {
+            d = std::max(d, std::abs(narrow[m] - wide[m]));
+        }
+        EXPECT_EQ(d, 0.0);
+        EXPECT_GT(std::abs(narrow[1]), 1e-4);   // the flow is going
+    }
+}
+
 TEST(Boundary, ForceFreeRowsAsForcedWithZeroForce)
 {
     // A row marked as holding no per-node force runs the kernel without

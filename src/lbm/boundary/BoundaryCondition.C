@@ -9,6 +9,9 @@ namespace rbc
 namespace lbm
 {
 
+std::size_t BoundaryCondition::narrowIndexLimit = UINT32_MAX;
+
+
 BoundaryCondition::BoundaryCondition(const std::string& name)
 :
     name_(name),
@@ -37,25 +40,60 @@ void BoundaryCondition::addLink
 }
 
 
+namespace
+{
+
+// f[to] = f[from] + add, or f[to] = f[from] without adds
+template<class T, class I>
+void copyPopulations
+(
+    T* f,
+    const I* from,
+    const I* to,
+    const double* add,
+    const long n
+)
+{
+    if (add)
+    {
+        #pragma omp parallel for schedule(static) if(n > 2048)
+        for (long m = 0; m < n; ++m) f[to[m]] = T(f[from[m]] + add[m]);
+    }
+    else
+    {
+        #pragma omp parallel for schedule(static) if(n > 2048)
+        for (long m = 0; m < n; ++m) f[to[m]] = f[from[m]];
+    }
+}
+
+}
+
+
 void BoundaryCondition::fillCopies(Block& b) const
 {
     // Stored values copied as they are: the stored shift w_q is the same
     // for q and opp(q)
     const Copies& c = copies_[b.layout()];
-    const std::size_t* from = c.from.data();
-    const std::size_t* to = c.to.data();
-    const double* add = c.add.data();
-    const long n = long(c.to.size());
+    const double* add = c.add.empty() ? nullptr : c.add.data();
     b.visit
     (
         [&](auto fv)
         {
-            auto* f = fv.p;
-            using T = std::remove_pointer_t<decltype(f)>;
-            #pragma omp parallel for schedule(static) if(n > 2048)
-            for (long m = 0; m < n; ++m)
+            if (!c.to32.empty())
             {
-                f[to[m]] = T(f[from[m]] + add[m]);
+                copyPopulations
+                (
+                    fv.p, c.from32.data(), c.to32.data(), add,
+                    long(c.to32.size())
+                );
+            }
+            else if (!c.to64.empty())
+            {
+                copyPopulations
+                (
+                    fv.p, c.from64.data(), c.to64.data(), add,
+                    long(c.to64.size())
+                );
             }
         }
     );

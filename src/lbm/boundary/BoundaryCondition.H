@@ -36,6 +36,7 @@ SourceFiles
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -82,11 +83,16 @@ protected:
 
     // The links as flat copies f[to] = f[from] + add (population indices
     // into the block's current copy), sorted by `to`: bounce-back kinds
-    // fill through these, streaming through memory a direction at a time
+    // fill through these, streaming through memory a direction at a time.
+    // The indices are 32-bit where the block's populations allow (8 bytes
+    // a copy instead of 16), and a kind whose adds are all zero keeps none
+    // (x + 0 is x, but for the sign of a zero)
 
         struct Copies
         {
-            std::vector<std::size_t> from, to;
+            std::vector<std::uint32_t> from32, to32;
+            std::vector<std::size_t> from64, to64;
+            //- Empty when every add is zero
             std::vector<double> add;
             std::size_t version = std::size_t(-1);
             std::size_t nodes = 0;
@@ -104,6 +110,10 @@ protected:
     void fillCopies(Block& b) const;
 
 public:
+
+    //- The largest population index the copies store in 32 bits
+    //  (UINT32_MAX; a test lowers it to run the 64-bit path)
+    static std::size_t narrowIndexLimit;
 
     using Factory =
         std::function<std::unique_ptr<BoundaryCondition>(const std::string&)>;
@@ -199,16 +209,34 @@ void BoundaryCondition::buildCopies(const Block& b, AddFn add) const
         order.begin(), order.end(),
         [&](std::size_t a, std::size_t d) { return to[a] < to[d]; }
     );
-    c.from.resize(n);
-    c.to.resize(n);
+    // 32-bit indices if every population index of the block fits
+    std::ptrdiff_t last = 0;
+    for (int q = 0; q < D3Q19::Q; ++q)
+    {
+        last = std::max(last, base[q] + std::ptrdiff_t(b.nNodes()));
+    }
+    const bool narrow = std::size_t(last) <= narrowIndexLimit;
+    c.from32.clear(); c.to32.clear(); c.from64.clear(); c.to64.clear();
     c.add.resize(n);
+    bool anyAdd = false;
     for (std::size_t m = 0; m < n; ++m)
     {
         const BoundaryLink& l = links_[order[m]];
-        c.from[m] = std::size_t(base[l.q] + std::ptrdiff_t(l.node));
-        c.to[m] = to[order[m]];
+        const std::size_t from = std::size_t(base[l.q] + std::ptrdiff_t(l.node));
+        if (narrow)
+        {
+            c.from32.push_back(std::uint32_t(from));
+            c.to32.push_back(std::uint32_t(to[order[m]]));
+        }
+        else
+        {
+            c.from64.push_back(from);
+            c.to64.push_back(to[order[m]]);
+        }
         c.add[m] = add(l);
+        anyAdd = anyAdd || c.add[m] != 0;
     }
+    if (!anyAdd) c.add.clear();
     c.version = linksVersion_;
     c.nodes = nn;
 }
