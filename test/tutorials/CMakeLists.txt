@@ -73,7 +73,7 @@ foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
         unknownForce unstableModuli badUnits overlap unstableContact
         nucleusOutside nucleusHostMissing nucleusWithoutContact nucleusReinsert
         passageUnknownCell cellTooFast outsidePeriodic emptyCellType
-        emptyCellProperties)
+        emptyCellProperties duplicateName)
     add_test(NAME badCellInput_${kind}
         COMMAND bash ${T}/badCellInput.sh ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
     set_tests_properties(badCellInput_${kind} PROPERTIES LABELS badInput TIMEOUT 300

@@ -43,6 +43,18 @@ outsidePeriodic)  # x = 200 um in the 40 um long periodic box (um taken
     set_entry constant/cellProperties cells/sphere/position "(200e-6 12.5e-6 12.5e-6)"
     expect="position \\(0.0002 1.25e-05 1.25e-05\\) m lies outside the domain along x: allowed 0 to 4e-05 m"
     ;;
+duplicateName)    # a second cell of the same name (OpenFOAM's reader
+                  # would merge the two into one cell)
+    python3 - constant/cellProperties <<'PY' || exit 1
+import sys
+p = sys.argv[1]
+s = open(p).read()
+i = s.index("    sphere\n")
+j = s.index("    }\n", i) + 6
+open(p, "w").write(s[:j] + s[i:j] + s[j:])
+PY
+    expect="cells/sphere is given twice"
+    ;;
 emptyCellType)    # the file is there but empty
     : > $type
     expect="ellipsoid\" is there but not an OpenFOAM dictionary"

@@ -1,5 +1,6 @@
 #include "lbmCells.H"
 #include "OSspecific.H"
+#include "IFstream.H"
 
 #include <cmath>
 #include <set>
@@ -65,9 +66,55 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
 }
 
 
+namespace
+{
+
+// The name of a cell given twice in the cells dictionary of a
+// cellProperties file (empty if none): OpenFOAM's reader merges the two
+// entries into one cell without a word, so the file's tokens are read
+// here, the keyword before each block directly inside 'cells'
+Foam::word repeatedCellName(const Foam::fileName& file)
+{
+    using namespace Foam;
+    IFstream is(file);
+    wordHashSet names;
+    label depth = 0, cellsDepth = -1;
+    word last;
+    token t;
+    while (is.good() && !is.read(t).bad() && t.good())
+    {
+        if (t.isPunctuation() && t.pToken() == token::BEGIN_BLOCK)
+        {
+            if (depth == 0 && last == "cells") cellsDepth = 1;
+            else if (depth == cellsDepth && !last.empty())
+            {
+                if (!names.insert(last)) return last;
+            }
+            ++depth;
+        }
+        else if (t.isPunctuation() && t.pToken() == token::END_BLOCK)
+        {
+            if (--depth < cellsDepth) cellsDepth = -1;
+        }
+        last = t.isWord() ? t.wordToken() : word();
+    }
+    return word();
+}
+
+}
+
+
 void Foam::lbmCells::readCells(const IOdictionary& dict)
 {
     writeState_ = true;
+    const word twice = repeatedCellName(dict.objectPath());
+    if (!twice.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "cells/" << twice << " is given twice: each cell needs its own"
+            << " name (OpenFOAM would merge the two into one cell)"
+            << exit(FatalIOError);
+    }
     flowDirection_ = dict.getOrDefault<vector>("flowDirection", vector(1, 0, 0));
     if (mag(flowDirection_) < SMALL)
     {
