@@ -19,7 +19,12 @@ Description
 
 #include "CollisionModel.H"
 
+#include <cmath>
 #include <stdexcept>
+#include <type_traits>
+#if defined(__FMA__)
+#include <immintrin.h>
+#endif
 
 namespace rbc
 {
@@ -32,6 +37,79 @@ class TRT
 {
     double omegaP_;
     double omegaM_;
+
+    //- The products of the rates the collision uses, formed once here:
+    //  as members the kernel's multiplications take them as broadcast
+    //  memory operands; formed in the kernel, GCC kept them as scalars
+    //  and broadcast them into vectors on every node (the same products,
+    //  so the same roundings)
+    struct Rates
+    {
+        double restKeep;    // 1 - omega+
+        double base3cP;     // 3 c+
+        double bRho;        // 4.5 omega+
+        double mRho;        // 3 omega-
+        double hP, hM;      // -omega+-/2
+        double eP[2], eM[2];// 9 w c+, 3 w c- (axes, diagonals)
+    } r_;
+
+    //- a b + c in one rounding where the machine has FMA (a b + c as
+    //  written may contract either product of b eu + r.eP eF: the force
+    //  free and the forced kernel must round alike, ForceFreeRows test)
+    template<class T>
+    [[gnu::always_inline]] static inline T mulAdd(const T& a, const T& b, const T& c)
+    {
+#if defined(__FMA__)
+        if constexpr (std::is_same<T, double>::value)
+        {
+            return std::fma(a, b, c);
+        }
+#if defined(__AVX512F__)
+        else if constexpr (sizeof(T) == 64)
+        {
+            const __m512d r = _mm512_fmadd_pd
+            (
+                reinterpret_cast<const __m512d&>(a),
+                reinterpret_cast<const __m512d&>(b),
+                reinterpret_cast<const __m512d&>(c)
+            );
+            return reinterpret_cast<const T&>(r);
+        }
+#endif
+        else if constexpr (sizeof(T) == 32)
+        {
+            const __m256d r = _mm256_fmadd_pd
+            (
+                reinterpret_cast<const __m256d&>(a),
+                reinterpret_cast<const __m256d&>(b),
+                reinterpret_cast<const __m256d&>(c)
+            );
+            return reinterpret_cast<const T&>(r);
+        }
+        else
+#endif
+        {
+            return a*b + c;
+        }
+    }
+
+    void setRates()
+    {
+        const double cP = 1.0 - 0.5*omegaP_;
+        const double cM = 1.0 - 0.5*omegaM_;
+        r_.restKeep = 1.0 - omegaP_;
+        r_.base3cP = 3.0*cP;
+        r_.bRho = 4.5*omegaP_;
+        r_.mRho = 3.0*omegaM_;
+        r_.hP = -0.5*omegaP_;
+        r_.hM = -0.5*omegaM_;
+        for (int k = 0; k < 2; ++k)
+        {
+            const double w = D3Q19::w[k == 0 ? 1 : 7];
+            r_.eP[k] = (9.0*w)*cP;
+            r_.eM[k] = (3.0*w)*cM;
+        }
+    }
 
 public:
 
@@ -49,6 +127,35 @@ public:
         }
         omegaP_ = 1.0/tau;
         omegaM_ = 1.0/(0.5 + magic/(tau - 0.5));
+        setRates();
+    }
+
+    //- A force the same on every node of a sweep (the body force, on
+    //  rows without cells): its terms of each pair, r.eP eF and r.eM eF
+    //  with eF = e_q.F, formed once instead of on every node (the same
+    //  products, so the same roundings)
+    struct UniformForce
+    {
+        double eP[D3Q19::Q];
+        double eM[D3Q19::Q];
+    };
+
+    UniformForce uniformForce(const std::array<double, 3>& F) const
+    {
+        UniformForce U{};
+        forEachDirection
+        (
+            std::make_integer_sequence<int, D3Q19::Q>{},
+            [&](auto qc)
+            {
+                constexpr int q = decltype(qc)::value;
+                const int k = q < 7 ? 0 : 1;
+                const double eF = dotE<q>(F.data());
+                U.eP[q] = r_.eP[k]*eF;
+                U.eM[q] = r_.eM[k]*eF;
+            }
+        );
+        return U;
     }
 
     double omegaPlus() const { return omegaP_; }
@@ -86,23 +193,51 @@ public:
         Out&& out
     ) const
     {
+        collide<false>(g, dRho, u, F, nullptr, out);
+    }
+
+    //- The same with F the same on every node and its terms in U
+    template<class T, class Out>
+    [[gnu::always_inline]] inline void collide
+    (
+        const T* g,
+        const T dRho,
+        const T* u,
+        const T* F,
+        const UniformForce& U,
+        Out&& out
+    ) const
+    {
+        collide<true>(g, dRho, u, F, &U, out);
+    }
+
+private:
+
+    template<bool uniform, class T, class Out>
+    [[gnu::always_inline]] inline void collide
+    (
+        const T* g,
+        const T dRho,
+        const T* u,
+        const T* F,
+        const UniformForce* U,
+        Out&& out
+    ) const
+    {
         using L = D3Q19;
         const T uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
         const T uF = u[0]*F[0] + u[1]*F[1] + u[2]*F[2];
-        const double cP = 1.0 - 0.5*omegaP_;
-        const double cM = 1.0 - 0.5*omegaM_;
-        const double hP = -0.5*omegaP_;
-        const double hM = -0.5*omegaM_;
+        const Rates& r = r_;
 
         // omega+ (rho (1 - 1.5 u.u) - 1) - 3 c+ u.F, the rest direction's
         // relaxation with w0 and the pairs' a_w with theirs (rho - 1 as
         // dRho: the mass is kept to the rounding of the deviations)
         const T rho = 1.0 + dRho;
-        const T base = omegaP_*(dRho - 1.5*(rho*uu)) - (3.0*cP)*uF;
-        out(0, (1.0 - omegaP_)*g[0] + L::w[0]*base);
+        const T base = omegaP_*(dRho - 1.5*(rho*uu)) - r.base3cP*uF;
+        out(0, r.restKeep*g[0] + L::w[0]*base);
 
-        const T bRho = (4.5*omegaP_)*rho;
-        const T mRho = (3.0*omegaM_)*rho;
+        const T bRho = r.bRho*rho;
+        const T mRho = r.mRho*rho;
         // the two weights of the pairs: axes (1/18) and diagonals (1/36)
         const T a1 = L::w[1]*base, a2 = L::w[7]*base;
         const T b1 = L::w[1]*bRho, b2 = L::w[7]*bRho;
@@ -116,18 +251,28 @@ public:
                 constexpr int q = decltype(qc)::value;
                 constexpr bool axis = q < 7;
                 static_assert(L::w[q] == (axis ? L::w[1] : L::w[7]), "weights");
-                constexpr double c9 = 9.0*L::w[q];
-                constexpr double c3 = 3.0*L::w[q];
+                constexpr int k = axis ? 0 : 1;
                 const T& a = axis ? a1 : a2;
                 const T& b = axis ? b1 : b2;
                 const T& m = axis ? m1 : m2;
                 const T eu = dotE<q>(u);
-                const T eF = dotE<q>(F);
+                T fP, fM;
+                if constexpr (uniform)
+                {
+                    fP = U->eP[q] - T{};   // a broadcast (T{} + x adds a zero)
+                    fM = U->eM[q] - T{};
+                }
+                else
+                {
+                    const T eF = dotE<q>(F);
+                    fP = r.eP[k]*eF;
+                    fM = r.eM[k]*eF;
+                }
 
                 const T sum = g[q] + g[q + 1];
                 const T dif = g[q] - g[q + 1];
-                const T dP = hP*sum + (a + eu*(b*eu + (c9*cP)*eF));
-                const T dM = hM*dif + (m*eu + (c3*cM)*eF);
+                const T dP = r.hP*sum + (a + eu*mulAdd(b, eu, fP));
+                const T dM = r.hM*dif + mulAdd(m, eu, fM);
 
                 out(q, g[q] + (dP + dM));
                 out(q + 1, g[q + 1] + (dP - dM));

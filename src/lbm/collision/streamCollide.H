@@ -34,6 +34,45 @@ namespace rbc
 namespace lbm
 {
 
+//- The body force of a sweep, and for models that form them (a type
+//  UniformForce and uniformForce(g)) its products with the directions,
+//  formed once: rows without cells read them instead of forming them on
+//  every node
+struct NoUniformForce {};
+
+template<class Model, class = void>
+struct UniformForceOf
+{
+    typedef NoUniformForce type;
+    static constexpr bool value = false;
+    static type make(const Model&, const std::array<double, 3>&) { return {}; }
+};
+
+template<class Model>
+struct UniformForceOf<Model, std::void_t<typename Model::UniformForce>>
+{
+    typedef typename Model::UniformForce type;
+    static constexpr bool value = true;
+    static type make(const Model& m, const std::array<double, 3>& g)
+    {
+        return m.uniformForce(g);
+    }
+};
+
+template<class Model>
+struct BodyForce
+{
+    double g[3];
+    typename UniformForceOf<Model>::type uniform;
+
+    BodyForce(const Model& m, const std::array<double, 3>& a)
+    :
+        g{a[0], a[1], a[2]},
+        uniform(UniformForceOf<Model>::make(m, a))
+    {}
+};
+
+
 //- One z-y row of the block: unit-stride loads per direction, the lanes
 //  of the i loop vectorised (omp simd), stores masked to fluid nodes (a
 //  solid node keeps its populations: only boundary fills write them).
@@ -48,7 +87,7 @@ inline void streamCollideRow
     const double* __restrict Fx,
     const double* __restrict Fy,
     const double* __restrict Fz,
-    const double g0, const double g1, const double g2,
+    const BodyForce<Model>& body,
     const int nx
 )
 {
@@ -62,7 +101,7 @@ inline void streamCollideRow
         #pragma GCC unroll 19
         for (int q = 0; q < Q; ++q) f[q] = double(s[q][i]);
 
-        double F[3] = {g0, g1, g2};
+        double F[3] = {body.g[0], body.g[1], body.g[2]};
         if (withForce)
         {
             F[0] += Fx[i];
@@ -90,11 +129,18 @@ inline void streamCollideRow
         };
 
         double out[Q];
-        model.collide
-        (
-            static_cast<const double*>(f), dRho, u, F,
-            [&out](const int q, const double v) { out[q] = v; }
-        );
+        auto put = [&out](const int q, const double v) { out[q] = v; };
+        // (the uniform force's terms as the vector path takes them: both
+        // paths round alike, which keeps A-B, whose row ends come here
+        // without AVX-512, equal to AA)
+        if constexpr (!withForce && UniformForceOf<Model>::value)
+        {
+            model.collide(static_cast<const double*>(f), dRho, u, F, body.uniform, put);
+        }
+        else
+        {
+            model.collide(static_cast<const double*>(f), dRho, u, F, put);
+        }
 
         if (fluid)
         {
@@ -120,6 +166,11 @@ inline void streamCollideRow
 constexpr int simdWidth = 8;
 typedef double simdDouble __attribute__((vector_size(64)));
 typedef float simdFloat __attribute__((vector_size(32)));
+inline simdFloat toFloat(const simdDouble& v)
+{
+    const __m256 h = _mm512_cvtpd_ps(reinterpret_cast<const __m512d&>(v));
+    return reinterpret_cast<const simdFloat&>(h);
+}
 inline void streamStore(double* p, const simdDouble& v)
 {
     _mm512_stream_pd(p, reinterpret_cast<const __m512d&>(v));
@@ -156,7 +207,7 @@ inline void storeLanes(double* p, const simdDouble& v, const unsigned mask)
 }
 inline void storeLanes(float* p, const simdDouble& v, const unsigned mask)
 {
-    const simdFloat h = __builtin_convertvector(v, simdFloat);
+    const simdFloat h = toFloat(v);
 #if defined(__AVX512VL__)
     _mm256_mask_storeu_ps(p, __mmask8(mask), reinterpret_cast<const __m256&>(h));
 #else
@@ -167,6 +218,11 @@ inline void storeLanes(float* p, const simdDouble& v, const unsigned mask)
 constexpr int simdWidth = 4;
 typedef double simdDouble __attribute__((vector_size(32)));
 typedef float simdFloat __attribute__((vector_size(16)));
+inline simdFloat toFloat(const simdDouble& v)
+{
+    const __m128 h = _mm256_cvtpd_ps(reinterpret_cast<const __m256d&>(v));
+    return reinterpret_cast<const simdFloat&>(h);
+}
 inline void streamStore(double* p, const simdDouble& v)
 {
     _mm256_stream_pd(p, reinterpret_cast<const __m256d&>(v));
@@ -205,7 +261,7 @@ inline void storeLanes(float* p, const simdDouble& v, const unsigned mask)
     typedef int M __attribute__((vector_size(16)));
     M m;
     for (int l = 0; l < simdWidth; ++l) m[l] = (mask >> l) & 1 ? -1 : 0;
-    const simdFloat h = __builtin_convertvector(v, simdFloat);
+    const simdFloat h = toFloat(v);
     _mm_maskstore_ps
     (
         p, reinterpret_cast<const __m128i&>(m), reinterpret_cast<const __m128&>(h)
@@ -225,11 +281,52 @@ inline simdDouble loadU(const double* p)
     return v;
 }
 
+//- Float lanes widened to double (and back, toFloat) by one instruction
+//  each: GCC's __builtin_convertvector splits an 8-lane conversion into
+//  two halves joined by inserts and extracts (measured: single storage
+//  in cache 100 -> 121 MLUPS on 1 thread)
 inline simdDouble loadU(const float* p)
 {
-    simdFloat v;
-    std::memcpy(&v, p, sizeof v);
-    return __builtin_convertvector(v, simdDouble);
+#if defined(__AVX512F__)
+    const __m512d v = _mm512_cvtps_pd(_mm256_loadu_ps(p));
+#else
+    const __m256d v = _mm256_cvtps_pd(_mm_loadu_ps(p));
+#endif
+    return reinterpret_cast<const simdDouble&>(v);
+}
+
+//- The fluid lanes of fl[0, simdWidth) as the comparison type of
+//  simdDouble (all bits set where fluid): the bytes widened as integers
+//  by one instruction, not converted lane by lane to double
+typedef long long simdLong __attribute__((vector_size(sizeof(simdDouble))));
+inline simdLong fluidLanes(const std::uint8_t* fl)
+{
+#if defined(__AVX512F__)
+    std::uint64_t b;
+    std::memcpy(&b, fl, sizeof b);
+    const __m512i w = _mm512_cvtepu8_epi64(_mm_cvtsi64_si128(b));
+#elif defined(__AVX2__)
+    std::uint32_t b;
+    std::memcpy(&b, fl, sizeof b);
+    const __m256i w = _mm256_cvtepu8_epi64(_mm_cvtsi32_si128(b));
+#else
+    simdLong v;
+    for (int l = 0; l < simdWidth; ++l) v[l] = fl[l];
+    const simdLong& w = v;
+#endif
+    return reinterpret_cast<const simdLong&>(w) == (simdLong{} + (long long)(FLUID));
+}
+
+//- The same as bits, lane l in bit l
+inline unsigned fluidBits(const std::uint8_t* fl)
+{
+    const simdLong f = fluidLanes(fl);
+#if defined(__AVX512F__)
+    const __m512i m = reinterpret_cast<const __m512i&>(f);
+    return _mm512_test_epi64_mask(m, m);
+#else
+    return unsigned(_mm256_movemask_pd(reinterpret_cast<const __m256d&>(f)));
+#endif
 }
 
 //- simdWidth nodes from i on: all nodes are computed and each stored
@@ -244,7 +341,7 @@ template<class Model, bool withForce, class T, class Store>
     const double* __restrict Fx,
     const double* __restrict Fy,
     const double* __restrict Fz,
-    const double g0, const double g1, const double g2,
+    const BodyForce<Model>& body,
     const int i,
     Store&& store
 )
@@ -257,7 +354,7 @@ template<class Model, bool withForce, class T, class Store>
     #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) f[q] = loadU(s[q] + i);
 
-    V F[3] = {V{} + g0, V{} + g1, V{} + g2};
+    V F[3] = {body.g[0] - V{}, body.g[1] - V{}, body.g[2] - V{}};
     if (withForce)
     {
         F[0] += loadU(Fx + i);
@@ -291,9 +388,7 @@ template<class Model, bool withForce, class T, class Store>
     const V mx = ((dm[1] + dm[7]) + (dm[9] + dm[11])) + dm[13];
     const V my = ((dm[3] + dm[7]) + (dm[15] + dm[17])) - dm[9];
     const V mz = ((dm[5] + dm[11]) + dm[15]) - (dm[13] + dm[17]);
-    V flags;
-    for (int l = 0; l < simdWidth; ++l) flags[l] = fl[i + l];
-    const auto fluid = (flags == double(FLUID));
+    const simdLong fluid = fluidLanes(fl + i);
     const V one = V{} + 1.0;
     dRho = fluid ? dRho : V{};
     const V rinv = one/(one + dRho);
@@ -304,14 +399,15 @@ template<class Model, bool withForce, class T, class Store>
         (mz + 0.5*F[2])*rinv
     };
 
-    model.collide
-    (
-        f, dRho, u, F,
-        [&](const int q, const V& v)
-        {
-            store(q, fluid ? v : V{});
-        }
-    );
+    auto keep = [&](const int q, const V& v) { store(q, fluid ? v : V{}); };
+    if constexpr (!withForce && UniformForceOf<Model>::value)
+    {
+        model.collide(f, dRho, u, F, body.uniform, keep);
+    }
+    else
+    {
+        model.collide(f, dRho, u, F, keep);
+    }
 }
 
 //- lanesOf<T>() nodes from i on, d[q] + i aligned to a line (or, masked,
@@ -326,7 +422,7 @@ inline void streamCollideVector
     const double* __restrict Fx,
     const double* __restrict Fy,
     const double* __restrict Fz,
-    const double g0, const double g1, const double g2,
+    const BodyForce<Model>& body,
     const int i,
     const unsigned mask = 0
 )
@@ -335,7 +431,7 @@ inline void streamCollideVector
     {
         collideLanes<Model, withForce>
         (
-            model, s, fl, Fx, Fy, Fz, g0, g1, g2, i,
+            model, s, fl, Fx, Fy, Fz, body, i,
             [&](const int q, const simdDouble& sv)
             {
 #ifdef RBC_LBM_MASKED_STORE
@@ -354,20 +450,20 @@ inline void streamCollideVector
         simdFloat lo[D3Q19::Q];
         collideLanes<Model, withForce>
         (
-            model, s, fl, Fx, Fy, Fz, g0, g1, g2, i,
+            model, s, fl, Fx, Fy, Fz, body, i,
             [&](const int q, const simdDouble& sv)
             {
-                lo[q] = __builtin_convertvector(sv, simdFloat);
+                lo[q] = toFloat(sv);
             }
         );
         collideLanes<Model, withForce>
         (
-            model, s, fl, Fx, Fy, Fz, g0, g1, g2, i + simdWidth,
+            model, s, fl, Fx, Fy, Fz, body, i + simdWidth,
             [&](const int q, const simdDouble& sv)
             {
                 storeLine
                 (
-                    d[q] + i, lo[q], __builtin_convertvector(sv, simdFloat),
+                    d[q] + i, lo[q], toFloat(sv),
                     masked, mask
                 );
             }
@@ -390,7 +486,7 @@ inline void streamCollideFullRow
     const double* Fx,
     const double* Fy,
     const double* Fz,
-    const double g0, const double g1, const double g2,
+    const BodyForce<Model>& body,
     const int nx
 )
 {
@@ -417,7 +513,7 @@ inline void streamCollideFullRow
         }
         streamCollideVector<Model, withForce, true, T>
         (
-            model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i0 - W, mask
+            model, s, d, fl, Fx, Fy, Fz, body, i0 - W, mask
         );
     }
     int i = i0;
@@ -425,7 +521,7 @@ inline void streamCollideFullRow
     {
         streamCollideVector<Model, withForce, false, T>
         (
-            model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i
+            model, s, d, fl, Fx, Fy, Fz, body, i
         );
     }
     if (i < nx)
@@ -433,7 +529,7 @@ inline void streamCollideFullRow
         const unsigned mask = (1u << (nx - i)) - 1;
         streamCollideVector<Model, withForce, true, T>
         (
-            model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i, mask
+            model, s, d, fl, Fx, Fy, Fz, body, i, mask
         );
     }
 #else
@@ -449,7 +545,7 @@ inline void streamCollideFullRow
         (
             model, sa, da, fl + a,
             withForce ? Fx + a : nullptr, withForce ? Fy + a : nullptr,
-            withForce ? Fz + a : nullptr, g0, g1, g2, b - a
+            withForce ? Fz + a : nullptr, body, b - a
         );
     };
     scalarPart(0, std::min(i0, nx));
@@ -458,13 +554,13 @@ inline void streamCollideFullRow
     {
         streamCollideVector<Model, withForce, false, T>
         (
-            model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, i
+            model, s, d, fl, Fx, Fy, Fz, body, i
         );
     }
     scalarPart(std::max(i, i0), nx);
 #endif
 #else
-    streamCollideRow<Model, withForce, T>(model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, nx);
+    streamCollideRow<Model, withForce, T>(model, s, d, fl, Fx, Fy, Fz, body, nx);
 #endif
 }
 
@@ -483,22 +579,20 @@ inline void streamCollideRowAA
     const double* Fx,
     const double* Fy,
     const double* Fz,
-    const double g0, const double g1, const double g2,
+    const BodyForce<Model>& body,
     const int nx
 )
 {
 #if defined(__AVX512F__) || defined(__AVX__)
     for (int i = 0; i < nx; i += simdWidth)
     {
-        unsigned mask = 0;
-        for (int l = 0; l < simdWidth; ++l)
-        {
-            mask |= unsigned(i + l < nx && fl[i + l] == FLUID) << l;
-        }
+        const unsigned mask =
+            fluidBits(fl + i)
+          & (i + simdWidth <= nx ? (1u << simdWidth) - 1 : (1u << (nx - i)) - 1);
         if (!mask) continue;
         collideLanes<Model, withForce>
         (
-            model, s, fl, Fx, Fy, Fz, g0, g1, g2, i,
+            model, s, fl, Fx, Fy, Fz, body, i,
             [&](const int q, const simdDouble& sv)
             {
                 storeLanes(d[q] + i, sv, mask);
@@ -506,7 +600,7 @@ inline void streamCollideRowAA
         );
     }
 #else
-    streamCollideRow<Model, withForce, T>(model, s, d, fl, Fx, Fy, Fz, g0, g1, g2, nx);
+    streamCollideRow<Model, withForce, T>(model, s, d, fl, Fx, Fy, Fz, body, nx);
 #endif
 }
 
@@ -540,6 +634,7 @@ void streamCollideKernel
     const int nx = B.n()[0];
     const int ny = B.n()[1];
     const int nz = B.n()[2];
+    const BodyForce<Model> body(model, g);
 
     #pragma omp parallel
     {
@@ -582,7 +677,7 @@ void streamCollideKernel
                     streamCollideFullRow<Model, true, T>
                     (
                         model, s, d, flag + row, fx, fy, fz,
-                        g[0], g[1], g[2], nx
+                        body, nx
                     );
                 }
                 else
@@ -590,7 +685,7 @@ void streamCollideKernel
                     streamCollideFullRow<Model, false, T>
                     (
                         model, s, d, flag + row, fx, fy, fz,
-                        g[0], g[1], g[2], nx
+                        body, nx
                     );
                 }
             }
@@ -598,14 +693,14 @@ void streamCollideKernel
             {
                 streamCollideRowAA<Model, true, T>
                 (
-                    model, s, d, flag + row, fx, fy, fz, g[0], g[1], g[2], nx
+                    model, s, d, flag + row, fx, fy, fz, body, nx
                 );
             }
             else
             {
                 streamCollideRowAA<Model, false, T>
                 (
-                    model, s, d, flag + row, fx, fy, fz, g[0], g[1], g[2], nx
+                    model, s, d, flag + row, fx, fy, fz, body, nx
                 );
             }
         }
