@@ -417,6 +417,18 @@ std::vector<double> channelState
 
 }
 
+// "To the last bit" holds on the AVX-512 builds this project is measured
+// on, where every node of a row goes through the same vector code. On
+// other builds the row ends of A-B take the portable loop, and GCC may
+// contract a*b + c into fused multiply-adds differently in each inlined
+// copy of the collision, so the variants agree to rounding there (seen:
+// 2e-16 in rho after 301 steps, AVX2)
+#if defined(__AVX512F__)
+constexpr double sameBits = 0.0;
+#else
+constexpr double sameBits = 1e-13;
+#endif
+
 TEST(Boundary, AAPatternEqualsAB)
 {
     // The AA pattern (one copy, in place) is the same algorithm as the
@@ -437,7 +449,7 @@ TEST(Boundary, AAPatternEqualsAB)
         {
             d = std::max(d, std::abs(ab[m] - aa[m]));
         }
-        EXPECT_EQ(d, 0.0)
+        EXPECT_LE(d, sameBits)
             << outlet << (st == Storage::Single ? " single" : " double")
             << " after " << steps << " steps";
         EXPECT_GT(std::abs(ab[1]), 1e-4);   // the flow is going
@@ -487,14 +499,14 @@ TEST(Boundary, ForceFreeRowsAsForcedWithZeroForce)
         {
             d = std::max(d, std::abs(all[m] - marked[m]));
         }
-        EXPECT_EQ(d, 0.0);
+        EXPECT_LE(d, sameBits);
     }
     {
         const auto full = channelState(Storage::Double, Scheme::AA, "pressureNonEquilibrium", 301, 0);
         const auto part = channelState(Storage::Double, Scheme::AA, "pressureNonEquilibrium", 301, 3);
         double d = 0;
         for (std::size_t m = 0; m < full.size(); ++m) d = std::max(d, std::abs(full[m] - part[m]));
-        EXPECT_GT(d, 0.0);
+        EXPECT_GT(d, 1e3*sameBits);
     }
 }
 
