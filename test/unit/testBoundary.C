@@ -511,6 +511,68 @@ TEST(Boundary, ForceFreeRowsAsForcedWithZeroForce)
 }
 
 
+TEST(Boundary, PressureFillFromKernelSumsAsFromPopulations)
+{
+    // With AA the kernel sums the populations it stores at the sources of
+    // the pressure fills (Block::addMomentTap), and the fill takes those
+    // sums instead of reading the 19 cache lines of each source: the
+    // same sums in the same order, so the same state to the last bit as
+    // with the fill reading, after even and odd step counts, in both
+    // storages
+    for (const Storage st : {Storage::Double, Storage::Single})
+    for (const int steps : {300, 301})
+    {
+        const auto summed = channelState(st, Scheme::AA, "pressureNonEquilibrium", steps);
+        Block::recordTaps = false;
+        const auto read = channelState(st, Scheme::AA, "pressureNonEquilibrium", steps);
+        Block::recordTaps = true;
+        ASSERT_EQ(summed.size(), read.size());
+        double d = 0;
+        for (std::size_t m = 0; m < summed.size(); ++m)
+        {
+            d = std::max(d, std::abs(summed[m] - read[m]));
+        }
+        EXPECT_EQ(d, 0.0)
+            << (st == Storage::Single ? "single" : "double") << " after " << steps;
+    }
+
+    // The sums are used only when they are those of the populations now:
+    // after an AA sweep, not after A-B (streamed stores are not read
+    // back), not after the populations were set again
+    for (const Scheme sc : {Scheme::AA, Scheme::AB})
+    {
+        Lattice lat({8, 4, 2}, {false, true, true}, Storage::Double, sc);
+        LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.8}}));
+        const int in = s.addBoundary(BoundaryCondition::New("pressureNonEquilibrium", "in"));
+        const int out = s.addBoundary(BoundaryCondition::New("pressureNonEquilibrium", "out"));
+        s.boundary(in).setUniformValue({1.001, 0, 0});
+        s.boundary(out).setUniformValue({1.0, 0, 0});
+        for (int k = -1; k <= 2; ++k)
+        for (int j = -1; j <= 4; ++j)
+        for (int i = -1; i <= 8; ++i)
+        {
+            const bool inside = i >= 0 && i < 8;
+            lat.setFlag(i, j, k, inside ? FLUID : SOLID);
+            if (!inside) lat.setBoundaryId(i, j, k, i < 0 ? in : out);
+        }
+        lat.finaliseGeometry();
+        lat.initialise(1.0, {0, 0, 0});
+        s.buildLinks();
+        Block& B = lat.blocks()[0];
+        s.step();
+        s.step();
+        EXPECT_EQ(B.tapsFresh(), sc == Scheme::AA);
+        lat.initialise(1.0, {0, 0, 0});
+        EXPECT_FALSE(B.tapsFresh());
+        s.step();
+        s.step();
+        EXPECT_EQ(B.tapsFresh(), sc == Scheme::AA);
+        B.populations<double>();
+        EXPECT_FALSE(B.tapsFresh());
+    }
+}
+
+
 TEST(Boundary, SingleStorageFollowsDouble)
 {
     // The same channel (every boundary kind, body and node forces) with

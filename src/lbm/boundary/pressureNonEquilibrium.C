@@ -37,6 +37,15 @@ class pressureNonEquilibrium : public BoundaryCondition
         mutable std::vector<std::size_t> order_;
         mutable std::size_t indexedVersion_ = std::size_t(-1);
 
+    // Each source's moment tap (Block::addMomentTap) in the block that
+    // holds them: the AA kernel sums the populations it stores there, so
+    // that a fill after a sweep reads 4 sums instead of the 19 cache
+    // lines of a source node (the same sums in the same order)
+
+        mutable std::vector<int> tapSlot_;
+        mutable const Block* tapped_ = nullptr;
+        mutable std::size_t tappedVersion_ = std::size_t(-1);
+
     void indexSources() const
     {
         std::unordered_map<std::size_t, int> at;
@@ -77,6 +86,16 @@ public:
     {
         const std::size_t nn = b.nNodes();
         if (indexedVersion_ != linksVersion_) indexSources();
+        if (tapped_ != &b || tappedVersion_ != indexedVersion_)
+        {
+            tapSlot_.resize(sources_.size());
+            for (std::size_t s = 0; s < sources_.size(); ++s)
+            {
+                tapSlot_[s] = b.addMomentTap(sources_[s]);
+            }
+            tapped_ = &b;
+            tappedVersion_ = indexedVersion_;
+        }
         b.visit([&](auto f) { fillWith(b, f, nn, g); });
     }
 
@@ -102,14 +121,17 @@ public:
         // need no barrier between them
         std::array<double, 4>* mom = moments_.data();
         const std::size_t* src = sources_.data();
+        const bool tapped = b.tapsFresh();
+        const int* slot = tapSlot_.data();
         #pragma omp parallel
         {
             #pragma omp for schedule(static) nowait
             for (long s = 0; s < ns; ++s)
             {
-                mom[s] = {0, 0, 0, 0};
+                if (tapped) mom[s] = b.tapSums(slot[s]);
+                else mom[s] = {0, 0, 0, 0};
             }
-            for (int q = 0; q < L::Q; ++q)
+            for (int q = 0; q < L::Q && !tapped; ++q)
             {
                 const auto* fq = f.raw(q);
                 const double wq = L::w[q];

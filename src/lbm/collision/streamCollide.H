@@ -636,9 +636,42 @@ void streamCollideKernel
     const int nz = B.n()[2];
     const BodyForce<Model> body(model, g);
 
+    // The moment taps (Block::addMomentTap): with AA the populations a
+    // row stores go through the cache, so after the next row the 19 of
+    // each tap are read back from the first-level cache and summed as a
+    // fill sums them (the stored values, w_q added, in direction order;
+    // no other node writes those slots in the sweep). A-B streams its
+    // stores past the cache: there the fills read the populations
+    const bool taps = aa != 0 && Block::recordTaps && B.hasTaps();
+    if (taps) B.indexTaps();
+    std::array<double, 4>* tapSums = taps ? B.tapSumsData() : nullptr;
+
     #pragma omp parallel
     {
-    #pragma omp for collapse(2) schedule(static)
+    struct PendingTaps
+    {
+        const Block::MomentTap* begin = nullptr;
+        const Block::MomentTap* end = nullptr;
+        T* d[Q];
+    } pending;
+    auto sumTaps = [&](const PendingTaps& p)
+    {
+        for (const Block::MomentTap* t = p.begin; t != p.end; ++t)
+        {
+            double m[4] = {0, 0, 0, 0};
+            #pragma GCC unroll 19
+            for (int q = 0; q < Q; ++q)
+            {
+                const double v = double(p.d[q][t->i]) + L::w[q];
+                m[0] += v;
+                m[1] += L::cx[q]*v;
+                m[2] += L::cy[q]*v;
+                m[3] += L::cz[q]*v;
+            }
+            tapSums[t->slot] = {m[0], m[1], m[2], m[3]};
+        }
+    };
+    #pragma omp for collapse(2) schedule(static) nowait
     for (int k = 0; k < nz; ++k)
     {
         for (int j = 0; j < ny; ++j)
@@ -703,12 +736,26 @@ void streamCollideKernel
                     model, s, d, flag + row, fx, fy, fz, body, nx
                 );
             }
+            if (taps)
+            {
+                // the previous row's taps: read back right after their
+                // own row, one tap per row cost a quarter of the sweep
+                // (128^3, 1 thread; loads of lanes that masked stores
+                // have just written wait for those stores)
+                sumTaps(pending);
+                const std::size_t r = std::size_t(k)*std::size_t(ny) + std::size_t(j);
+                pending = {B.rowTapsBegin(r), B.rowTapsEnd(r)};
+                for (int q = 0; q < Q; ++q) pending.d[q] = d[q];
+            }
         }
     }
+    sumTaps(pending);
+    #pragma omp barrier
 #if defined(__AVX512F__) || defined(__AVX__)
     _mm_sfence();   // the streamed stores are visible before the next step
 #endif
     }
+    B.setTapsFresh(taps);
 }
 
 

@@ -108,6 +108,47 @@ void Block::enableForce()
 }
 
 
+bool Block::recordTaps = true;
+
+
+int Block::addMomentTap(const std::size_t x)
+{
+    const auto c = coords(x);
+    if (isHalo(c[0], c[1], c[2]) || flag_[x] != FLUID)
+    {
+        throw std::logic_error("Block: a moment tap on a node that is not interior fluid");
+    }
+    const auto it = tapSlot_.emplace(x, int(tapSlot_.size()));
+    if (it.second)
+    {
+        tapSums_.resize(tapSlot_.size());
+        tapIndexCurrent_ = false;
+        tapsFresh_ = false;
+    }
+    return it.first->second;
+}
+
+
+void Block::indexTaps()
+{
+    if (tapIndexCurrent_) return;
+    const std::size_t nRows = std::size_t(n_[1])*std::size_t(n_[2]);
+    std::vector<std::pair<std::size_t, int>> byNode(tapSlot_.begin(), tapSlot_.end());
+    std::sort(byNode.begin(), byNode.end());
+    tapList_.clear();
+    tapRowStart_.assign(nRows + 1, 0);
+    for (const auto& t : byNode)
+    {
+        const auto c = coords(t.first);
+        const std::size_t r = std::size_t(c[2])*std::size_t(n_[1]) + std::size_t(c[1]);
+        tapList_.push_back({c[0], t.second});
+        ++tapRowStart_[r + 1];
+    }
+    for (std::size_t r = 0; r < nRows; ++r) tapRowStart_[r + 1] += tapRowStart_[r];
+    tapIndexCurrent_ = true;
+}
+
+
 void Block::clearForce()
 {
     std::fill(force_.begin(), force_.end(), 0.0);

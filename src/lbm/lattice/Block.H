@@ -33,6 +33,7 @@ Description
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
@@ -177,6 +178,24 @@ private:
     //  reads no force there)
     std::vector<std::uint8_t> forceRows_;
 
+public:
+
+    //- A node whose moments the kernel records: its x index in the row
+    //  and its slot
+    struct MomentTap { int i; int slot; };
+
+private:
+
+    //- The moment taps (addMomentTap): the slot of each node, the sums of
+    //  the last sweep per slot, and for the kernel the taps sorted by row
+    //  and x, with the first tap of each interior row (k n[1] + j)
+    std::unordered_map<std::size_t, int> tapSlot_;
+    std::vector<std::array<double, 4>> tapSums_;
+    std::vector<MomentTap> tapList_;
+    std::vector<std::uint32_t> tapRowStart_;
+    bool tapIndexCurrent_ = true;
+    bool tapsFresh_ = false;
+
     static std::size_t paddedNodes(const std::size_t n, const std::size_t bytes);
 
     template<class T> T* copy(const int c);
@@ -301,6 +320,7 @@ public:
         //  the next step (A-B: the other copy; AA: the same view twice)
         template<class Fn> decltype(auto) visitBoth(Fn&& fn)
         {
+            tapsFresh_ = false;
             return visitPair(std::forward<Fn>(fn), bases());
         }
 
@@ -326,7 +346,48 @@ public:
         }
 
         //- AA: back to the even parity (before a new uniform state)
-        void resetParity() { parity_ = 0; }
+        void resetParity() { parity_ = 0; tapsFresh_ = false; }
+
+        // Moment taps: the AA kernel sums, for chosen nodes, the
+        // populations it stores, as a pressure fill sums them (f as
+        // stored, w_q added, in direction order: rho, and e_q f in x, y
+        // and z), so that the fill need not read the 19 cache lines of
+        // each source node again
+
+            //- Ask for the sums of interior fluid node x; its slot (the
+            //  same slot for a node asked again)
+            int addMomentTap(std::size_t x);
+
+            //- The last kernel sweep recorded every tap and no population
+            //  was written since other than by the ghost fills (visitBoth,
+            //  populations() and resetParity clear the mark): tapSums are
+            //  the sums of the populations a fill reads now
+            bool tapsFresh() const { return tapsFresh_; }
+
+            const std::array<double, 4>& tapSums(int slot) const
+            {
+                return tapSums_[std::size_t(slot)];
+            }
+
+            //- For the kernel: the taps of interior row r (k n[1] + j) in
+            //  x order as [begin, end), where their sums go, and the mark
+            //  that the sweep recorded them (or did not)
+            bool hasTaps() const { return !tapSlot_.empty(); }
+            void indexTaps();
+            const MomentTap* rowTapsBegin(std::size_t r) const
+            {
+                return tapList_.data() + tapRowStart_[r];
+            }
+            const MomentTap* rowTapsEnd(std::size_t r) const
+            {
+                return tapList_.data() + tapRowStart_[r + 1];
+            }
+            std::array<double, 4>* tapSumsData() { return tapSums_.data(); }
+            void setTapsFresh(const bool f) { tapsFresh_ = f; }
+
+            //- Whether the kernel records taps (a test switches it off to
+            //  compare the fills from the sums with the fills that read)
+            static bool recordTaps;
 
         bool hasForce() const { return !force_.empty(); }
         std::vector<double>& force() { return force_; }
@@ -379,6 +440,7 @@ Populations<T> Block::populations()
     {
         throw std::logic_error("Block: populations of the wrong storage type");
     }
+    tapsFresh_ = false;     // (a writer: the recorded sums may be stale)
     return Populations<T>{copy<T>(cur_), bases()};
 }
 

@@ -78,9 +78,12 @@ inline T dotE(const T* v)
     else return 0.0*v[0];
 }
 
-//- Call fn(std::integral_constant<int, q>) for each q of the sequence
+//- Call fn(std::integral_constant<int, q>) for each q of the sequence.
+//  Always inlined: the kernel's collision is written with it, and GCC
+//  otherwise outlines it once the kernel grows (measured: slower, and
+//  rounded differently from the other kernels that inline it)
 template<class Fn, int... q>
-inline void forEachDirection(std::integer_sequence<int, q...>, Fn&& fn)
+[[gnu::always_inline]] inline void forEachDirection(std::integer_sequence<int, q...>, Fn&& fn)
 {
     (fn(std::integral_constant<int, q>{}), ...);
 }
