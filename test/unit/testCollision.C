@@ -108,6 +108,39 @@ TEST(Collision, TRTWithSymmetricMagicIsBGK)
     for (int q = 0; q < 19; ++q) EXPECT_NEAR(f1[q], f2[q], 1e-15);
 }
 
+TEST(Collision, BGKIsTheSeedsEquation1)
+{
+    // BGK runs TRT's pair form with omega- = omega+; against the seed's
+    // Eq. (1) written out term by term,
+    //     f* = f - (f - feq)/tau + (1 - 1/(2 tau)) w [3 (e - u) + 9 (e.u) e].F,
+    // on random populations, for several tau, with a force: the two
+    // orders of the arithmetic agree to rounding (values of order 0.1,
+    // a dozen operations: 2e-15)
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> d(0.0, 0.1);
+    for (const double tau : {0.55, 0.8, 1.0, 2.5})
+    {
+        BGK b({{"tau", tau}});
+        double f[19], ref[19];
+        double rho = 0;
+        for (int q = 0; q < 19; ++q) { f[q] = d(gen); rho += f[q]; }
+        const double u[3] = {0.02, -0.01, 0.03}, F[3] = {1e-3, -2e-3, 5e-4};
+        const double uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
+        for (int q = 0; q < 19; ++q)
+        {
+            const double e[3] = {double(D3Q19::cx[q]), double(D3Q19::cy[q]), double(D3Q19::cz[q])};
+            const double eu = e[0]*u[0] + e[1]*u[1] + e[2]*u[2];
+            const double feq = D3Q19::w[q]*rho*(1 + 3*eu + 4.5*eu*eu - 1.5*uu);
+            double S = 0;
+            for (int a = 0; a < 3; ++a) S += (3*(e[a] - u[a]) + 9*eu*e[a])*F[a];
+            S *= D3Q19::w[q];
+            ref[q] = f[q] - (f[q] - feq)/tau + (1 - 0.5/tau)*S;
+        }
+        b.collide(f, rho, u, F);
+        for (int q = 0; q < 19; ++q) EXPECT_NEAR(f[q], ref[q], 2e-15) << "tau " << tau << " q " << q;
+    }
+}
+
 namespace
 {
 

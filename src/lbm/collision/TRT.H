@@ -130,6 +130,19 @@ public:
         setRates();
     }
 
+protected:
+
+    //- Both rates given (BGK: omega- = omega+ = 1/tau)
+    TRT(const double omegaPlus, const double omegaMinus)
+    :
+        omegaP_(omegaPlus),
+        omegaM_(omegaMinus)
+    {
+        setRates();
+    }
+
+public:
+
     //- A force the same on every node of a sweep (the body force, on
     //  rows without cells): its terms of each pair, r.eP eF and r.eM eF
     //  with eF = e_q.F, formed once instead of on every node (the same
