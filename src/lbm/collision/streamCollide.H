@@ -161,10 +161,13 @@ inline void streamCollideRow
 //  again before the next, so streaming them past the cache saves the
 //  write-allocate read (a third of the traffic of an update). Every
 //  streaming store writes a whole cache line of one direction: 8 doubles,
-//  or in single storage 16 floats from two vectors of 8 lanes (the first
-//  half waits in a small buffer), since half-line streaming stores to 19
-//  lines at a time do not combine in the write buffers and go to memory
-//  as partial writes.
+//  or in single storage (AVX) 16 floats from two vectors of 8 lanes (the
+//  first half waits in a small buffer), since half-line streaming stores
+//  to 19 lines at a time do not combine in the write buffers and go to
+//  memory as partial writes. With AVX-512 single storage stores each
+//  vector through the cache instead: the buffer of 19 halves cost more
+//  than the write-allocate reads (A-B single 128^3, 1 thread: 62-66 ->
+//  76-84 MLUPS).
 #if defined(__AVX512F__)
 constexpr int simdWidth = 8;
 typedef double simdDouble __attribute__((vector_size(64)));
@@ -450,6 +453,20 @@ inline void streamCollideVector
     }
     else
     {
+#if defined(__AVX512F__)
+        const unsigned m0 = masked ? (mask & 0xFFu) : 0xFFu;
+        const unsigned m1 = masked ? ((mask >> 8) & 0xFFu) : 0xFFu;
+        collideLanes<Model, withForce>
+        (
+            model, s, fl, Fx, Fy, Fz, body, i,
+            [&](const int q, const simdDouble& sv) { storeLanes(d[q] + i, sv, m0); }
+        );
+        collideLanes<Model, withForce>
+        (
+            model, s, fl, Fx, Fy, Fz, body, i + simdWidth,
+            [&](const int q, const simdDouble& sv) { storeLanes(d[q] + i + simdWidth, sv, m1); }
+        );
+#else
         simdFloat lo[D3Q19::Q];
         collideLanes<Model, withForce>
         (
@@ -471,6 +488,7 @@ inline void streamCollideVector
                 );
             }
         );
+#endif
     }
 }
 
