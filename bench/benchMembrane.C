@@ -8,7 +8,8 @@
 // runs by default) with a slow uniform flow. Per thread count and cell
 // count, the median over the repetitions of the nanoseconds per point and
 // step of:
-//   forces       the five elastic terms (CellType::addElasticForces)
+//   forces       the five elastic terms (CellType::addElasticForces, in
+//                batches of 8 cells as the solver computes them)
 //   interpolate  the stencil and the fluid velocity at each point
 //   spread       the drag reaction to the lattice (ImmersedSystem::spreadForces)
 //   coupled      the whole point update (ImmersedSystem::advance: kick,
@@ -92,14 +93,28 @@ int main(int argc, char* argv[])
             membrane::Points F(np);
             for (int r = 0; r < reps; ++r)
             {
+                // (in batches of batchLanes cells, as ImmersedSystem::advance
+                // computes them)
+                const int lanes = membrane::batchLanes;
+                const int nb = (nc + lanes - 1)/lanes;
                 auto t0 = Clock::now();
                 for (int t = 0; t < steps; ++t)
                 {
-                    #pragma omp parallel for schedule(dynamic) firstprivate(F)
-                    for (int c = 0; c < nc; ++c)
+                    #pragma omp parallel for schedule(dynamic)
+                    for (int k = 0; k < nb; ++k)
                     {
-                        for (auto& f : F) f.setZero();
-                        rbcType.addElasticForces(sys.cells()[c].x, F);
+                        thread_local std::vector<membrane::Points> Fs(lanes, F);
+                        const membrane::Points* x[lanes];
+                        membrane::Points* f[lanes];
+                        const int c0 = k*lanes;
+                        const int n = std::min(lanes, nc - c0);
+                        for (int i = 0; i < n; ++i)
+                        {
+                            for (auto& p : Fs[std::size_t(i)]) p.setZero();
+                            x[i] = &sys.cells()[std::size_t(c0 + i)].x;
+                            f[i] = &Fs[std::size_t(i)];
+                        }
+                        rbcType.addElasticForces(x, f, n);
                     }
                 }
                 tf.push_back(1e9*seconds(t0, Clock::now())/(steps*points));

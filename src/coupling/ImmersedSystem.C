@@ -385,6 +385,40 @@ void ImmersedSystem::cacheNodeVelocities()
 }
 
 
+void ImmersedSystem::makeBatches()
+{
+    // the cells of each type in order, cut into batches of batchLanes
+    // (CellType takes a batch of fewer than CellType::minBatch one by one)
+    batchCells_.clear();
+    batches_.assign(1, 0);
+    std::vector<const membrane::CellType*> types;
+    for (const membrane::Cell& cell : cells_)
+    {
+        if (std::find(types.begin(), types.end(), cell.type) == types.end())
+        {
+            types.push_back(cell.type);
+        }
+    }
+    std::vector<std::size_t> same;
+    for (const membrane::CellType* type : types)
+    {
+        same.clear();
+        for (std::size_t c = 0; c < cells_.size(); ++c)
+        {
+            if (cells_[c].type == type) same.push_back(c);
+        }
+        const std::size_t lanes = type->batches() ? membrane::batchLanes : 1;
+        for (std::size_t i = 0; i < same.size();)
+        {
+            const std::size_t n = std::min(lanes, same.size() - i);
+            batchCells_.insert(batchCells_.end(), same.begin() + long(i), same.begin() + long(i + n));
+            batches_.push_back(batchCells_.size());
+            i += n;
+        }
+    }
+}
+
+
 void ImmersedSystem::advance()
 {
     // Streamed populations of the coming collision, read by interpolate
@@ -409,32 +443,44 @@ void ImmersedSystem::advance()
     }
 
     // Kick and drift every cell first (contact needs all new positions),
-    // and its elastic forces while its points are at hand
+    // and its elastic forces while its points are at hand: the cells of
+    // a type in batches of up to membrane::batchLanes, one cell per vector
+    // lane (CellType::addElasticForces; the same forces as cell by cell)
+    makeBatches();
+    const long nBatches = long(batches_.size()) - 1;
     #pragma omp parallel for schedule(dynamic)
-    for (std::size_t c = 0; c < cells_.size(); ++c)
+    for (long k = 0; k < nBatches; ++k)
     {
         int thread = 0;
         #ifdef _OPENMP
         thread = omp_get_thread_num();
         #endif
-        membrane::Cell& cell = cells_[c];
-        const double h = 0.5/cell.type->mass();
-        {
-            double* x = cell.x.front().data();
-            double* v = cell.v.front().data();
-            const double* F = cell.F.front().data();
-            const std::size_t n = 3*cell.size();
-            #pragma omp simd
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                v[i] += h*F[i];
-                x[i] += v[i];
-            }
-        }
+        const std::size_t* b = batchCells_.data() + batches_[std::size_t(k)];
+        const int n = int(batches_[std::size_t(k) + 1] - batches_[std::size_t(k)]);
+        const membrane::Points* x[membrane::batchLanes];
+        membrane::Points* F[membrane::batchLanes];
         try
         {
-            updateStencils(c, touchedMarks_[std::size_t(thread)].data());
-            elasticForces(c);
+            for (int i = 0; i < n; ++i)
+            {
+                membrane::Cell& cell = cells_[b[i]];
+                const double h = 0.5/cell.type->mass();
+                double* xc = cell.x.front().data();
+                double* v = cell.v.front().data();
+                const double* Fc = cell.F.front().data();
+                const std::size_t n3 = 3*cell.size();
+                #pragma omp simd
+                for (std::size_t j = 0; j < n3; ++j)
+                {
+                    v[j] += h*Fc[j];
+                    xc[j] += v[j];
+                }
+                updateStencils(b[i], touchedMarks_[std::size_t(thread)].data());
+                for (Vec3& f : cell.F) f.setZero();
+                x[i] = &cell.x;
+                F[i] = &cell.F;
+            }
+            cells_[b[0]].type->addElasticForces(x, F, n);
         }
         catch (const CouplingError& e)
         {

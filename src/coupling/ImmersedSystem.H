@@ -119,6 +119,16 @@ class ImmersedSystem
         //- False until spreadRuns_ are known to hold them all
         bool spreadRunsValid_ = false;
 
+    // The cells of a type in batches of membrane::batchLanes for their
+    // elastic forces
+
+        //- Cell indices, batch by batch
+        std::vector<std::size_t> batchCells_;
+        //- Batch k is batchCells_[batches_[k] .. batches_[k + 1])
+        std::vector<std::size_t> batches_;
+
+        void makeBatches();
+
     void computeContact();
 
     //- The stencils of cell c's points; with marks, their fluid nodes

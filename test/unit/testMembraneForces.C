@@ -277,3 +277,69 @@ TEST(MembraneForces, unknownTermNamesTheValidOnes)
     EXPECT_THROW(MembraneForce::New("stretching", m, {{"kb", 1}}),
                  std::invalid_argument);
 }
+
+
+// The cells of a type in one batch (CellType::addElasticForces of up to
+// batchLanes cells, one per vector lane; ImmersedSystem::advance computes
+// them so) get the forces each gets alone, to the last bit on AVX-512
+// builds: the per-element arithmetic is the same inline code, summed in
+// the same order. Elsewhere GCC may contract multiply-adds differently in
+// the scalar ends of the one-cell loops, so 1e-13 of the largest force
+// (rounding is 1e-16 of it). The batches hold cells of different
+// deformation, one bent past the bending series' range (atan2 in some
+// lanes), and 8, 5 and 3 cells (the lanes past them unused).
+TEST(MembraneForces, batchedAsOneByOne)
+{
+#if defined(__AVX512F__)
+    constexpr double sameBits = 0.0;
+#else
+    constexpr double sameBits = 1e-13;
+#endif
+    for (const TriMesh& m : testMeshes())
+    {
+        CellType type("cell", m, 1.0, 1.0);
+        type.addForce("stretching", {{"ks", 1.0}});
+        type.addForce("bending", {{"kb", 0.3}});
+        type.addForce("localArea", {{"kal", 2.0}});
+        type.addForce("globalArea", {{"kag", 5.0}});
+        type.addForce("volume", {{"kv", 7.0}});
+        ASSERT_TRUE(type.batches());
+
+        std::vector<Points> x, alone;
+        for (int c = 0; c < batchLanes; ++c)
+        {
+            const double amplitude = c == 2 ? 0.6 : 0.02*(c + 1);
+            x.push_back(deform(m.points(), 100 + unsigned(c), amplitude));
+            alone.emplace_back(m.nPoints(), Vec3(0.5, -1, 2));
+            type.addElasticForces(x.back(), alone.back());
+        }
+        double scale = 0;
+        for (const Points& F : alone)
+        {
+            for (const Vec3& f : F) scale = std::max(scale, (f - Vec3(0.5, -1, 2)).norm());
+        }
+        ASSERT_GT(scale, 0);
+
+        for (const int n : {batchLanes, 5, CellType::minBatch})
+        {
+            std::vector<Points> batched(std::size_t(n), Points(m.nPoints(), Vec3(0.5, -1, 2)));
+            const Points* xs[batchLanes];
+            Points* Fs[batchLanes];
+            for (int c = 0; c < n; ++c)
+            {
+                xs[c] = &x[std::size_t(c)];
+                Fs[c] = &batched[std::size_t(c)];
+            }
+            type.addElasticForces(xs, Fs, n);
+            double d = 0;
+            for (int c = 0; c < n; ++c)
+            {
+                for (std::size_t j = 0; j < m.nPoints(); ++j)
+                {
+                    d = std::max(d, (batched[std::size_t(c)][j] - alone[std::size_t(c)][j]).norm());
+                }
+            }
+            EXPECT_LE(d, sameBits*scale) << m.nPoints() << " points, " << n << " cells";
+        }
+    }
+}

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace rbc
 {
@@ -40,6 +42,46 @@ void CellType::addElasticForces(const Points& x, Points& F) const
     sum.reset(F);
     for (const auto& f : forces_) f->add(s, sum);
     sum.apply(mesh_, s);
+}
+
+
+bool CellType::batches() const
+{
+    for (const auto& f : forces_)
+    {
+        if (!f->batches()) return false;
+    }
+    return !forces_.empty();
+}
+
+
+void CellType::addElasticForces
+(
+    const Points* const x[],
+    Points* const F[],
+    const int n
+) const
+{
+    if (n < 1 || n > batchLanes)
+    {
+        throw std::invalid_argument
+        (
+            "CellType::addElasticForces: a batch of " + std::to_string(n)
+          + " cells (1 to " + std::to_string(batchLanes) + ")"
+        );
+    }
+    // (a batch costs about what 3 cells cost one by one)
+    if (!batches() || n < minBatch)
+    {
+        for (int i = 0; i < n; ++i) addElasticForces(*x[i], *F[i]);
+        return;
+    }
+    thread_local ShapeBatch s;
+    thread_local ForceSumBatch sum;
+    s.measure(mesh_, x, n);
+    sum.reset(mesh_.points().size());
+    for (const auto& f : forces_) f->addBatch(s, sum);
+    sum.apply(mesh_, s, F);
 }
 
 

@@ -69,6 +69,19 @@ public:
     //- Sum of all elastic terms at configuration x, added to F
     void addElasticForces(const Points& x, Points& F) const;
 
+    //- True where every term has a batched form (MembraneForce::addBatch)
+    bool batches() const;
+
+    //- Fewer cells than this go one by one (a batch costs about what 3
+    //  cells cost alone)
+    static constexpr int minBatch = 3;
+
+    //- addElasticForces for n cells at once (n up to batchLanes; one
+    //  cell per vector lane where the type batches() and n >= minBatch,
+    //  one by one where not): F[i] gets to the last bit what
+    //  addElasticForces(*x[i], *F[i]) adds
+    void addElasticForces(const Points* const x[], Points* const F[], int n) const;
+
     //- Largest eigenvalue of the elastic stiffness matrix at the rest
     //  shape (force per length), by power iteration on finite differences
     //  of the forces. An explicit point update of step dt is stable while

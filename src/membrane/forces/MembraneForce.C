@@ -26,6 +26,12 @@ double MembraneForce::modulus(const Moduli& m, const std::string& name)
 }
 
 
+void MembraneForce::addBatch(const ShapeBatch&, ForceSumBatch&) const
+{
+    throw std::logic_error("membrane force " + type() + " has no batched form");
+}
+
+
 bool MembraneForce::add
 (
     const std::string& name,

@@ -24,7 +24,10 @@ Description
       - const and without mutable state: one object serves all cells of
         a type, and different cells may call it from different threads;
       - zero force on the rest shape, zero net force and zero net torque
-        on any shape (tested).
+        on any shape (tested);
+      - optionally, addBatch(shapes, F): add() for a batch of cells of the
+        type, one per vector lane, to the last bit as add() gives each
+        (tested); the five terms here offer it.
 
     A new term: derive, implement type() and add(), and register
     with RBC_MEMBRANE_REGISTER_FORCE(Class, "name", {parameters}).
@@ -101,6 +104,14 @@ public:
 
     //- Add the force of configuration x to F, this term alone
     void addForces(const Points& x, Points& F) const;
+
+    //- True where the term offers addBatch (a term that does not makes
+    //  its cell type compute its cells one by one)
+    virtual bool batches() const { return false; }
+
+    //- As add, for the cells of a batch (shapeMeasures.H), each lane the
+    //  same sums in the same order as add's (throws if not offered)
+    virtual void addBatch(const ShapeBatch& s, ForceSumBatch& F) const;
 
     //- Elastic energy is not needed by the dynamics; terms may offer it
     //  for diagnostics (0 when not offered)

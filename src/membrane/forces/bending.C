@@ -65,6 +65,70 @@ class bending : public MembraneForce
              + t2*(-1.0/11 + t2*(1.0/13)))))));
     }
 
+    //- The hinge of edge e = b - a (squared length le2) between the
+    //  triangle vectors m1 (length a1) and m2 (length a2), with the
+    //  squared lengths of its edges ac, bc, ad and bd: the forces on c
+    //  and d over the deviation (gc, gd), the projections of c and d on
+    //  the edge (al1, al2), the deviation from rest where the series
+    //  serves it (NaN where not) and the rotated normal angle's
+    //  coordinates (xr, yr) for atan2 there
+    __attribute__((always_inline)) static void hinge
+    (
+        const double ex, const double ey, const double ez, const double le2,
+        const double m1x, const double m1y, const double m1z,
+        const double m2x, const double m2y, const double m2z,
+        const double a1, const double a2,
+        const double cos0, const double sin0, const double k0,
+        const double L2ac, const double L2bc, const double L2ad, const double L2bd,
+        double& gcx, double& gcy, double& gcz,
+        double& gdx, double& gdy, double& gdz,
+        double& al1, double& al2, double& dev, double& Xr, double& Yr
+    )
+    {
+        // (the mark of a hinge bent beyond the series: NaN fails every test)
+        const double wide = std::numeric_limits<double>::quiet_NaN();
+        const double le = std::sqrt(le2);
+        const double q1 = a1*a1, q2 = a2*a2;
+        // 1/(le q1 q2) gives 1/le, 1/q1 and 1/q2 by products
+        const double r = 1/(le*q1*q2);
+        const double invLe = r*q1*q2;
+        const double invLe2 = invLe*invLe;
+        const double invQ1 = r*le*q2;
+        const double invQ2 = r*le*q1;
+
+        // theta - theta0 = -(phi - phi0), phi = atan2(S, C) the angle
+        // of dihedralAngle(x, h) between the normals at hand: rotated
+        // by -phi0, the deviation is a small angle (exactly zero at
+        // rest) and needs no atan2 unless the hinge bends far
+        const double S =
+            ((m1y*m2z - m1z*m2y)*ex + (m1z*m2x - m1x*m2z)*ey
+           + (m1x*m2y - m1y*m2x)*ez)*invLe;
+        const double C = m1x*m2x + m1y*m2y + m1z*m2z;
+        const double xr = C*cos0 + S*sin0;
+        const double yr = S*cos0 - C*sin0;
+        // atan2(yr, xr) = 2 atan(yr/(xr + |(xr, yr)|)): the series
+        // serves |dev| up to 2 atan(0.2) = 22.6 degrees
+        const double v = yr/(xr + std::sqrt(xr*xr + yr*yr));
+        Xr = xr;
+        Yr = yr;
+        dev = std::abs(v) <= 0.2 ? 2*atanSmall(v) : wide;
+
+        // h_k = a_k/le, grad_c theta = n1/h1 = m1 le/q1: the force on c
+        // kb/theta0 dev hbar grad_c theta = kb/theta0 dev (a1 + a2)/2 m1/q1
+        const double k = k0*0.5*(a1 + a2);
+        gcx = k*invQ1*m1x;
+        gcy = k*invQ1*m1y;
+        gcz = k*invQ1*m1z;
+        gdx = k*invQ2*m2x;
+        gdy = k*invQ2*m2y;
+        gdz = k*invQ2*m2z;
+        // the projections of c and d on the edge, ac.e/|e|^2 and
+        // ad.e/|e|^2, from the squared edge lengths:
+        // 2 ac.e = |ac|^2 + |e|^2 - |bc|^2
+        al1 = 0.5*(L2ac + le2 - L2bc)*invLe2;
+        al2 = 0.5*(L2ad + le2 - L2bd)*invLe2;
+    }
+
 public:
 
     bending(const TriMesh& m, const Moduli& k)
@@ -150,60 +214,19 @@ public:
         const double* cos0 = cos0_.data();
         const double* sin0 = sin0_.data();
         const double* k0 = kbOverTheta0_.data();
-        // the mark of a hinge bent beyond the series (NaN fails every test)
-        const double wide = std::numeric_limits<double>::quiet_NaN();
-
         #pragma omp simd
         for (std::size_t i = 0; i < nh; ++i)
         {
             const int t1 = it1[i], t2 = it2[i];
-            // e = b - a: the shape's vector of edge i
-            const double ex = Ex[i], ey = Ey[i], ez = Ez[i];
-            const double le2 = L2[i];
-            // m1 = e x ac of t1 = (a, b, c); m2 = (d - b) x e of t2 = (b, a, d)
-            const double m1x = Mx[t1], m1y = My[t1], m1z = Mz[t1];
-            const double m2x = Mx[t2], m2y = My[t2], m2z = Mz[t2];
-            const double a1 = A2[t1], a2 = A2[t2];
-            const double le = std::sqrt(le2);
-            const double q1 = a1*a1, q2 = a2*a2;
-            // 1/(le q1 q2) gives 1/le, 1/q1 and 1/q2 by products
-            const double r = 1/(le*q1*q2);
-            const double invLe = r*q1*q2;
-            const double invLe2 = invLe*invLe;
-            const double invQ1 = r*le*q2;
-            const double invQ2 = r*le*q1;
-
-            // theta - theta0 = -(phi - phi0), phi = atan2(S, C) the angle
-            // of dihedralAngle(x, h) between the normals at hand: rotated
-            // by -phi0, the deviation is a small angle (exactly zero at
-            // rest) and needs no atan2 unless the hinge bends far
-            const double S =
-                ((m1y*m2z - m1z*m2y)*ex + (m1z*m2x - m1x*m2z)*ey
-               + (m1x*m2y - m1y*m2x)*ez)*invLe;
-            const double C = m1x*m2x + m1y*m2y + m1z*m2z;
-            const double xr = C*cos0[i] + S*sin0[i];
-            const double yr = S*cos0[i] - C*sin0[i];
-            // atan2(yr, xr) = 2 atan(yr/(xr + |(xr, yr)|)): the series
-            // serves |dev| up to 2 atan(0.2) = 22.6 degrees
-            const double v = yr/(xr + std::sqrt(xr*xr + yr*yr));
-            Xr[i] = xr;
-            Yr[i] = yr;
-            dev[i] = std::abs(v) <= 0.2 ? 2*atanSmall(v) : wide;
-
-            // h_k = a_k/le, grad_c theta = n1/h1 = m1 le/q1: the force on c
-            // kb/theta0 dev hbar grad_c theta = kb/theta0 dev (a1 + a2)/2 m1/q1
-            const double k = k0[i]*0.5*(a1 + a2);
-            gcx[i] = k*invQ1*m1x;
-            gcy[i] = k*invQ1*m1y;
-            gcz[i] = k*invQ1*m1z;
-            gdx[i] = k*invQ2*m2x;
-            gdy[i] = k*invQ2*m2y;
-            gdz[i] = k*invQ2*m2z;
-            // the projections of c and d on the edge, ac.e/|e|^2 and
-            // ad.e/|e|^2, from the squared edge lengths:
-            // 2 ac.e = |ac|^2 + |e|^2 - |bc|^2
-            al1[i] = 0.5*(L2[iac[i]] + le2 - L2[ibc[i]])*invLe2;
-            al2[i] = 0.5*(L2[iad[i]] + le2 - L2[ibd[i]])*invLe2;
+            hinge
+            (
+                Ex[i], Ey[i], Ez[i], L2[i],
+                Mx[t1], My[t1], Mz[t1], Mx[t2], My[t2], Mz[t2], A2[t1], A2[t2],
+                cos0[i], sin0[i], k0[i],
+                L2[iac[i]], L2[ibc[i]], L2[iad[i]], L2[ibd[i]],
+                gcx[i], gcy[i], gcz[i], gdx[i], gdy[i], gdz[i],
+                al1[i], al2[i], dev[i], Xr[i], Yr[i]
+            );
         }
 
         double* F = sum.points();
@@ -218,6 +241,72 @@ public:
             add4(F + 4*id[i], fd);
             add4(F + 4*ia[i], -((1 - l1)*fc + (1 - l2)*fd));
             add4(F + 4*ib[i], -(l1*fc + l2*fd));
+        }
+    }
+
+    bool batches() const override { return true; }
+
+    RBC_BATCH_VECTORS void addBatch(const ShapeBatch& s, ForceSumBatch& sum) const override
+    {
+        // As add, hinge by hinge, each a vector over the cells: its values
+        // are contiguous lanes (no gathers), its forces are added to the
+        // points at once (the same order as add's)
+        constexpr int L = batchLanes;
+        const std::size_t nh = a_.size();
+        Lanes* F = reinterpret_cast<Lanes*>(sum.points());
+        for (std::size_t i = 0; i < nh; ++i)
+        {
+            const Lanes* e = s.ex.data() + i;
+            const std::size_t t1 = std::size_t(t1_[i]), t2 = std::size_t(t2_[i]);
+            const Lanes& L2ac = s.le2[std::size_t(ac_[i])];
+            const Lanes& L2bc = s.le2[std::size_t(bc_[i])];
+            const Lanes& L2ad = s.le2[std::size_t(ad_[i])];
+            const Lanes& L2bd = s.le2[std::size_t(bd_[i])];
+            const double cos0 = cos0_[i], sin0 = sin0_[i], k0 = kbOverTheta0_[i];
+            Lanes gc[3], gd[3], al1, al2, dev, xr, yr;
+            #pragma omp simd
+            for (int l = 0; l < L; ++l)
+            {
+                hinge
+                (
+                    e->v[l], s.ey[i].v[l], s.ez[i].v[l], s.le2[i].v[l],
+                    s.mx[t1].v[l], s.my[t1].v[l], s.mz[t1].v[l],
+                    s.mx[t2].v[l], s.my[t2].v[l], s.mz[t2].v[l],
+                    s.twoS[t1].v[l], s.twoS[t2].v[l], cos0, sin0, k0,
+                    L2ac.v[l], L2bc.v[l], L2ad.v[l], L2bd.v[l],
+                    gc[0].v[l], gc[1].v[l], gc[2].v[l],
+                    gd[0].v[l], gd[1].v[l], gd[2].v[l],
+                    al1.v[l], al2.v[l], dev.v[l], xr.v[l], yr.v[l]
+                );
+            }
+            int wide = 0;
+            #pragma omp simd reduction(|:wide)
+            for (int l = 0; l < L; ++l) wide |= int(dev.v[l] != dev.v[l]);
+            if (wide)
+            {
+                for (int l = 0; l < L; ++l)
+                {
+                    if (std::isnan(dev.v[l])) dev.v[l] = std::atan2(yr.v[l], xr.v[l]);
+                }
+            }
+            Lanes* Fa = F + 3*a_[i];
+            Lanes* Fb = F + 3*b_[i];
+            Lanes* Fc = F + 3*c_[i];
+            Lanes* Fd = F + 3*d_[i];
+            for (int a = 0; a < 3; ++a)
+            {
+                #pragma omp simd
+                for (int l = 0; l < L; ++l)
+                {
+                    const double t = dev.v[l];
+                    const double fc = t*gc[a].v[l], fd = t*gd[a].v[l];
+                    const double l1 = al1.v[l], l2 = al2.v[l];
+                    Fc[a].v[l] += fc;
+                    Fd[a].v[l] += fd;
+                    Fa[a].v[l] += -((1 - l1)*fc + (1 - l2)*fd);
+                    Fb[a].v[l] += -(l1*fc + l2*fd);
+                }
+            }
         }
     }
 };

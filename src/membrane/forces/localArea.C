@@ -39,6 +39,17 @@ public:
         for (const double a : rest.twoS) S0_.push_back(0.5*a);
     }
 
+private:
+
+    //- kal (S - S0)/S of a triangle of area twoS/2
+    double coefficient(const double twoS, const double S0) const
+    {
+        const double S = 0.5*twoS;
+        return kal_*(S - S0)/S;
+    }
+
+public:
+
     std::string type() const override { return "localArea"; }
 
     void add(const Shape& s, ForceSum& F) const override
@@ -48,10 +59,23 @@ public:
         const double* twoS = s.twoS.data();
         const double* S0 = S0_.data();
         #pragma omp simd
+        for (std::size_t t = 0; t < nt; ++t) c[t] -= coefficient(twoS[t], S0[t]);
+    }
+
+    bool batches() const override { return true; }
+
+    RBC_BATCH_VECTORS void addBatch(const ShapeBatch& s, ForceSumBatch& F) const override
+    {
+        const std::size_t nt = S0_.size();
+        double* c = F.areaCoefficients(nt);
         for (std::size_t t = 0; t < nt; ++t)
         {
-            const double S = 0.5*twoS[t];
-            c[t] -= kal_*(S - S0[t])/S;
+            double* ct = c + t*batchLanes;
+            #pragma omp simd
+            for (int l = 0; l < batchLanes; ++l)
+            {
+                ct[l] -= coefficient(s.twoS[t].v[l], S0_[t]);
+            }
         }
     }
 };

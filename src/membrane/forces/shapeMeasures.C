@@ -8,6 +8,84 @@ namespace rbc
 namespace membrane
 {
 
+namespace
+{
+
+#define RBC_INLINE __attribute__((always_inline)) inline
+
+//- Triangle ABC: m = (B - A) x (C - A), |m| and A.m
+RBC_INLINE void triangleMeasure
+(
+    const double ax, const double ay, const double az,
+    const double bx, const double by, const double bz,
+    const double cx, const double cy, const double cz,
+    double& m0, double& m1, double& m2, double& l, double& v
+)
+{
+    const double ux = bx - ax, uy = by - ay, uz = bz - az;
+    const double vx = cx - ax, vy = cy - ay, vz = cz - az;
+    m0 = uy*vz - uz*vy;
+    m1 = uz*vx - ux*vz;
+    m2 = ux*vy - uy*vx;
+    l = std::sqrt(m0*m0 + m1*m1 + m2*m2);
+    // A.(B x C) = A.((B - A) x (C - A))
+    v = ax*m0 + ay*m1 + az*m2;
+}
+
+//- Edge AB: B - A and its squared length
+RBC_INLINE void edgeMeasure
+(
+    const double ax, const double ay, const double az,
+    const double bx, const double by, const double bz,
+    double& dx, double& dy, double& dz, double& l2
+)
+{
+    dx = bx - ax;
+    dy = by - ay;
+    dz = bz - az;
+    l2 = dx*dx + dy*dy + dz*dz;
+}
+
+//- The vertex forces of triangle ABC with area coefficient c, normal
+//  coefficient d and triangle vector m: c w_k + d m on vertex k,
+//  w_k = (x_k - centroid)/rms distance; w_(3 k + a)
+RBC_INLINE void triangleForces
+(
+    const double ax, const double ay, const double az,
+    const double bx, const double by, const double bz,
+    const double cx, const double cy, const double cz,
+    const double c, const double d,
+    const double mx, const double my, const double mz,
+    double& w0, double& w1, double& w2, double& w3, double& w4,
+    double& w5, double& w6, double& w7, double& w8
+)
+{
+    const double tx = (ax + bx + cx)*(1.0/3);
+    const double ty = (ay + by + cy)*(1.0/3);
+    const double tz = (az + bz + cz)*(1.0/3);
+    const double d0x = ax - tx, d0y = ay - ty, d0z = az - tz;
+    const double d1x = bx - tx, d1y = by - ty, d1z = bz - tz;
+    const double d2x = cx - tx, d2y = cy - ty, d2z = cz - tz;
+    const double q =
+        d0x*d0x + d0y*d0y + d0z*d0z + d1x*d1x + d1y*d1y + d1z*d1z
+      + d2x*d2x + d2y*d2y + d2z*d2z;
+    // (no area term: no weight, and none of 0/0 on a collapsed triangle)
+    const double k = c == 0 ? 0.0 : c/std::sqrt(q*(1.0/3));
+    const double nx = d*mx, ny = d*my, nz = d*mz;
+    w0 = k*d0x + nx;
+    w1 = k*d0y + ny;
+    w2 = k*d0z + nz;
+    w3 = k*d1x + nx;
+    w4 = k*d1y + ny;
+    w5 = k*d1z + nz;
+    w6 = k*d2x + nx;
+    w7 = k*d2y + ny;
+    w8 = k*d2z + nz;
+}
+
+} // End unnamed namespace
+
+
 void Shape::measure(const TriMesh& mesh, const Points& xx)
 {
     x = &xx;
@@ -22,24 +100,36 @@ void Shape::measure(const TriMesh& mesh, const Points& xx)
     double* My = my.data();
     double* Mz = mz.data();
     double* A2 = twoS.data();
-    double S = 0, V = 0;
-    #pragma omp simd reduction(+:S, V)
-    for (std::size_t t = 0; t < nt; ++t)
+    // (S and V in 8 partial sums, t mod 8, the last nt mod 8 triangles
+    // added to the first, then the 8 added in order: the order GCC gave
+    // the vectorised reduction this replaces, spelled out so that the
+    // batched measure sums alike)
+    double Sp[8] = {0, 0, 0, 0, 0, 0, 0, 0}, Vp[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    const std::size_t nt8 = nt - nt % 8;
+    auto triangle = [&](const std::size_t t, double& Sl, double& Vl)
     {
         const int a = 3*T[3*t], b = 3*T[3*t + 1], c = 3*T[3*t + 2];
-        const double ux = X[b] - X[a], uy = X[b + 1] - X[a + 1], uz = X[b + 2] - X[a + 2];
-        const double vx = X[c] - X[a], vy = X[c + 1] - X[a + 1], vz = X[c + 2] - X[a + 2];
-        const double m0 = uy*vz - uz*vy;
-        const double m1 = uz*vx - ux*vz;
-        const double m2 = ux*vy - uy*vx;
-        Mx[t] = m0;
-        My[t] = m1;
-        Mz[t] = m2;
-        const double l = std::sqrt(m0*m0 + m1*m1 + m2*m2);
+        double l, v;
+        triangleMeasure
+        (
+            X[a], X[a + 1], X[a + 2], X[b], X[b + 1], X[b + 2],
+            X[c], X[c + 1], X[c + 2], Mx[t], My[t], Mz[t], l, v
+        );
         A2[t] = l;
-        S += l;
-        // A.(B x C) = A.((B - A) x (C - A))
-        V += X[a]*m0 + X[a + 1]*m1 + X[a + 2]*m2;
+        Sl += l;
+        Vl += v;
+    };
+    for (std::size_t t0 = 0; t0 < nt8; t0 += 8)
+    {
+        #pragma omp simd
+        for (int l = 0; l < 8; ++l) triangle(t0 + std::size_t(l), Sp[l], Vp[l]);
+    }
+    for (std::size_t t = nt8; t < nt; ++t) triangle(t, Sp[0], Vp[0]);
+    double S = 0, V = 0;
+    for (int l = 0; l < 8; ++l)
+    {
+        S += Sp[l];
+        V += Vp[l];
     }
     surface = 0.5*S;
     volume = V/6;
@@ -58,11 +148,11 @@ void Shape::measure(const TriMesh& mesh, const Points& xx)
     for (std::size_t e = 0; e < ne; ++e)
     {
         const int a = 3*E[2*e], b = 3*E[2*e + 1];
-        const double dx = X[b] - X[a], dy = X[b + 1] - X[a + 1], dz = X[b + 2] - X[a + 2];
-        Ex[e] = dx;
-        Ey[e] = dy;
-        Ez[e] = dz;
-        L2[e] = dx*dx + dy*dy + dz*dz;
+        edgeMeasure
+        (
+            X[a], X[a + 1], X[a + 2], X[b], X[b + 1], X[b + 2],
+            Ex[e], Ey[e], Ez[e], L2[e]
+        );
     }
 }
 
@@ -101,33 +191,17 @@ void ForceSum::apply(const TriMesh& mesh, const Shape& s)
         const double* Mz = s.mz.data();
         double* w = work_.data();
 
-        // c w_k + d m on vertex k, w_k = (x_k - centroid)/rms distance
         #pragma omp simd
         for (std::size_t t = 0; t < nt; ++t)
         {
             const int a = 3*T[3*t], b = 3*T[3*t + 1], e = 3*T[3*t + 2];
-            const double tx = (X[a] + X[b] + X[e])*(1.0/3);
-            const double ty = (X[a + 1] + X[b + 1] + X[e + 1])*(1.0/3);
-            const double tz = (X[a + 2] + X[b + 2] + X[e + 2])*(1.0/3);
-            const double d0x = X[a] - tx, d0y = X[a + 1] - ty, d0z = X[a + 2] - tz;
-            const double d1x = X[b] - tx, d1y = X[b + 1] - ty, d1z = X[b + 2] - tz;
-            const double d2x = X[e] - tx, d2y = X[e + 1] - ty, d2z = X[e + 2] - tz;
-            const double q =
-                d0x*d0x + d0y*d0y + d0z*d0z + d1x*d1x + d1y*d1y + d1z*d1z
-              + d2x*d2x + d2y*d2y + d2z*d2z;
-            // (no area term: no weight, and none of 0/0 on a collapsed
-            // triangle)
-            const double k = c[t] == 0 ? 0.0 : c[t]/std::sqrt(q*(1.0/3));
-            const double nx = d[t]*Mx[t], ny = d[t]*My[t], nz = d[t]*Mz[t];
-            w[t] = k*d0x + nx;
-            w[1*nt + t] = k*d0y + ny;
-            w[2*nt + t] = k*d0z + nz;
-            w[3*nt + t] = k*d1x + nx;
-            w[4*nt + t] = k*d1y + ny;
-            w[5*nt + t] = k*d1z + nz;
-            w[6*nt + t] = k*d2x + nx;
-            w[7*nt + t] = k*d2y + ny;
-            w[8*nt + t] = k*d2z + nz;
+            triangleForces
+            (
+                X[a], X[a + 1], X[a + 2], X[b], X[b + 1], X[b + 2],
+                X[e], X[e + 1], X[e + 2], c[t], d[t], Mx[t], My[t], Mz[t],
+                w[t], w[nt + t], w[2*nt + t], w[3*nt + t], w[4*nt + t],
+                w[5*nt + t], w[6*nt + t], w[7*nt + t], w[8*nt + t]
+            );
         }
         for (std::size_t t = 0; t < nt; ++t)
         {
@@ -146,6 +220,160 @@ void ForceSum::apply(const TriMesh& mesh, const Shape& s)
         F[3*p] += P[4*p];
         F[3*p + 1] += P[4*p + 1];
         F[3*p + 2] += P[4*p + 2];
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Batches  * * * * * * * * * * * * * * * //
+
+RBC_BATCH_VECTORS void ShapeBatch::measure(const TriMesh& mesh, const Points* const x[], const int nc)
+{
+    constexpr int L = batchLanes;
+    n = nc;
+    const std::size_t np = x[0]->size();
+    X.resize(3*np);
+    for (int l = 0; l < L; ++l)
+    {
+        const double* xl = coordinates(*x[l < nc ? l : 0]);
+        for (std::size_t i = 0; i < 3*np; ++i) X[i].v[l] = xl[i];
+    }
+
+    const std::size_t nt = mesh.triangles().size();
+    mx.resize(nt);
+    my.resize(nt);
+    mz.resize(nt);
+    twoS.resize(nt);
+    const int* T = triangleVertices(mesh);
+    const Lanes* P = X.data();
+    Lanes Sp[8] = {}, Vp[8] = {};
+    const std::size_t nt8 = nt - nt % 8;
+    for (std::size_t t = 0; t < nt; ++t)
+    {
+        const Lanes* A = P + 3*T[3*t];
+        const Lanes* B = P + 3*T[3*t + 1];
+        const Lanes* C = P + 3*T[3*t + 2];
+        Lanes& Sl = Sp[t < nt8 ? t % 8 : 0];
+        Lanes& Vl = Vp[t < nt8 ? t % 8 : 0];
+        #pragma omp simd
+        for (int l = 0; l < L; ++l)
+        {
+            double len, v;
+            triangleMeasure
+            (
+                A[0].v[l], A[1].v[l], A[2].v[l], B[0].v[l], B[1].v[l], B[2].v[l],
+                C[0].v[l], C[1].v[l], C[2].v[l],
+                mx[t].v[l], my[t].v[l], mz[t].v[l], len, v
+            );
+            twoS[t].v[l] = len;
+            Sl.v[l] += len;
+            Vl.v[l] += v;
+        }
+    }
+    for (int l = 0; l < L; ++l)
+    {
+        double S = 0, V = 0;
+        for (int k = 0; k < 8; ++k)
+        {
+            S += Sp[k].v[l];
+            V += Vp[k].v[l];
+        }
+        surface.v[l] = 0.5*S;
+        volume.v[l] = V/6;
+    }
+
+    const std::size_t ne = mesh.edges().size();
+    ex.resize(ne);
+    ey.resize(ne);
+    ez.resize(ne);
+    le2.resize(ne);
+    const int* E = edgeVertices(mesh);
+    for (std::size_t e = 0; e < ne; ++e)
+    {
+        const Lanes* A = P + 3*E[2*e];
+        const Lanes* B = P + 3*E[2*e + 1];
+        #pragma omp simd
+        for (int l = 0; l < L; ++l)
+        {
+            edgeMeasure
+            (
+                A[0].v[l], A[1].v[l], A[2].v[l], B[0].v[l], B[1].v[l], B[2].v[l],
+                ex[e].v[l], ey[e].v[l], ez[e].v[l], le2[e].v[l]
+            );
+        }
+    }
+}
+
+
+void ForceSumBatch::reset(const std::size_t nPoints)
+{
+    hasArea_ = hasNormal_ = false;
+    acc_.assign(3*nPoints, Lanes{});
+}
+
+
+double* ForceSumBatch::areaCoefficients(const std::size_t nt)
+{
+    if (!hasArea_) area_.assign(nt, Lanes{});
+    hasArea_ = true;
+    return area_.front().v;
+}
+
+
+double* ForceSumBatch::normalCoefficients(const std::size_t nt)
+{
+    if (!hasNormal_) normal_.assign(nt, Lanes{});
+    hasNormal_ = true;
+    return normal_.front().v;
+}
+
+
+RBC_BATCH_VECTORS void ForceSumBatch::apply(const TriMesh& mesh, const ShapeBatch& s, Points* const F[])
+{
+    constexpr int L = batchLanes;
+    Lanes* P = acc_.data();
+    if (hasArea_ || hasNormal_)
+    {
+        const std::size_t nt = mesh.triangles().size();
+        if (!hasArea_) area_.assign(nt, Lanes{});
+        if (!hasNormal_) normal_.assign(nt, Lanes{});
+        const int* T = triangleVertices(mesh);
+        const Lanes* X = s.X.data();
+        for (std::size_t t = 0; t < nt; ++t)
+        {
+            const int ia = 3*T[3*t], ib = 3*T[3*t + 1], ic = 3*T[3*t + 2];
+            const Lanes* A = X + ia;
+            const Lanes* B = X + ib;
+            const Lanes* C = X + ic;
+            Lanes* Pa = P + ia;
+            Lanes* Pb = P + ib;
+            Lanes* Pc = P + ic;
+            const Lanes& c = area_[t];
+            const Lanes& d = normal_[t];
+            #pragma omp simd
+            for (int l = 0; l < L; ++l)
+            {
+                double w[9];
+                triangleForces
+                (
+                    A[0].v[l], A[1].v[l], A[2].v[l], B[0].v[l], B[1].v[l], B[2].v[l],
+                    C[0].v[l], C[1].v[l], C[2].v[l], c.v[l], d.v[l],
+                    s.mx[t].v[l], s.my[t].v[l], s.mz[t].v[l],
+                    w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7], w[8]
+                );
+                for (int k = 0; k < 3; ++k)
+                {
+                    Pa[k].v[l] += w[k];
+                    Pb[k].v[l] += w[3 + k];
+                    Pc[k].v[l] += w[6 + k];
+                }
+            }
+        }
+    }
+    const std::size_t n3 = acc_.size();
+    for (int l = 0; l < s.n; ++l)
+    {
+        double* f = F[l]->front().data();
+        for (std::size_t i = 0; i < n3; ++i) f[i] += P[i].v[l];
     }
 }
 

@@ -28,6 +28,15 @@ Description
     localArea, globalArea and volume are such triangle coefficients;
     stretching and bending add to the points.
 
+    ShapeBatch and ForceSumBatch do the same for up to batchLanes cells of
+    one type at once, one cell per lane of a vector: the cells share the
+    mesh, so each element's vertex indices serve all lanes, its values
+    are contiguous vectors (element-major, lane-minor) and adding them to
+    the points is one vector add per component, with no gathers. Each lane
+    gets the sums of Shape and ForceSum, in the same order (the per-element
+    arithmetic is shared, inline, by the two), so a cell's forces are the
+    same to the last bit alone or in a batch.
+
 SourceFiles
     shapeMeasures.C
 
@@ -124,6 +133,70 @@ public:
     //- Add the triangle coefficients' forces and the point forces to
     //  the F of reset
     void apply(const TriMesh& mesh, const Shape& s);
+};
+
+
+//- Cells in one batch: the 8 doubles of an AVX-512 vector
+constexpr int batchLanes = 8;
+
+//- The batched loops in whole 512-bit vectors where the build machine has
+//  them (GCC prefers 256-bit vectors on most AVX-512 machines, which would
+//  take two instructions for every operation on the 8 lanes)
+#ifdef __AVX512F__
+#define RBC_BATCH_VECTORS __attribute__((target("prefer-vector-width=512")))
+#else
+#define RBC_BATCH_VECTORS
+#endif
+
+//- One value per lane, aligned to a cache line (a vector load)
+struct alignas(64) Lanes
+{
+    double v[batchLanes];
+};
+
+
+struct ShapeBatch
+{
+    //- Cells in use (the lanes past them repeat the first cell)
+    int n = 0;
+
+    //- The points of the cells, lane-minor: point p's coordinate a of the
+    //  cell in lane l is X[3 p + a].v[l]
+    std::vector<Lanes> X;
+
+    //- As Shape, per element one Lanes
+    std::vector<Lanes> mx, my, mz, twoS;
+    std::vector<Lanes> ex, ey, ez, le2;
+    Lanes surface, volume;
+
+    //- Measure the n cells x[0..n) (n from 1 to batchLanes) of mesh
+    void measure(const TriMesh& mesh, const Points* const x[], int n);
+};
+
+
+class ForceSumBatch
+{
+    //- The point forces, lane-minor: acc_[3 p + a] (no pad: each
+    //  component is a vector of its own)
+    std::vector<Lanes> acc_;
+    std::vector<Lanes> area_, normal_;
+    bool hasArea_ = false, hasNormal_ = false;
+
+public:
+
+    //- Start a sum for cells of nPoints points
+    void reset(std::size_t nPoints);
+
+    //- The point forces, as doubles: [(3 p + a) batchLanes + l], to add to
+    double* points() { return acc_.front().v; }
+
+    //- The coefficients c_t and d_t, [t batchLanes + l], to add to
+    double* areaCoefficients(std::size_t nTriangles);
+    double* normalCoefficients(std::size_t nTriangles);
+
+    //- Add the triangle coefficients' forces and the point forces of each
+    //  lane l < s.n to F[l]
+    void apply(const TriMesh& mesh, const ShapeBatch& s, Points* const F[]);
 };
 
 } // End namespace membrane

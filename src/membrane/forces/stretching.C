@@ -32,6 +32,24 @@ class stretching : public MembraneForce
     std::vector<int> a_, b_;
     std::vector<double> invL0_;
 
+    //- The edge force over the edge vector, of the squared length L2
+    __attribute__((always_inline)) double coefficient
+    (
+        const double L2,
+        const double invL0
+    ) const
+    {
+        const double lambda = std::sqrt(L2)*invL0;
+        // ks kappa(lambda) (lambda - 1)/L with L = L0 lambda and
+        // kappa = sqrt(lambda) (lambda^3 + 1)/(lambda^4 + 1) (the form
+        // above times lambda^3/lambda^3), in one division:
+        // ks/L0 (lambda^3 + 1)(lambda - 1)/((lambda^4 + 1) sqrt(lambda))
+        const double l2 = lambda*lambda;
+        return
+            ks_*invL0*(l2*lambda + 1)*(lambda - 1)
+           /((l2*l2 + 1)*std::sqrt(lambda));
+    }
+
 public:
 
     stretching(const TriMesh& m, const Moduli& k)
@@ -69,19 +87,10 @@ public:
         #pragma omp simd
         for (std::size_t e = 0; e < ne; ++e)
         {
-            const double dx = Ex[e], dy = Ey[e], dz = Ez[e];
-            const double lambda = std::sqrt(L2[e])*invL0[e];
-            // ks kappa(lambda) (lambda - 1)/L with L = L0 lambda and
-            // kappa = sqrt(lambda) (lambda^3 + 1)/(lambda^4 + 1) (the form
-            // above times lambda^3/lambda^3), in one division:
-            // ks/L0 (lambda^3 + 1)(lambda - 1)/((lambda^4 + 1) sqrt(lambda))
-            const double l2 = lambda*lambda;
-            const double k =
-                ks_*invL0[e]*(l2*lambda + 1)*(lambda - 1)
-               /((l2*l2 + 1)*std::sqrt(lambda));
-            f[4*e] = k*dx;
-            f[4*e + 1] = k*dy;
-            f[4*e + 2] = k*dz;
+            const double k = coefficient(L2[e], invL0[e]);
+            f[4*e] = k*Ex[e];
+            f[4*e + 1] = k*Ey[e];
+            f[4*e + 2] = k*Ez[e];
             f[4*e + 3] = 0;
         }
         double* F = sum.points();
@@ -90,6 +99,47 @@ public:
             const Vec4d fe = load4(f + 4*e);
             add4(F + 4*A[e], fe);
             add4(F + 4*B[e], -fe);
+        }
+    }
+
+    bool batches() const override { return true; }
+
+    RBC_BATCH_VECTORS void addBatch(const ShapeBatch& s, ForceSumBatch& sum) const override
+    {
+        // as add: the edge forces stored in one pass, added in a second
+        // (in one pass the compiler would fuse each product into the
+        // point's sum, which add rounds apart)
+        constexpr int L = batchLanes;
+        const std::size_t ne = invL0_.size();
+        thread_local std::vector<Lanes> w;
+        w.resize(3*ne);
+        Lanes* f = w.data();
+        for (std::size_t e = 0; e < ne; ++e)
+        {
+            const double invL0 = invL0_[e];
+            #pragma omp simd
+            for (int l = 0; l < L; ++l)
+            {
+                const double k = coefficient(s.le2[e].v[l], invL0);
+                f[3*e].v[l] = k*s.ex[e].v[l];
+                f[3*e + 1].v[l] = k*s.ey[e].v[l];
+                f[3*e + 2].v[l] = k*s.ez[e].v[l];
+            }
+        }
+        Lanes* F = reinterpret_cast<Lanes*>(sum.points());
+        for (std::size_t e = 0; e < ne; ++e)
+        {
+            Lanes* Fa = F + 3*a_[e];
+            Lanes* Fb = F + 3*b_[e];
+            for (int a = 0; a < 3; ++a)
+            {
+                #pragma omp simd
+                for (int l = 0; l < L; ++l)
+                {
+                    Fa[a].v[l] += f[3*e + a].v[l];
+                    Fb[a].v[l] -= f[3*e + a].v[l];
+                }
+            }
         }
     }
 };

@@ -52,6 +52,24 @@ public:
         #pragma omp simd
         for (std::size_t t = 0; t < nt; ++t) d[t] += k;
     }
+
+    bool batches() const override { return true; }
+
+    RBC_BATCH_VECTORS void addBatch(const ShapeBatch& s, ForceSumBatch& F) const override
+    {
+        const std::size_t nt = s.twoS.size();
+        double* d = F.normalCoefficients(nt);
+        Lanes k;
+        for (int l = 0; l < batchLanes; ++l)
+        {
+            k.v[l] = -kv_*(s.volume.v[l] - V0_)/V0_/6;
+        }
+        for (std::size_t t = 0; t < nt; ++t)
+        {
+            #pragma omp simd
+            for (int l = 0; l < batchLanes; ++l) d[t*batchLanes + l] += k.v[l];
+        }
+    }
 };
 
 } // End namespace membrane
