@@ -65,7 +65,7 @@ class bending : public MembraneForce
              + t2*(-1.0/11 + t2*(1.0/13)))))));
     }
 
-    //- The hinge of edge e = b - a (squared length le2) between the
+    //- The hinge of edge e = b - a (length le, squared le2) between the
     //  triangle vectors m1 (length a1) and m2 (length a2), with the
     //  squared lengths of its edges ac, bc, ad and bd: the forces on c
     //  and d over the deviation (gc, gd), the projections of c and d on
@@ -74,7 +74,8 @@ class bending : public MembraneForce
     //  coordinates (xr, yr) for atan2 there
     __attribute__((always_inline)) static void hinge
     (
-        const double ex, const double ey, const double ez, const double le2,
+        const double ex, const double ey, const double ez,
+        const double le2, const double le,
         const double m1x, const double m1y, const double m1z,
         const double m2x, const double m2y, const double m2z,
         const double a1, const double a2,
@@ -87,7 +88,6 @@ class bending : public MembraneForce
     {
         // (the mark of a hinge bent beyond the series: NaN fails every test)
         const double wide = std::numeric_limits<double>::quiet_NaN();
-        const double le = std::sqrt(le2);
         const double q1 = a1*a1, q2 = a2*a2;
         // 1/(le q1 q2) gives 1/le, 1/q1 and 1/q2 by products
         const double r = 1/(le*q1*q2);
@@ -197,6 +197,7 @@ public:
         const double* Ey = s.ey.data();
         const double* Ez = s.ez.data();
         const double* L2 = s.le2.data();
+        const double* Le = s.le.data();
         const double* Mx = s.mx.data();
         const double* My = s.my.data();
         const double* Mz = s.mz.data();
@@ -220,7 +221,7 @@ public:
             const int t1 = it1[i], t2 = it2[i];
             hinge
             (
-                Ex[i], Ey[i], Ez[i], L2[i],
+                Ex[i], Ey[i], Ez[i], L2[i], Le[i],
                 Mx[t1], My[t1], Mz[t1], Mx[t2], My[t2], Mz[t2], A2[t1], A2[t2],
                 cos0[i], sin0[i], k0[i],
                 L2[iac[i]], L2[ibc[i]], L2[iad[i]], L2[ibd[i]],
@@ -269,7 +270,7 @@ public:
             {
                 hinge
                 (
-                    e->v[l], s.ey[i].v[l], s.ez[i].v[l], s.le2[i].v[l],
+                    e->v[l], s.ey[i].v[l], s.ez[i].v[l], s.le2[i].v[l], s.le[i].v[l],
                     s.mx[t1].v[l], s.my[t1].v[l], s.mz[t1].v[l],
                     s.mx[t2].v[l], s.my[t2].v[l], s.mz[t2].v[l],
                     s.twoS[t1].v[l], s.twoS[t2].v[l], cos0, sin0, k0,

@@ -3,6 +3,10 @@
 
 #include <cmath>
 
+#ifdef __AVX512F__
+#include <immintrin.h>
+#endif
+
 namespace rbc
 {
 namespace membrane
@@ -32,18 +36,19 @@ RBC_INLINE void triangleMeasure
     v = ax*m0 + ay*m1 + az*m2;
 }
 
-//- Edge AB: B - A and its squared length
+//- Edge AB: B - A, its squared length and its length
 RBC_INLINE void edgeMeasure
 (
     const double ax, const double ay, const double az,
     const double bx, const double by, const double bz,
-    double& dx, double& dy, double& dz, double& l2
+    double& dx, double& dy, double& dz, double& l2, double& l
 )
 {
     dx = bx - ax;
     dy = by - ay;
     dz = bz - az;
     l2 = dx*dx + dy*dy + dz*dz;
+    l = std::sqrt(l2);
 }
 
 //- The vertex forces of triangle ABC with area coefficient c, normal
@@ -81,6 +86,44 @@ RBC_INLINE void triangleForces
     w6 = k*d2x + nx;
     w7 = k*d2y + ny;
     w8 = k*d2z + nz;
+}
+
+//- The 8 x 8 doubles r[l][0..8) as columns: c[j].v[l] = r[l][j] (the
+//  lanes of a batch from its cells' arrays, and back)
+RBC_BATCH_VECTORS inline void transpose8(const double* const r[8], Lanes c[8])
+{
+#ifdef __AVX512F__
+    __m512d a[8], b[8];
+    for (int l = 0; l < 8; ++l) a[l] = _mm512_loadu_pd(r[l]);
+    // pairs of rows interleaved, then pairs of pairs, then the halves
+    for (int l = 0; l < 8; l += 2)
+    {
+        b[l] = _mm512_unpacklo_pd(a[l], a[l + 1]);
+        b[l + 1] = _mm512_unpackhi_pd(a[l], a[l + 1]);
+    }
+    const __m512i lo = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
+    const __m512i hi = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+    for (int q = 0; q < 8; q += 4)
+    {
+        for (int o = 0; o < 2; ++o)
+        {
+            a[q + o] = _mm512_permutex2var_pd(b[q + o], lo, b[q + 2 + o]);
+            a[q + 2 + o] = _mm512_permutex2var_pd(b[q + o], hi, b[q + 2 + o]);
+        }
+    }
+    // a[0]: column 0 (rows 0-3) and 4 (rows 0-3); a[1]: 1 and 5; a[2]: 2
+    // and 6; a[3]: 3 and 7; a[4..7] the same of rows 4-7
+    for (int j = 0; j < 4; ++j)
+    {
+        _mm512_store_pd(c[j].v, _mm512_shuffle_f64x2(a[j], a[4 + j], 0x44));
+        _mm512_store_pd(c[4 + j].v, _mm512_shuffle_f64x2(a[j], a[4 + j], 0xEE));
+    }
+#else
+    for (int j = 0; j < 8; ++j)
+    {
+        for (int l = 0; l < 8; ++l) c[j].v[l] = r[l][j];
+    }
+#endif
 }
 
 } // End unnamed namespace
@@ -139,11 +182,13 @@ void Shape::measure(const TriMesh& mesh, const Points& xx)
     ey.resize(ne);
     ez.resize(ne);
     le2.resize(ne);
+    le.resize(ne);
     const int* E = edgeVertices(mesh);
     double* Ex = ex.data();
     double* Ey = ey.data();
     double* Ez = ez.data();
     double* L2 = le2.data();
+    double* L1 = le.data();
     #pragma omp simd
     for (std::size_t e = 0; e < ne; ++e)
     {
@@ -151,7 +196,7 @@ void Shape::measure(const TriMesh& mesh, const Points& xx)
         edgeMeasure
         (
             X[a], X[a + 1], X[a + 2], X[b], X[b + 1], X[b + 2],
-            Ex[e], Ey[e], Ez[e], L2[e]
+            Ex[e], Ey[e], Ez[e], L2[e], L1[e]
         );
     }
 }
@@ -232,10 +277,20 @@ RBC_BATCH_VECTORS void ShapeBatch::measure(const TriMesh& mesh, const Points* co
     n = nc;
     const std::size_t np = x[0]->size();
     X.resize(3*np);
-    for (int l = 0; l < L; ++l)
     {
-        const double* xl = coordinates(*x[l < nc ? l : 0]);
-        for (std::size_t i = 0; i < 3*np; ++i) X[i].v[l] = xl[i];
+        const double* xl[L];
+        for (int l = 0; l < L; ++l) xl[l] = coordinates(*x[l < nc ? l : 0]);
+        std::size_t i = 0;
+        for (; i + 8 <= 3*np; i += 8)
+        {
+            const double* r[8];
+            for (int l = 0; l < 8; ++l) r[l] = xl[l] + i;
+            transpose8(r, X.data() + i);
+        }
+        for (; i < 3*np; ++i)
+        {
+            for (int l = 0; l < L; ++l) X[i].v[l] = xl[l][i];
+        }
     }
 
     const std::size_t nt = mesh.triangles().size();
@@ -286,6 +341,7 @@ RBC_BATCH_VECTORS void ShapeBatch::measure(const TriMesh& mesh, const Points* co
     ey.resize(ne);
     ez.resize(ne);
     le2.resize(ne);
+    le.resize(ne);
     const int* E = edgeVertices(mesh);
     for (std::size_t e = 0; e < ne; ++e)
     {
@@ -297,7 +353,7 @@ RBC_BATCH_VECTORS void ShapeBatch::measure(const TriMesh& mesh, const Points* co
             edgeMeasure
             (
                 A[0].v[l], A[1].v[l], A[2].v[l], B[0].v[l], B[1].v[l], B[2].v[l],
-                ex[e].v[l], ey[e].v[l], ez[e].v[l], le2[e].v[l]
+                ex[e].v[l], ey[e].v[l], ez[e].v[l], le2[e].v[l], le[e].v[l]
             );
         }
     }
@@ -370,10 +426,25 @@ RBC_BATCH_VECTORS void ForceSumBatch::apply(const TriMesh& mesh, const ShapeBatc
         }
     }
     const std::size_t n3 = acc_.size();
-    for (int l = 0; l < s.n; ++l)
+    double* f[L];
+    for (int l = 0; l < L; ++l) f[l] = F[l < s.n ? l : 0]->front().data();
+    std::size_t i = 0;
+    for (; i + 8 <= n3; i += 8)
     {
-        double* f = F[l]->front().data();
-        for (std::size_t i = 0; i < n3; ++i) f[i] += P[i].v[l];
+        // the 8 lanes' forces of values i .. i + 7, as rows
+        const double* r[8];
+        for (int k = 0; k < 8; ++k) r[k] = P[i + std::size_t(k)].v;
+        Lanes row[8];
+        transpose8(r, row);
+        for (int l = 0; l < s.n; ++l)
+        {
+            #pragma omp simd
+            for (int k = 0; k < 8; ++k) f[l][i + std::size_t(k)] += row[l].v[k];
+        }
+    }
+    for (; i < n3; ++i)
+    {
+        for (int l = 0; l < s.n; ++l) f[l][i] += P[i].v[l];
     }
 }
 

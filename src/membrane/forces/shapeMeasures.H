@@ -86,8 +86,9 @@ struct Shape
     std::vector<double> twoS;
 
     //- Per edge AB (TriMesh::edges() order, which is the hinges' order
-    //  too): e = B - A by component, and |e|^2
-    std::vector<double> ex, ey, ez, le2;
+    //  too): e = B - A by component, |e|^2 and |e| (stretching and bending
+    //  both need it)
+    std::vector<double> ex, ey, ez, le2, le;
 
     //- Total surface and enclosed volume
     double surface = 0, volume = 0;
@@ -166,7 +167,7 @@ struct ShapeBatch
 
     //- As Shape, per element one Lanes
     std::vector<Lanes> mx, my, mz, twoS;
-    std::vector<Lanes> ex, ey, ez, le2;
+    std::vector<Lanes> ex, ey, ez, le2, le;
     Lanes surface, volume;
 
     //- Measure the n cells x[0..n) (n from 1 to batchLanes) of mesh

@@ -32,14 +32,14 @@ class stretching : public MembraneForce
     std::vector<int> a_, b_;
     std::vector<double> invL0_;
 
-    //- The edge force over the edge vector, of the squared length L2
+    //- The edge force over the edge vector, of the length le
     __attribute__((always_inline)) double coefficient
     (
-        const double L2,
+        const double le,
         const double invL0
     ) const
     {
-        const double lambda = std::sqrt(L2)*invL0;
+        const double lambda = le*invL0;
         // ks kappa(lambda) (lambda - 1)/L with L = L0 lambda and
         // kappa = sqrt(lambda) (lambda^3 + 1)/(lambda^4 + 1) (the form
         // above times lambda^3/lambda^3), in one division:
@@ -83,11 +83,11 @@ public:
         const double* Ex = s.ex.data();
         const double* Ey = s.ey.data();
         const double* Ez = s.ez.data();
-        const double* L2 = s.le2.data();
+        const double* Le = s.le.data();
         #pragma omp simd
         for (std::size_t e = 0; e < ne; ++e)
         {
-            const double k = coefficient(L2[e], invL0[e]);
+            const double k = coefficient(Le[e], invL0[e]);
             f[4*e] = k*Ex[e];
             f[4*e + 1] = k*Ey[e];
             f[4*e + 2] = k*Ez[e];
@@ -120,7 +120,7 @@ public:
             #pragma omp simd
             for (int l = 0; l < L; ++l)
             {
-                const double k = coefficient(s.le2[e].v[l], invL0);
+                const double k = coefficient(s.le[e].v[l], invL0);
                 f[3*e].v[l] = k*s.ex[e].v[l];
                 f[3*e + 1].v[l] = k*s.ey[e].v[l];
                 f[3*e + 2].v[l] = k*s.ez[e].v[l];
