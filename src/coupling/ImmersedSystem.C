@@ -45,7 +45,18 @@ void ImmersedSystem::updateStencils(std::size_t c, std::uint8_t* marks)
     // the compiler would load them again after each mark)
     const Vec3* x = cell.x.data();
     Stencil* sp = st.data();
-    for (std::size_t j = 0; j < np; ++j)
+    // 8 points at a time where every node they can touch is fluid
+    // (StencilMaker::eight: no flags read), the rest and the uncommon one
+    // by one
+    std::size_t j0 = 0;
+    if (np >= 8 && stencil.fluidBox(x, np))
+    {
+        for (; j0 + 8 <= np; j0 += 8)
+        {
+            if (!stencil.eight(x + j0, sp + j0, marks)) break;
+        }
+    }
+    for (std::size_t j = j0; j < np; ++j)
     {
         Stencil& s = sp[j];
         if (!stencil(x[j], s))

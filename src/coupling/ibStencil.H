@@ -183,6 +183,20 @@ public:
         fillStencil(f, part, k[0], k[1], flags_, s);
         return true;
     }
+
+    //- The stencils of the 8 points X[0 .. 8) at once (AVX-512: one point
+    //  per vector lane), for points whose every stencil node is fluid
+    //  (fluidBox): where all 8 are operator()'s common case, the same
+    //  stencils to the last bit, and with marks, all 8 nodes of each
+    //  marked. False, and nothing written, where one is not (and on builds
+    //  without AVX-512): then operator() serves them one by one
+    bool eight(const Vec3* X, Stencil* s, std::uint8_t* marks) const;
+
+    //- True if every node of every stencil of the n points X can touch
+    //  (the box of their floor(X) to floor(X) + 1, wrapped on periodic
+    //  axes) is fluid: one pass over the box's flags instead of 8 flags
+    //  per point
+    bool fluidBox(const Vec3* X, std::size_t n) const;
 };
 
 //- Fluid velocity interpolated at s: at each node the populations about

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #ifdef _OPENMP
@@ -363,4 +364,75 @@ TEST(Coupling, forceDensityOnlyAtTheStencilsOfItsStep)
         solver->step();
         sys.advance();
     }
+}
+
+
+// StencilMaker::eight (8 points as the lanes of vectors, on AVX-512
+// builds) gives the stencils operator() gives, to the last bit; it
+// declines (false) a group with a point outside the common case, and
+// fluidBox tells a cell far from walls (its flags need not be read) from
+// one near a wall. Random points over a periodic lattice (wrapping on
+// every axis), and a lattice with a solid plane.
+TEST(Coupling, eightStencilsAtOnceAsOneByOne)
+{
+    const int n = 12;
+    lbm::Lattice L({n, n + 2, n + 4}, {true, true, true}, lbm::Storage::Double, lbm::Scheme::AA);
+    L.setAllFluid();
+    L.finaliseGeometry();
+    const coupling::StencilMaker S(L);
+    std::mt19937 gen(7);
+    // (floor(X) from -1 to n - 1 on each axis: the common case, with a
+    // wrap on both sides)
+    std::uniform_real_distribution<double> U(0, 1);
+    std::vector<Vec3> X(8*40);
+    for (Vec3& x : X)
+    {
+        x = Vec3(-0.999 + (n + 0.998)*U(gen), -0.999 + (n + 2.998)*U(gen), -0.999 + (n + 4.998)*U(gen));
+    }
+    // (a point exactly on a node plane: weight zero at some nodes)
+    X[5] = Vec3(3, 4.5, 6);
+    ASSERT_TRUE(S.fluidBox(X.data(), X.size()));
+    std::vector<coupling::Stencil> one(X.size()), eight(X.size());
+    std::vector<std::uint8_t> marks(L.blocks()[0].nNodes() + 1, 0);
+    bool offered = false;
+    for (std::size_t j = 0; j < X.size(); j += 8)
+    {
+        offered = S.eight(X.data() + j, eight.data() + j, marks.data());
+        if (!offered) break;
+    }
+#if defined(__AVX512F__)
+    ASSERT_TRUE(offered);
+#endif
+    if (offered)
+    {
+        for (std::size_t j = 0; j < X.size(); ++j)
+        {
+            ASSERT_TRUE(S(X[j], one[j]));
+            EXPECT_EQ(0, std::memcmp(one[j].node, eight[j].node, sizeof one[j].node)) << j;
+            EXPECT_EQ(0, std::memcmp(one[j].w, eight[j].w, sizeof one[j].w)) << j;
+            EXPECT_EQ(one[j].k[0], eight[j].k[0]);
+            EXPECT_EQ(one[j].k[1], eight[j].k[1]);
+            for (int q = 0; q < 8; ++q) EXPECT_EQ(1, marks[one[j].node[q]]);
+        }
+        // a point beyond the common case (or not a number) declines its 8
+        std::vector<Vec3> Y(X.begin(), X.begin() + 8);
+        Y[3] = Vec3(n + 0.5, 1, 1);
+        EXPECT_FALSE(S.eight(Y.data(), eight.data(), nullptr));
+        Y[3] = Vec3(1, std::nan(""), 1);
+        EXPECT_FALSE(S.eight(Y.data(), eight.data(), nullptr));
+    }
+
+    // a solid plane at y = 5: a box that reaches it is not all fluid
+    lbm::Lattice W({n, n, n}, {true, true, true}, lbm::Storage::Double, lbm::Scheme::AA);
+    W.setAllFluid();
+    for (int i = 0; i < n; ++i)
+    {
+        for (int k = 0; k < n; ++k) W.setFlag(i, 5, k, lbm::SOLID);
+    }
+    W.finaliseGeometry();
+    const coupling::StencilMaker SW(W);
+    std::vector<Vec3> far = {Vec3(1, 1.2, 1), Vec3(3, 3.9, 2)};
+    std::vector<Vec3> near = {Vec3(1, 1.2, 1), Vec3(3, 4.1, 2)};
+    EXPECT_TRUE(SW.fluidBox(far.data(), far.size()));
+    EXPECT_FALSE(SW.fluidBox(near.data(), near.size()));
 }
