@@ -245,7 +245,56 @@ void ImmersedSystem::spreadForces()
         const std::size_t nn = B.nNodes();
         double* f = B.force().data();
 
-        for (std::size_t c = 0; c < cells_.size(); ++c)
+        if (nth == 1)
+        {
+            // (one thread: every plane its own, no slab test)
+            double* fx = f;
+            double* fy = f + nn;
+            double* fz = f + 2*nn;
+            for (std::size_t c = 0; c < cells_.size(); ++c)
+            {
+                const Stencil* st = stencils_[c].data();
+                const Vec3* drag = cells_[c].drag.data();
+                const std::size_t np = cells_[c].size();
+                for (std::size_t j = 0; j < np; ++j)
+                {
+                    const double Fx = -drag[j][0], Fy = -drag[j][1], Fz = -drag[j][2];
+                    const Stencil& s = st[j];
+                    for (int q = 0; q < 8; q += 2)
+                    {
+                        const double w0 = s.w[q], w1 = s.w[q + 1];
+                        const std::size_t i = s.node[q];
+                        if (s.node[q + 1] == i + 1 && w0 != 0 && w1 != 0)
+                        {
+                            // (an x pair of neighbours: as two-wide vectors)
+                            typedef double D2 __attribute__((vector_size(16)));
+                            const D2 w = {w0, w1};
+                            D2 a, b, c;
+                            std::memcpy(&a, fx + i, 16);
+                            std::memcpy(&b, fy + i, 16);
+                            std::memcpy(&c, fz + i, 16);
+                            a += w*Fx;
+                            b += w*Fy;
+                            c += w*Fz;
+                            std::memcpy(fx + i, &a, 16);
+                            std::memcpy(fy + i, &b, 16);
+                            std::memcpy(fz + i, &c, 16);
+                            continue;
+                        }
+                        for (int r = q; r < q + 2; ++r)
+                        {
+                            const double w = s.w[r];
+                            if (w == 0) continue;
+                            const std::size_t n = s.node[r];
+                            fx[n] += w*Fx;
+                            fy[n] += w*Fy;
+                            fz[n] += w*Fz;
+                        }
+                    }
+                }
+            }
+        }
+        else for (std::size_t c = 0; c < cells_.size(); ++c)
         {
             const membrane::Cell& cell = cells_[c];
             const std::vector<Stencil>& st = stencils_[c];
