@@ -188,6 +188,14 @@ void ImmersedSystem::refreshForces()
 void ImmersedSystem::spreadForces()
 {
     lbm::Block& B = fluid_.lattice().blocks()[0];
+    // (no cell ever: no force density; the last cell gone: its force
+    // cleared below, then none; the runs of no cell are none)
+    if (!B.hasForce()) return;
+    if (cells_.empty())
+    {
+        runs_.clear();
+        runsCover_ = true;
+    }
     if (spreadRunsValid_)
     {
         double* f = B.force().data();

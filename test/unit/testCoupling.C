@@ -436,3 +436,43 @@ TEST(Coupling, eightStencilsAtOnceAsOneByOne)
     EXPECT_TRUE(SW.fluidBox(far.data(), far.size()));
     EXPECT_FALSE(SW.fluidBox(near.data(), near.size()));
 }
+
+
+// A cell that leaves (an outlet removes it) takes its force with it: the
+// next spread clears the force density it left, and marks no row for the
+// kernel. (Before, the solver skipped the spread without cells, and the
+// last cell's reaction stayed in the fluid for the rest of the run.)
+TEST(Coupling, noForceOnceTheLastCellIsGone)
+{
+    const membrane::TriMesh mesh = membrane::sphere(3, 200);
+    membrane::CellType type("sphere", mesh, 1.0, 0.05);
+    type.addForce("stretching", {{"ks", 0.01}});
+    lbm::Lattice lat({16, 16, 16}, {true, true, true});
+    auto solver = periodicBox(lat, 0.8);
+    coupling::ImmersedSystem sys(*solver);
+    sys.addCell(type, placed(mesh, Vec3(8, 8, 8)), Vec3(0.05, 0.01, 0));
+    for (int t = 0; t < 5; ++t) sys.step();
+    const lbm::Block& B = lat.blocks()[0];
+    auto nonzero = [&B]()
+    {
+        std::size_t n = 0;
+        for (const double f : B.force()) n += f != 0;
+        return n;
+    };
+    auto marked = [&B]()
+    {
+        std::size_t n = 0;
+        for (const auto r : B.forceRows()) n += r != 0;
+        return n;
+    };
+    sys.spreadForces();
+    ASSERT_GT(nonzero(), 0u);
+    ASSERT_GT(marked(), 0u);
+    sys.removeCell(0);
+    sys.spreadForces();
+    EXPECT_EQ(0u, nonzero());
+    EXPECT_EQ(0u, marked());
+    solver->step();
+    sys.spreadForces();
+    EXPECT_EQ(0u, nonzero());
+}

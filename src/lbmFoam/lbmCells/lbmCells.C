@@ -827,7 +827,8 @@ void Foam::lbmCells::clearCells()
 
 void Foam::lbmCells::spreadForces()
 {
-    if (!empty()) system_->spreadForces();
+    // (also once the last cell is gone: that clears its force density)
+    if (system_) system_->spreadForces();
 }
 
 
