@@ -577,8 +577,14 @@ void ImmersedSystem::advance()
         const double h = 0.5/m;
 
         // the elastic forces (of the first loop), contact and external
-        // forces, and the drag, implicit
-        addExternalForces(c);
+        // forces (added as addExternalForces adds them, in this loop), and
+        // the drag, implicit
+        const bool contact =
+            contact_ && c < contactForce_.size()
+         && contactForce_[c].size() == cell.size();
+        const Vec3* Fcontact = contact ? contactForce_[c].data() : nullptr;
+        const Vec3* Fpoint = cell.pointForce.empty() ? nullptr : cell.pointForce.data();
+        const Vec3 Fcell = cell.cellForce*(1.0/double(cell.size()));
         const double denom = 1.0/(1 + xi*h);
         const Stencil* st = stencils_[c].data();
         const Vec3* U = nodeVelocity_.data();
@@ -594,7 +600,10 @@ void ImmersedSystem::advance()
             {
                 if (s.w[k] != 0) u += s.w[k]*U[s.node[k]];
             }
-            const Vec3 Fo = F[j];
+            Vec3 Fo = F[j];
+            if (Fcontact) Fo += Fcontact[j];
+            Fo += Fcell;
+            if (Fpoint) Fo += Fpoint[j];
             v[j] = (v[j] + h*(Fo + xi*u))*denom;
             drag[j] = -xi*(v[j] - u);
             F[j] = Fo + drag[j];
