@@ -11,6 +11,10 @@
 #include <omp.h>
 #endif
 
+#ifdef __AVX512BW__
+#include <immintrin.h>
+#endif
+
 namespace rbc
 {
 namespace coupling
@@ -352,14 +356,33 @@ void ImmersedSystem::cacheNodeVelocities()
         for (std::vector<std::uint8_t>& marks : touchedMarks_)
         {
             std::uint8_t* m = marks.data();
-            std::uint64_t any = 0;
-            for (std::size_t i = n0; i + 8 <= n1; i += 8)
+            if (n1 - n0 == 64)
             {
-                std::uint64_t q;
-                std::memcpy(&q, m + i, 8);
-                any |= q;
+                // the 64 marks (each byte 0 or 1) as the bits of a word:
+                // one test of 64 bytes with AVX-512BW, else 8 bytes at a
+                // time, their low bits gathered into the top byte by one
+                // multiplication
+                std::uint64_t bits = 0;
+                #ifdef __AVX512BW__
+                const __m512i v = _mm512_loadu_si512(m + n0);
+                bits = _mm512_test_epi8_mask(v, v);
+                #else
+                for (int k = 0; k < 8; ++k)
+                {
+                    std::uint64_t q;
+                    std::memcpy(&q, m + n0 + 8*k, 8);
+                    bits |=
+                        (((q & 0x0101010101010101ull)*0x0102040810204080ull) >> 56)
+                     << (8*k);
+                }
+                #endif
+                if (bits)
+                {
+                    std::memset(m + n0, 0, 64);
+                    b |= bits;
+                }
+                continue;
             }
-            if (!any && n1 - n0 == 64) continue;
             for (std::size_t i = n0; i < n1; ++i)
             {
                 b |= std::uint64_t(m[i] != 0) << (i - n0);
