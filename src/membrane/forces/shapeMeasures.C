@@ -17,6 +17,13 @@ namespace
 
 #define RBC_INLINE __attribute__((always_inline)) inline
 
+//- Resize each array to n
+template<class... V>
+void resizeAll(const std::size_t n, V&... v)
+{
+    (v.resize(n), ...);
+}
+
 //- Triangle ABC: m = (B - A) x (C - A), |m| and A.m
 RBC_INLINE void triangleMeasure
 (
@@ -133,10 +140,7 @@ void Shape::measure(const TriMesh& mesh, const Points& xx)
 {
     x = &xx;
     const std::size_t nt = mesh.triangles().size();
-    mx.resize(nt);
-    my.resize(nt);
-    mz.resize(nt);
-    twoS.resize(nt);
+    resizeAll(nt, mx, my, mz, twoS);
     const int* T = triangleVertices(mesh);
     const double* X = coordinates(xx);
     double* Mx = mx.data();
@@ -178,11 +182,7 @@ void Shape::measure(const TriMesh& mesh, const Points& xx)
     volume = V/6;
 
     const std::size_t ne = mesh.edges().size();
-    ex.resize(ne);
-    ey.resize(ne);
-    ez.resize(ne);
-    le2.resize(ne);
-    le.resize(ne);
+    resizeAll(ne, ex, ey, ez, le2, le);
     const int* E = edgeVertices(mesh);
     double* Ex = ex.data();
     double* Ey = ey.data();
@@ -294,10 +294,7 @@ RBC_BATCH_VECTORS void ShapeBatch::measure(const TriMesh& mesh, const Points* co
     }
 
     const std::size_t nt = mesh.triangles().size();
-    mx.resize(nt);
-    my.resize(nt);
-    mz.resize(nt);
-    twoS.resize(nt);
+    resizeAll(nt, mx, my, mz, twoS);
     const int* T = triangleVertices(mesh);
     const Lanes* P = X.data();
     Lanes Sp[8] = {}, Vp[8] = {};
@@ -337,11 +334,7 @@ RBC_BATCH_VECTORS void ShapeBatch::measure(const TriMesh& mesh, const Points* co
     }
 
     const std::size_t ne = mesh.edges().size();
-    ex.resize(ne);
-    ey.resize(ne);
-    ez.resize(ne);
-    le2.resize(ne);
-    le.resize(ne);
+    resizeAll(ne, ex, ey, ez, le2, le);
     const int* E = edgeVertices(mesh);
     for (std::size_t e = 0; e < ne; ++e)
     {
