@@ -40,7 +40,8 @@ StencilMaker::StencilMaker(const lbm::Lattice& L)
     for (int a = 0; a < 3; ++a)
     {
         n_[a] = L.n()[a];
-        hi_[a] = n_[a] - 1;
+        lo_[a] = L.periodic()[a] ? -n_[a] : -1;
+        hi_[a] = L.periodic()[a] ? 2*n_[a] - 1 : n_[a] - 1;
         periodic_[a] = L.periodic()[a];
         stride_[a] = stride[a];
         shift_[a] = lbm::Block::halo + (a == 0 ? lbm::Block::xPad : 0);
@@ -85,7 +86,7 @@ bool StencilMaker::fluidBox(const Vec3* X, const std::size_t n) const
     {
         const double fl = std::floor(lo[a]), fu = std::floor(up[a]);
         // (NaN, or beyond the common case: not known here)
-        if (!(fl >= -1 && fu <= hi_[a])) return false;
+        if (!(fl >= lo_[a] && fu <= hi_[a])) return false;
         i0[a] = int(fl);
         i1[a] = int(fu) + 1;
     }
@@ -94,12 +95,15 @@ bool StencilMaker::fluidBox(const Vec3* X, const std::size_t n) const
     const double box =
         double(i1[0] - i0[0] + 1)*double(i1[1] - i0[1] + 1)*double(i1[2] - i0[2] + 1);
     if (box > 64.0*double(n)) return false;
+    // (a box index lies from -n to 2n on a periodic axis: wrapped by at
+    // most two steps)
     auto wrap = [this](int i, const int a)
     {
         if (periodic_[a])
         {
             if (i < 0) i += n_[a];
-            else if (i >= n_[a]) i -= n_[a];
+            if (i >= n_[a]) i -= n_[a];
+            if (i >= n_[a]) i -= n_[a];
         }
         return i;
     };
@@ -159,12 +163,12 @@ bool StencilMaker::eight
             _mm512_roundscale_pd(Xa[a], _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
         // (false for NaN)
         const __mmask8 in =
-            _mm512_cmp_pd_mask(fl, _mm512_set1_pd(-1), _CMP_GE_OQ)
+            _mm512_cmp_pd_mask(fl, _mm512_set1_pd(lo_[a]), _CMP_GE_OQ)
           & _mm512_cmp_pd_mask(fl, _mm512_set1_pd(hi_[a]), _CMP_LE_OQ);
         if (in != 0xff) return false;
         f[a] = _mm512_sub_pd(Xa[a], fl);
         __m256i i0 = _mm512_cvtpd_epi32(fl);
-        __m256i i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1));
+        __m256i i1;
         if (periodic_[a])
         {
             const __m256i n = _mm256_set1_epi32(n_[a]);
@@ -172,10 +176,19 @@ bool StencilMaker::eight
             (
                 i0, _mm256_cmpgt_epi32_mask(_mm256_setzero_si256(), i0), i0, n
             );
+            i0 = _mm256_mask_sub_epi32
+            (
+                i0, _mm256_cmpge_epi32_mask(i0, n), i0, n
+            );
+            i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1));
             i1 = _mm256_mask_mov_epi32
             (
                 i1, _mm256_cmpeq_epi32_mask(i1, n), _mm256_setzero_si256()
             );
+        }
+        else
+        {
+            i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1));
         }
         // (32-bit: a block holds fewer than 2^32 nodes, and a stencil's
         // node index is its 32-bit part)

@@ -139,12 +139,15 @@ inline void fillStencil
 }
 
 //- ibStencil for many points of one lattice: its constants held, and the
-//  common case (floor(X) within [-1, n - 1] on every axis, one wrap at
-//  most) inline; the rest goes to ibStencil
+//  common case (floor(X) within [-1, n - 1] on every axis, [-n, 2n - 1] on
+//  a periodic one: one wrap at most) inline; the rest goes to ibStencil
 class StencilMaker
 {
     const lbm::Lattice& L_;
-    double hi_[3];              //!< n - 1
+    //- The range of floor(X) of the common case: -1 to n - 1, and on a
+    //  periodic axis -n to 2n - 1 (one period out either way, one add or
+    //  subtract)
+    double lo_[3], hi_[3];
     int n_[3];
     bool periodic_[3];
     std::size_t stride_[3];
@@ -164,14 +167,16 @@ public:
         {
             const double fl = std::floor(X[a]);
             // (false for NaN)
-            if (!(fl >= -1 && fl <= hi_[a])) return ibStencil(L_, X, s);
+            if (!(fl >= lo_[a] && fl <= hi_[a])) return ibStencil(L_, X, s);
             f[a] = X[a] - fl;
-            int i0 = int(fl), i1 = i0 + 1;
+            int i0 = int(fl);
             if (periodic_[a])
             {
                 if (i0 < 0) i0 += n_[a];
-                if (i1 == n_[a]) i1 = 0;
+                else if (i0 >= n_[a]) i0 -= n_[a];
             }
+            int i1 = i0 + 1;
+            if (periodic_[a] && i1 == n_[a]) i1 = 0;
             part[a][0] = std::size_t(i0 + shift_[a])*stride_[a];
             part[a][1] = std::size_t(i1 + shift_[a])*stride_[a];
             if (a == 2)

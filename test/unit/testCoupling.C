@@ -368,11 +368,12 @@ TEST(Coupling, forceDensityOnlyAtTheStencilsOfItsStep)
 
 
 // StencilMaker::eight (8 points as the lanes of vectors, on AVX-512
-// builds) gives the stencils operator() gives, to the last bit; it
-// declines (false) a group with a point outside the common case, and
-// fluidBox tells a cell far from walls (its flags need not be read) from
-// one near a wall. Random points over a periodic lattice (wrapping on
-// every axis), and a lattice with a solid plane.
+// builds) gives the stencils operator() gives, and both give those of the
+// general ibStencil, to the last bit; eight declines (false) a group with
+// a point outside the common case, and fluidBox tells a cell far from
+// walls (its flags need not be read) from one near a wall. Random points
+// over a periodic lattice and up to one period beyond it either way
+// (wrapping on every axis), and a lattice with a solid plane.
 TEST(Coupling, eightStencilsAtOnceAsOneByOne)
 {
     const int n = 12;
@@ -381,18 +382,27 @@ TEST(Coupling, eightStencilsAtOnceAsOneByOne)
     L.finaliseGeometry();
     const coupling::StencilMaker S(L);
     std::mt19937 gen(7);
-    // (floor(X) from -1 to n - 1 on each axis: the common case, with a
-    // wrap on both sides)
+    // (floor(X) from -n to 2n - 1 on each periodic axis: the common case,
+    // a period out on either side, wrapped)
     std::uniform_real_distribution<double> U(0, 1);
-    std::vector<Vec3> X(8*40);
+    std::vector<Vec3> X(8*200);
     for (Vec3& x : X)
     {
-        x = Vec3(-0.999 + (n + 0.998)*U(gen), -0.999 + (n + 2.998)*U(gen), -0.999 + (n + 4.998)*U(gen));
+        const double a = n, b = n + 2, c = n + 4;
+        x = Vec3(-a + 3*a*U(gen), -b + 3*b*U(gen), -c + 3*c*U(gen));
     }
+    X[8] = Vec3(2*n - 0.5, 1, 1);
+    X[9] = Vec3(-n, 1, 1);
     // (a point exactly on a node plane: weight zero at some nodes)
     X[5] = Vec3(3, 4.5, 6);
     ASSERT_TRUE(S.fluidBox(X.data(), X.size()));
-    std::vector<coupling::Stencil> one(X.size()), eight(X.size());
+    std::vector<coupling::Stencil> one(X.size()), eight(X.size()), general(X.size());
+    for (std::size_t j = 0; j < X.size(); ++j)
+    {
+        ASSERT_TRUE(S(X[j], one[j]));
+        ASSERT_TRUE(coupling::ibStencil(L, X[j], general[j]));
+        EXPECT_EQ(0, std::memcmp(&one[j], &general[j], sizeof one[j])) << j;
+    }
     std::vector<std::uint8_t> marks(L.blocks()[0].nNodes() + 1, 0);
     bool offered = false;
     for (std::size_t j = 0; j < X.size(); j += 8)
@@ -407,7 +417,6 @@ TEST(Coupling, eightStencilsAtOnceAsOneByOne)
     {
         for (std::size_t j = 0; j < X.size(); ++j)
         {
-            ASSERT_TRUE(S(X[j], one[j]));
             EXPECT_EQ(0, std::memcmp(one[j].node, eight[j].node, sizeof one[j].node)) << j;
             EXPECT_EQ(0, std::memcmp(one[j].w, eight[j].w, sizeof one[j].w)) << j;
             EXPECT_EQ(one[j].k[0], eight[j].k[0]);
@@ -416,7 +425,7 @@ TEST(Coupling, eightStencilsAtOnceAsOneByOne)
         }
         // a point beyond the common case (or not a number) declines its 8
         std::vector<Vec3> Y(X.begin(), X.begin() + 8);
-        Y[3] = Vec3(n + 0.5, 1, 1);
+        Y[3] = Vec3(2*n + 0.5, 1, 1);
         EXPECT_FALSE(S.eight(Y.data(), eight.data(), nullptr));
         Y[3] = Vec3(1, std::nan(""), 1);
         EXPECT_FALSE(S.eight(Y.data(), eight.data(), nullptr));
