@@ -91,16 +91,23 @@ void ImmersedSystem::elasticForces(std::size_t c)
 }
 
 
+const Vec3* ImmersedSystem::contactForceOf(const std::size_t c) const
+{
+    const bool contact =
+        contact_ && c < contactForce_.size()
+     && contactForce_[c].size() == cells_[c].size();
+    return contact ? contactForce_[c].data() : nullptr;
+}
+
+
 void ImmersedSystem::addExternalForces(std::size_t c)
 {
     membrane::Cell& cell = cells_[c];
     const double nInv = 1.0/double(cell.size());
-    const bool contact =
-        contact_ && c < contactForce_.size()
-     && contactForce_[c].size() == cell.size();
+    const Vec3* Fcontact = contactForceOf(c);
     for (std::size_t j = 0; j < cell.size(); ++j)
     {
-        if (contact) cell.F[j] += contactForce_[c][j];
+        if (Fcontact) cell.F[j] += Fcontact[j];
         cell.F[j] += cell.cellForce*nInv;
         if (!cell.pointForce.empty()) cell.F[j] += cell.pointForce[j];
     }
@@ -602,10 +609,7 @@ void ImmersedSystem::advance()
         // the elastic forces (of the first loop), contact and external
         // forces (added as addExternalForces adds them, in this loop), and
         // the drag, implicit
-        const bool contact =
-            contact_ && c < contactForce_.size()
-         && contactForce_[c].size() == cell.size();
-        const Vec3* Fcontact = contact ? contactForce_[c].data() : nullptr;
+        const Vec3* Fcontact = contactForceOf(c);
         const Vec3* Fpoint = cell.pointForce.empty() ? nullptr : cell.pointForce.data();
         const Vec3 Fcell = cell.cellForce*(1.0/double(cell.size()));
         const double denom = 1.0/(1 + xi*h);

@@ -138,6 +138,9 @@ class ImmersedSystem
     //- The elastic forces of cell c at its positions, as its F
     void elasticForces(std::size_t c);
 
+    //- The contact forces of cell c's points (null without contact)
+    const Vec3* contactForceOf(std::size_t c) const;
+
     //- Add the contact and external forces of cell c to its F
     void addExternalForces(std::size_t c);
 
