@@ -54,7 +54,7 @@ public:
 
     bool batches() const override { return true; }
 
-    RBC_BATCH_VECTORS void addBatch(const ShapeBatch& s, ForceSumBatch& F) const override
+    void addBatch(const ShapeBatch& s, ForceSumBatch& F) const override
     {
         const std::size_t nt = s.twoS.size();
         double* c = F.areaCoefficients(nt);
@@ -63,11 +63,7 @@ public:
         {
             k.v[l] = -kag_*(s.surface.v[l] - S0_)/s.surface.v[l];
         }
-        for (std::size_t t = 0; t < nt; ++t)
-        {
-            #pragma omp simd
-            for (int l = 0; l < batchLanes; ++l) c[t*batchLanes + l] += k.v[l];
-        }
+        ForceSumBatch::addToEvery(c, nt, k);
     }
 };
 

@@ -376,6 +376,21 @@ double* ForceSumBatch::normalCoefficients(const std::size_t nt)
 }
 
 
+RBC_BATCH_VECTORS void ForceSumBatch::addToEvery
+(
+    double* c,
+    const std::size_t nt,
+    const Lanes& k
+)
+{
+    for (std::size_t t = 0; t < nt; ++t)
+    {
+        #pragma omp simd
+        for (int l = 0; l < batchLanes; ++l) c[t*batchLanes + l] += k.v[l];
+    }
+}
+
+
 RBC_BATCH_VECTORS void ForceSumBatch::apply(const TriMesh& mesh, const ShapeBatch& s, Points* const F[])
 {
     constexpr int L = batchLanes;

@@ -195,6 +195,10 @@ public:
     double* areaCoefficients(std::size_t nTriangles);
     double* normalCoefficients(std::size_t nTriangles);
 
+    //- Add lane l's k to every triangle's coefficient of lane l (a term
+    //  of the whole cell, as globalArea and volume are)
+    static void addToEvery(double* coefficients, std::size_t nTriangles, const Lanes& k);
+
     //- Add the triangle coefficients' forces and the point forces of each
     //  lane l < s.n to F[l]
     void apply(const TriMesh& mesh, const ShapeBatch& s, Points* const F[]);

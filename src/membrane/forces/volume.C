@@ -55,7 +55,7 @@ public:
 
     bool batches() const override { return true; }
 
-    RBC_BATCH_VECTORS void addBatch(const ShapeBatch& s, ForceSumBatch& F) const override
+    void addBatch(const ShapeBatch& s, ForceSumBatch& F) const override
     {
         const std::size_t nt = s.twoS.size();
         double* d = F.normalCoefficients(nt);
@@ -64,11 +64,7 @@ public:
         {
             k.v[l] = -kv_*(s.volume.v[l] - V0_)/V0_/6;
         }
-        for (std::size_t t = 0; t < nt; ++t)
-        {
-            #pragma omp simd
-            for (int l = 0; l < batchLanes; ++l) d[t*batchLanes + l] += k.v[l];
-        }
+        ForceSumBatch::addToEvery(d, nt, k);
     }
 };
 
