@@ -199,6 +199,7 @@ void ImmersedSystem::refreshForces()
 void ImmersedSystem::spreadForces()
 {
     lbm::Block& B = fluid_.lattice().blocks()[0];
+    const bool threaded = this->threaded();
     // (no cell ever: no force density; the last cell gone: its force
     // cleared below, then none; the runs of no cell are none)
     if (!B.hasForce()) return;
@@ -212,7 +213,7 @@ void ImmersedSystem::spreadForces()
         double* f = B.force().data();
         const std::size_t nn = B.nNodes();
         const long nRuns = long(spreadRuns_.size());
-        #pragma omp parallel for schedule(dynamic, 64)
+        #pragma omp parallel for schedule(dynamic, 64) if (threaded)
         for (long r = 0; r < nRuns; ++r)
         {
             const auto& run = spreadRuns_[std::size_t(r)];
@@ -252,7 +253,7 @@ void ImmersedSystem::spreadForces()
     }
     const int nz = fluid_.lattice().n()[2];
 
-    #pragma omp parallel
+    #pragma omp parallel if (threaded)
     {
         int nth = 1, tid = 0;
         #ifdef _OPENMP
@@ -338,6 +339,7 @@ void ImmersedSystem::spreadForces()
 void ImmersedSystem::cacheNodeVelocities()
 {
     const lbm::Block& B = fluid_.lattice().blocks()[0];
+    const bool threaded = this->threaded();
     const std::size_t nn = B.nNodes();
     if (nodeVelocity_.size() != nn) nodeVelocity_.assign(nn, Vec3::Zero());
     const std::size_t nWords = (nn + 63)/64;
@@ -469,7 +471,7 @@ void ImmersedSystem::cacheNodeVelocities()
                     U[3*n + 2] = (mz[t] + 0.5*Fz)*invRho;
                 }
             };
-            #pragma omp parallel for schedule(dynamic, 16)
+            #pragma omp parallel for schedule(dynamic, 16) if (threaded)
             for (long r = 0; r < nRuns; ++r)
             {
                 // blocks of 8 nodes, then the rest one by one
@@ -521,6 +523,7 @@ void ImmersedSystem::advance()
 {
     // Streamed populations of the coming collision, read by interpolate
     fluid_.prepareStep();
+    const bool threaded = this->threaded();
     std::string error;
     // (the stencils change from here until the runs are collected)
     runsCover_ = false;
@@ -546,7 +549,7 @@ void ImmersedSystem::advance()
     // lane (CellType::addElasticForces; the same forces as cell by cell)
     makeBatches();
     const long nBatches = long(batches_.size()) - 1;
-    #pragma omp parallel for schedule(dynamic)
+    #pragma omp parallel for schedule(dynamic) if (threaded)
     for (long k = 0; k < nBatches; ++k)
     {
         int thread = 0;
@@ -598,7 +601,7 @@ void ImmersedSystem::advance()
     cacheNodeVelocities();
     runsCover_ = true;
 
-    #pragma omp parallel for schedule(dynamic)
+    #pragma omp parallel for schedule(dynamic) if (threaded)
     for (std::size_t c = 0; c < cells_.size(); ++c)
     {
         membrane::Cell& cell = cells_[c];
