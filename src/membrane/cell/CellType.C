@@ -70,7 +70,7 @@ void CellType::addElasticForces
           + " cells (1 to " + std::to_string(batchLanes) + ")"
         );
     }
-    // (a batch costs about what 3 cells cost one by one)
+    // (a batch costs about what 4 cells cost one by one)
     if (!batches() || n < minBatch)
     {
         for (int i = 0; i < n; ++i) addElasticForces(*x[i], *F[i]);

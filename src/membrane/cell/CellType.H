@@ -72,9 +72,10 @@ public:
     //- True where every term has a batched form (MembraneForce::addBatch)
     bool batches() const;
 
-    //- Fewer cells than this go one by one (a batch costs about what 3
-    //  cells cost alone)
-    static constexpr int minBatch = 3;
+    //- Fewer cells than this go one by one: a batch costs the same for
+    //  any number of cells up to batchLanes, about what 4 cells cost
+    //  alone (measured, 400 points: 102 us a batch, 26 us a cell)
+    static constexpr int minBatch = 4;
 
     //- addElasticForces for n cells at once (n up to batchLanes; one
     //  cell per vector lane where the type batches() and n >= minBatch,
