@@ -40,46 +40,71 @@ ImmersedSystem::ImmersedSystem(lbm::LbmSolver& fluid)
 void ImmersedSystem::updateStencils(std::size_t c, std::uint8_t* marks)
 {
     const membrane::Cell& cell = cells_[c];
-    std::vector<Stencil>& st = stencils_[c];
+    std::vector<PointStencil>& st = stencils_[c];
+    std::vector<Stencil>& full = fullStencils_[c];
     const std::size_t np = cell.size();
     st.resize(np);
+    full.clear();
     const StencilMaker stencil(fluid_.lattice());
     const std::size_t spare = fluid_.lattice().blocks()[0].nNodes();
     // (the arrays held in pointers: a byte store may alias anything, and
     // the compiler would load them again after each mark)
     const Vec3* x = cell.x.data();
-    Stencil* sp = st.data();
+    PointStencil* sp = st.data();
     // 8 points at a time where every node they can touch is fluid
-    // (StencilMaker::eight: no flags read), the rest and the uncommon one
-    // by one
-    std::size_t j0 = 0;
-    if (np >= 8 && stencil.fluidBox(x, np))
+    // (StencilMaker::eight: no flags read), the rest, the uncommon and
+    // the wrapped one by one
+    const bool box = np >= 8 && stencil.fluidBox(x, np);
+    for (std::size_t j0 = 0; j0 < np; j0 += 8)
     {
-        for (; j0 + 8 <= np; j0 += 8)
+        const std::size_t j1 = std::min(np, j0 + 8);
+        if (box && j1 == j0 + 8 && stencil.eight(x + j0, sp + j0, marks)) continue;
+        for (std::size_t j = j0; j < j1; ++j)
         {
-            if (!stencil.eight(x + j0, sp + j0, marks)) break;
+            Stencil s;
+            if (!stencil(x[j], sp[j], s, box))
+            {
+                std::ostringstream os;
+                os  << "point " << j << " of cell " << cell.id << " ("
+                    << cell.type->name() << ") at lattice position ("
+                    << x[j].transpose() << ") is outside the lattice "
+                    << fluid_.lattice().n()[0] << " x " << fluid_.lattice().n()[1]
+                    << " x " << fluid_.lattice().n()[2];
+                throw CouplingError(os.str());
+            }
+            if (sp[j].compact())
+            {
+                // every node (its readers take all 8)
+                if (marks)
+                {
+                    std::uint32_t nd[8];
+                    stencil.nodes(sp[j], nd);
+                    for (int k = 0; k < 8; ++k) marks[nd[k]] = 1;
+                }
+                continue;
+            }
+            sp[j].k = -1 - std::int32_t(full.size());
+            full.push_back(s);
+            if (marks)
+            {
+                // plain stores (no read-modify-write chains); a node of
+                // weight zero marks the spare byte past the end
+                for (int k = 0; k < 8; ++k) marks[s.w[k] != 0 ? s.node[k] : spare] = 1;
+            }
         }
     }
-    for (std::size_t j = j0; j < np; ++j)
-    {
-        Stencil& s = sp[j];
-        if (!stencil(x[j], s))
-        {
-            std::ostringstream os;
-            os  << "point " << j << " of cell " << cell.id << " ("
-                << cell.type->name() << ") at lattice position ("
-                << x[j].transpose() << ") is outside the lattice "
-                << fluid_.lattice().n()[0] << " x " << fluid_.lattice().n()[1]
-                << " x " << fluid_.lattice().n()[2];
-            throw CouplingError(os.str());
-        }
-        if (marks)
-        {
-            // plain stores (no read-modify-write chains); a node of
-            // weight zero marks the spare byte past the end
-            for (int k = 0; k < 8; ++k) marks[s.w[k] != 0 ? s.node[k] : spare] = 1;
-        }
-    }
+}
+
+
+Stencil ImmersedSystem::stencil
+(
+    std::size_t c,
+    std::size_t j,
+    const StencilMaker& maker
+) const
+{
+    const PointStencil& p = stencils_[c][j];
+    return p.compact() ? maker.expand(p) : fullStencils_[c][std::size_t(-1 - p.k)];
 }
 
 
@@ -127,9 +152,10 @@ void ImmersedSystem::explicitForces(std::size_t c)
     const double xi = cell.type->friction();
 
     nonDragForces(c);
+    const StencilMaker maker(fluid_.lattice());
     for (std::size_t j = 0; j < cell.size(); ++j)
     {
-        const Vec3 u = interpolate(fluid_, stencils_[c][j]);
+        const Vec3 u = interpolate(fluid_, stencil(c, j, maker));
         cell.drag[j] = -xi*(cell.v[j] - u);
         cell.F[j] += cell.drag[j];
     }
@@ -152,6 +178,7 @@ membrane::Cell& ImmersedSystem::addCell
     fluid_.prepareStep();
     cells_.emplace_back(nextId_++, type, x0, v0);
     stencils_.emplace_back();
+    fullStencils_.emplace_back();
     runsCover_ = false;
     const std::size_t c = cells_.size() - 1;
     try
@@ -162,6 +189,7 @@ membrane::Cell& ImmersedSystem::addCell
     {
         cells_.pop_back();
         stencils_.pop_back();
+        fullStencils_.pop_back();
         throw;
     }
     explicitForces(c);
@@ -173,6 +201,7 @@ void ImmersedSystem::removeCell(std::size_t i)
 {
     cells_.erase(cells_.begin() + long(i));
     stencils_.erase(stencils_.begin() + long(i));
+    fullStencils_.erase(fullStencils_.begin() + long(i));
     if (i < contactForce_.size()) contactForce_.erase(contactForce_.begin() + long(i));
 }
 
@@ -252,6 +281,7 @@ void ImmersedSystem::spreadForces()
         }
     }
     const int nz = fluid_.lattice().n()[2];
+    const StencilMaker maker(fluid_.lattice());
 
     #pragma omp parallel if (threaded)
     {
@@ -271,15 +301,46 @@ void ImmersedSystem::spreadForces()
             double* fx = f;
             double* fy = f + nn;
             double* fz = f + 2*nn;
+            const std::size_t sy = maker.sy(), sz = maker.sz();
             for (std::size_t c = 0; c < cells_.size(); ++c)
             {
-                const Stencil* st = stencils_[c].data();
+                const PointStencil* st = stencils_[c].data();
+                const Stencil* full = fullStencils_[c].data();
                 const Vec3* drag = cells_[c].drag.data();
                 const std::size_t np = cells_[c].size();
+                typedef double D2 __attribute__((vector_size(16)));
                 for (std::size_t j = 0; j < np; ++j)
                 {
                     const double Fx = -drag[j][0], Fy = -drag[j][1], Fz = -drag[j][2];
-                    const Stencil& s = st[j];
+                    const PointStencil& p = st[j];
+                    if (p.plain())
+                    {
+                        // four x pairs of neighbours, each as two-wide
+                        // vectors (a weight zero adds a zero: the sums are
+                        // those of the nodes taken one by one)
+                        const D2 wx = {1 - p.f[0], p.f[0]};
+                        const double wy[2] = {1 - p.f[1], p.f[1]};
+                        const double wz[2] = {1 - p.f[2], p.f[2]};
+                        for (int dk = 0; dk < 2; ++dk)
+                        for (int dj = 0; dj < 2; ++dj)
+                        {
+                            const D2 w = wx*(wy[dj]*wz[dk]);
+                            const std::size_t i =
+                                p.node + std::size_t(dj)*sy + std::size_t(dk)*sz;
+                            D2 a, b, c;
+                            std::memcpy(&a, fx + i, 16);
+                            std::memcpy(&b, fy + i, 16);
+                            std::memcpy(&c, fz + i, 16);
+                            a += w*Fx;
+                            b += w*Fy;
+                            c += w*Fz;
+                            std::memcpy(fx + i, &a, 16);
+                            std::memcpy(fy + i, &b, 16);
+                            std::memcpy(fz + i, &c, 16);
+                        }
+                        continue;
+                    }
+                    const Stencil s = p.compact() ? maker.expand(p) : full[-1 - p.k];
                     for (int q = 0; q < 8; q += 2)
                     {
                         const double w0 = s.w[q], w1 = s.w[q + 1];
@@ -287,7 +348,6 @@ void ImmersedSystem::spreadForces()
                         if (s.node[q + 1] == i + 1 && w0 != 0 && w1 != 0)
                         {
                             // (an x pair of neighbours: as two-wide vectors)
-                            typedef double D2 __attribute__((vector_size(16)));
                             const D2 w = {w0, w1};
                             D2 a, b, c;
                             std::memcpy(&a, fx + i, 16);
@@ -317,11 +377,10 @@ void ImmersedSystem::spreadForces()
         else for (std::size_t c = 0; c < cells_.size(); ++c)
         {
             const membrane::Cell& cell = cells_[c];
-            const std::vector<Stencil>& st = stencils_[c];
             for (std::size_t j = 0; j < cell.size(); ++j)
             {
                 const Vec3 F = -cell.drag[j];
-                const Stencil& s = st[j];
+                const Stencil s = stencil(c, j, maker);
                 for (int q = 0; q < 8; ++q)
                 {
                     if (s.w[q] == 0 || s.k[q >> 2] < k0 || s.k[q >> 2] >= k1) continue;
@@ -600,6 +659,7 @@ void ImmersedSystem::advance()
     if (contact_) computeContact();
     cacheNodeVelocities();
     runsCover_ = true;
+    const StencilMaker maker(fluid_.lattice());
 
     #pragma omp parallel for schedule(dynamic) if (threaded)
     for (std::size_t c = 0; c < cells_.size(); ++c)
@@ -616,7 +676,9 @@ void ImmersedSystem::advance()
         const Vec3* Fpoint = cell.pointForce.empty() ? nullptr : cell.pointForce.data();
         const Vec3 Fcell = cell.cellForce*(1.0/double(cell.size()));
         const double denom = 1.0/(1 + xi*h);
-        const Stencil* st = stencils_[c].data();
+        const PointStencil* st = stencils_[c].data();
+        const Stencil* full = fullStencils_[c].data();
+        const std::size_t sy = maker.sy(), sz = maker.sz();
         const Vec3* U = nodeVelocity_.data();
         Vec3* v = cell.v.data();
         Vec3* drag = cell.drag.data();
@@ -624,11 +686,31 @@ void ImmersedSystem::advance()
         const std::size_t np = cell.size();
         for (std::size_t j = 0; j < np; ++j)
         {
-            const Stencil& s = st[j];
+            const PointStencil& p = st[j];
             Vec3 u = Vec3::Zero();
-            for (int k = 0; k < 8; ++k)
+            if (p.plain())
             {
-                if (s.w[k] != 0) u += s.w[k]*U[s.node[k]];
+                // the 8 nodes in order, x pairs of neighbours (a weight
+                // zero adds a zero: the sum of the nodes of nonzero weight)
+                const double wx[2] = {1 - p.f[0], p.f[0]};
+                const double wy[2] = {1 - p.f[1], p.f[1]};
+                const double wz[2] = {1 - p.f[2], p.f[2]};
+                for (int dk = 0; dk < 2; ++dk)
+                for (int dj = 0; dj < 2; ++dj)
+                {
+                    const double w = wy[dj]*wz[dk];
+                    const Vec3* Ur = U + p.node + std::size_t(dj)*sy + std::size_t(dk)*sz;
+                    u += (wx[0]*w)*Ur[0];
+                    u += (wx[1]*w)*Ur[1];
+                }
+            }
+            else
+            {
+                const Stencil s = p.compact() ? maker.expand(p) : full[-1 - p.k];
+                for (int k = 0; k < 8; ++k)
+                {
+                    if (s.w[k] != 0) u += s.w[k]*U[s.node[k]];
+                }
             }
             Vec3 Fo = F[j];
             if (Fcontact) Fo += Fcontact[j];

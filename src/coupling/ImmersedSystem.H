@@ -79,7 +79,13 @@ class ImmersedSystem
     std::deque<membrane::Cell> cells_;
 
     //- Stencil of every point of every cell at its current position
-    std::deque<std::vector<Stencil>> stencils_;
+    //  (compact where it can be), and each cell's full stencils of the
+    //  points where not (near walls, wrapped round a periodic axis)
+    std::deque<std::vector<PointStencil>> stencils_;
+    std::deque<std::vector<Stencil>> fullStencils_;
+
+    //- The Stencil of point j of cell c (maker: of the fluid's lattice)
+    Stencil stencil(std::size_t c, std::size_t j, const StencilMaker& maker) const;
 
     int nextId_;
 

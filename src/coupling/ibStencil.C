@@ -49,6 +49,56 @@ StencilMaker::StencilMaker(const lbm::Lattice& L)
 }
 
 
+bool StencilMaker::operator()
+(
+    const Vec3& X,
+    PointStencil& p,
+    Stencil& s,
+    const bool fluid
+) const
+{
+    // the common case (operator()'s first steps): compact where its 8
+    // nodes are fluid
+    bool compact = true;
+    std::size_t node = 0;
+    int k = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+        const double fl = std::floor(X[a]);
+        // (false for NaN)
+        if (!(fl >= lo_[a] && fl <= hi_[a]))
+        {
+            compact = false;
+            break;
+        }
+        p.f[a] = X[a] - fl;
+        int i0 = int(fl);
+        if (periodic_[a])
+        {
+            if (i0 < 0) i0 += n_[a];
+            else if (i0 >= n_[a]) i0 -= n_[a];
+            if (i0 == n_[a] - 1) k |= 1 << (PointStencil::wrapShift + a);
+        }
+        node += std::size_t(i0 + shift_[a])*stride_[a];
+        if (a == 2) k |= i0;
+    }
+    if (compact)
+    {
+        p.node = std::uint32_t(node);
+        p.k = k;
+        if (!fluid)
+        {
+            std::uint32_t nd[8];
+            nodes(p, nd);
+            for (int c = 0; c < 8; ++c) compact = compact && flags_[nd[c]] == lbm::FLUID;
+        }
+        if (compact) return true;
+    }
+    p.k = -1;
+    return (*this)(X, s);
+}
+
+
 bool StencilMaker::fluidBox(const Vec3* X, const std::size_t n) const
 {
     if (n == 0) return true;
@@ -129,7 +179,7 @@ bool StencilMaker::fluidBox(const Vec3* X, const std::size_t n) const
 bool StencilMaker::eight
 (
     const Vec3* X,
-    Stencil* s,
+    PointStencil* s,
     std::uint8_t* marks
 ) const
 {
@@ -156,7 +206,8 @@ bool StencilMaker::eight
     }
     // per axis as operator(): the fraction and the two index parts
     __m512d f[3];
-    __m256i part[3][2], k[2];
+    __m256i part[3], k;
+    __mmask8 wrap[3] = {0, 0, 0};
     for (int a = 0; a < 3; ++a)
     {
         const __m512d fl =
@@ -168,7 +219,6 @@ bool StencilMaker::eight
         if (in != 0xff) return false;
         f[a] = _mm512_sub_pd(Xa[a], fl);
         __m256i i0 = _mm512_cvtpd_epi32(fl);
-        __m256i i1;
         if (periodic_[a])
         {
             const __m256i n = _mm256_set1_epi32(n_[a]);
@@ -180,130 +230,64 @@ bool StencilMaker::eight
             (
                 i0, _mm256_cmpge_epi32_mask(i0, n), i0, n
             );
-            i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1));
-            i1 = _mm256_mask_mov_epi32
-            (
-                i1, _mm256_cmpeq_epi32_mask(i1, n), _mm256_setzero_si256()
-            );
-        }
-        else
-        {
-            i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1));
+            // (a pair wrapped round the axis: its bit in k)
+            wrap[a] = _mm256_cmpeq_epi32_mask(i0, _mm256_set1_epi32(n_[a] - 1));
         }
         // (32-bit: a block holds fewer than 2^32 nodes, and a stencil's
         // node index is its 32-bit part)
         const __m256i shift = _mm256_set1_epi32(shift_[a]);
         const __m256i stride = _mm256_set1_epi32(int(std::uint32_t(stride_[a])));
-        part[a][0] = _mm256_mullo_epi32(_mm256_add_epi32(i0, shift), stride);
-        part[a][1] = _mm256_mullo_epi32(_mm256_add_epi32(i1, shift), stride);
-        if (a == 2)
-        {
-            k[0] = i0;
-            k[1] = i1;
-        }
+        part[a] = _mm256_mullo_epi32(_mm256_add_epi32(i0, shift), stride);
+        if (a == 2) k = i0;
     }
-    // fillStencil's weights and nodes, node c of every point as a vector
-    const __m512d one = _mm512_set1_pd(1);
-    const __m512d wx[2] = {_mm512_sub_pd(one, f[0]), f[0]};
-    const __m512d wy[2] = {_mm512_sub_pd(one, f[1]), f[1]};
-    const __m512d wz[2] = {_mm512_sub_pd(one, f[2]), f[2]};
-    __m512d W[8];
-    __m256i N[8];
-    int c = 0;
-    for (int dk = 0; dk < 2; ++dk)
-    for (int dj = 0; dj < 2; ++dj)
+    // the compact stencils: the fractions, node 0 and its z index
+    alignas(64) double fa[3][8];
+    alignas(32) std::uint32_t nd[8];
+    alignas(32) std::int32_t kk[8];
+    for (int a = 0; a < 3; ++a) _mm512_store_pd(fa[a], f[a]);
+    _mm256_store_si256
+    (
+        reinterpret_cast<__m256i*>(nd),
+        _mm256_add_epi32(_mm256_add_epi32(part[0], part[1]), part[2])
+    );
+    for (int a = 0; a < 3; ++a)
     {
-        const __m512d w = _mm512_mul_pd(wy[dj], wz[dk]);
-        for (int di = 0; di < 2; ++di, ++c)
-        {
-            N[c] = _mm256_add_epi32
-            (
-                _mm256_add_epi32(part[0][di], part[1][dj]), part[2][dk]
-            );
-            W[c] = _mm512_mul_pd(wx[di], w);
-        }
+        k = _mm256_mask_or_epi32
+        (
+            k, wrap[a], k, _mm256_set1_epi32(1 << (PointStencil::wrapShift + a))
+        );
     }
-    // the points' weights and nodes as rows: 8 x 8 transposes
-    __m512d wr[8];
-    {
-        __m512d b[8];
-        for (int l = 0; l < 8; l += 2)
-        {
-            b[l] = _mm512_unpacklo_pd(W[l], W[l + 1]);
-            b[l + 1] = _mm512_unpackhi_pd(W[l], W[l + 1]);
-        }
-        const __m512i lo = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
-        const __m512i hi = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
-        __m512d t[8];
-        for (int q = 0; q < 8; q += 4)
-        {
-            for (int o = 0; o < 2; ++o)
-            {
-                t[q + o] = _mm512_permutex2var_pd(b[q + o], lo, b[q + 2 + o]);
-                t[q + 2 + o] = _mm512_permutex2var_pd(b[q + o], hi, b[q + 2 + o]);
-            }
-        }
-        for (int j = 0; j < 4; ++j)
-        {
-            wr[j] = _mm512_shuffle_f64x2(t[j], t[4 + j], 0x44);
-            wr[4 + j] = _mm512_shuffle_f64x2(t[j], t[4 + j], 0xEE);
-        }
-    }
-    __m256i nr[8];
-    {
-        __m256i t[8], u[8];
-        for (int l = 0; l < 8; l += 2)
-        {
-            t[l] = _mm256_unpacklo_epi32(N[l], N[l + 1]);
-            t[l + 1] = _mm256_unpackhi_epi32(N[l], N[l + 1]);
-        }
-        for (int q = 0; q < 8; q += 4)
-        {
-            u[q] = _mm256_unpacklo_epi64(t[q], t[q + 2]);
-            u[q + 1] = _mm256_unpackhi_epi64(t[q], t[q + 2]);
-            u[q + 2] = _mm256_unpacklo_epi64(t[q + 1], t[q + 3]);
-            u[q + 3] = _mm256_unpackhi_epi64(t[q + 1], t[q + 3]);
-        }
-        for (int j = 0; j < 4; ++j)
-        {
-            nr[j] = _mm256_permute2x128_si256(u[j], u[4 + j], 0x20);
-            nr[4 + j] = _mm256_permute2x128_si256(u[j], u[4 + j], 0x31);
-        }
-    }
-    alignas(32) int k0[8], k1[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(k0), k[0]);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(k1), k[1]);
-    // (every node fluid: the weights as they are)
+    _mm256_store_si256(reinterpret_cast<__m256i*>(kk), k);
     for (int p = 0; p < 8; ++p)
     {
-        Stencil& sp = s[p];
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(sp.node), nr[p]);
-        _mm512_storeu_pd(sp.w, wr[p]);
-        sp.k[0] = k0[p];
-        sp.k[1] = k1[p];
+        PointStencil& sp = s[p];
+        sp.f[0] = fa[0][p];
+        sp.f[1] = fa[1][p];
+        sp.f[2] = fa[2][p];
+        sp.node = nd[p];
+        sp.k = kk[p];
     }
     if (marks)
     {
-        // every node, the two of an x pair by one store where they are
-        // neighbours in memory (all but a pair wrapped round a periodic
-        // x); a node of weight zero (a point on a node plane) needs no
-        // velocity, and one computed costs nothing else
+        // every node, the two of an x pair by one store (neighbours in
+        // memory); a node of weight zero (a point on a node plane) needs
+        // no velocity, and one computed costs nothing else
+        const std::uint16_t both = 0x0101;
+        const std::size_t sy = stride_[1], sz = stride_[2];
         for (int p = 0; p < 8; ++p)
         {
-            const std::uint32_t* nd = s[p].node;
-            for (int q = 0; q < 8; q += 2)
+            if (s[p].plain())
             {
-                if (nd[q + 1] == nd[q] + 1)
-                {
-                    const std::uint16_t both = 0x0101;
-                    std::memcpy(marks + nd[q], &both, 2);
-                }
-                else
-                {
-                    marks[nd[q]] = 1;
-                    marks[nd[q + 1]] = 1;
-                }
+                std::uint8_t* m = marks + nd[p];
+                std::memcpy(m, &both, 2);
+                std::memcpy(m + sy, &both, 2);
+                std::memcpy(m + sz, &both, 2);
+                std::memcpy(m + sy + sz, &both, 2);
+                continue;
             }
+            std::uint32_t node[8];
+            nodes(s[p], node);
+            for (int c = 0; c < 8; ++c) marks[node[c]] = 1;
         }
     }
     return true;

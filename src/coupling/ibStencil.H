@@ -48,6 +48,56 @@ struct Stencil
                             //!< race-free spreading)
 };
 
+//- A stencil as the coupling stores it for every point: 32 bytes (it is
+//  written once and read twice every step, and the 104 bytes of a
+//  Stencil for each of 1000 cells' points, 42 MB, went to memory and back
+//  three times a step). Where all 8 nodes are fluid (a cell away from
+//  walls) it is compact: the fractions f, node 0 and its z index, with
+//  the nodes node + {0, dx} + {0, dy} + {0, dz} (the block's strides, or
+//  on an axis that wraps round a periodic one, back to its coordinate 0)
+//  and the weights fillStencil's from f, the same to the last bit
+//  (StencilMaker::expand). Elsewhere the point keeps a full Stencil,
+//  which k points to.
+struct alignas(32) PointStencil
+{
+    double f[3];            //!< X - floor(X) per axis
+    std::uint32_t node;     //!< node 0, floor(X) (wrapped) in the block
+    //- >= 0: compact, its bits 0-27 the z index of nodes 0-3 and bits
+    //  28, 29, 30 set where the x, y, z pair wraps round a periodic axis;
+    //  < 0: the full Stencil -1 - k of the cell's list
+    std::int32_t k;
+
+    static constexpr int wrapShift = 28;
+
+    bool compact() const { return k >= 0; }
+
+    //- Compact and wrapped round no axis: the nodes are node + {0, 1} +
+    //  {0, sy} + {0, sz}
+    bool plain() const { return std::uint32_t(k) < (1u << wrapShift); }
+
+    //- Of a compact stencil: the z index of nodes 0-3
+    int z() const { return k & ((1 << wrapShift) - 1); }
+
+    //- Of a compact stencil: the pair of axis a wraps
+    bool wraps(int a) const { return (k >> (wrapShift + a)) & 1; }
+};
+
+//- The trilinear weights of a compact stencil, node c = di + 2 dj + 4 dk,
+//  rounded as fillStencil rounds them
+inline void compactWeights(const PointStencil& p, double w[8])
+{
+    const double wx[2] = {1 - p.f[0], p.f[0]};
+    const double wy[2] = {1 - p.f[1], p.f[1]};
+    const double wz[2] = {1 - p.f[2], p.f[2]};
+    int c = 0;
+    for (int dk = 0; dk < 2; ++dk)
+    for (int dj = 0; dj < 2; ++dj)
+    {
+        const double wyz = wy[dj]*wz[dk];
+        for (int di = 0; di < 2; ++di, ++c) w[c] = wx[di]*wyz;
+    }
+}
+
 //- The nodes around a point, per axis: the two lattice coordinates
 //  floor(X) and floor(X) + 1 (wrapped on periodic axes: a point is rarely
 //  more than a period out, so one add or subtract), the fraction
@@ -189,13 +239,54 @@ public:
         return true;
     }
 
-    //- The stencils of the 8 points X[0 .. 8) at once (AVX-512: one point
-    //  per vector lane), for points whose every stencil node is fluid
-    //  (fluidBox): where all 8 are operator()'s common case, the same
-    //  stencils to the last bit, and with marks, all 8 nodes of each
-    //  marked. False, and nothing written, where one is not (and on builds
-    //  without AVX-512): then operator() serves them one by one
-    bool eight(const Vec3* X, Stencil* s, std::uint8_t* marks) const;
+    //- The stencil of X as the coupling stores it: p compact where it can
+    //  be (PointStencil; s not written), else the full stencil in s and
+    //  p.k = -1; false if X is outside the lattice (as operator()). With
+    //  fluid, the caller knows every node X can touch to be fluid
+    //  (fluidBox), and no flag is read for a compact one
+    bool operator()(const Vec3& X, PointStencil& p, Stencil& s, bool fluid = false) const;
+
+    //- The compact stencils of the 8 points X[0 .. 8) at once (AVX-512:
+    //  one point per vector lane), for points whose every stencil node is
+    //  fluid (fluidBox): where all 8 are operator()'s common case, the
+    //  stencils of operator() to the last bit, and with marks, all 8 nodes
+    //  of each marked. False, and nothing written, where one is not (and
+    //  on builds without AVX-512): then operator() serves them one by one
+    bool eight(const Vec3* X, PointStencil* p, std::uint8_t* marks) const;
+
+    //- The block's strides in y and z (the nodes of a plain stencil)
+    std::size_t sy() const { return stride_[1]; }
+    std::size_t sz() const { return stride_[2]; }
+
+    //- The 8 nodes of a compact stencil
+    void nodes(const PointStencil& p, std::uint32_t node[8]) const
+    {
+        std::size_t d[3];
+        for (int a = 0; a < 3; ++a)
+        {
+            // (a wrapped pair: from coordinate n - 1 back to 0, modulo
+            // 2^64)
+            d[a] = p.wraps(a) ? stride_[a] - std::size_t(n_[a])*stride_[a] : stride_[a];
+        }
+        for (int c = 0; c < 8; ++c)
+        {
+            node[c] = std::uint32_t
+            (
+                p.node + (c & 1 ? d[0] : 0) + (c & 2 ? d[1] : 0) + (c & 4 ? d[2] : 0)
+            );
+        }
+    }
+
+    //- The Stencil of a compact stencil, as operator() gives it
+    Stencil expand(const PointStencil& p) const
+    {
+        Stencil s;
+        compactWeights(p, s.w);
+        nodes(p, s.node);
+        s.k[0] = p.z();
+        s.k[1] = p.wraps(2) ? 0 : p.z() + 1;
+        return s;
+    }
 
     //- True if every node of every stencil of the n points X can touch
     //  (the box of their floor(X) to floor(X) + 1, wrapped on periodic

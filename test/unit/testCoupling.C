@@ -367,14 +367,17 @@ TEST(Coupling, forceDensityOnlyAtTheStencilsOfItsStep)
 }
 
 
-// StencilMaker::eight (8 points as the lanes of vectors, on AVX-512
-// builds) gives the stencils operator() gives, and both give those of the
-// general ibStencil, to the last bit; eight declines (false) a group with
-// a point outside the common case, and fluidBox tells a cell far from
-// walls (its flags need not be read) from one near a wall. Random points
-// over a periodic lattice and up to one period beyond it either way
-// (wrapping on every axis), and a lattice with a solid plane.
-TEST(Coupling, eightStencilsAtOnceAsOneByOne)
+// The stencils as the coupling stores them (PointStencil) are those of
+// the general ibStencil to the last bit: StencilMaker's one by one, its
+// compact form expanded (nodes, weights, z indices), and eight's (8
+// points as the lanes of vectors, on AVX-512 builds), with every node of
+// each marked; eight declines (false) a group with a point outside the
+// common case, and fluidBox tells a cell far from walls (its flags need not
+// be read) from one near a wall. Random points over a periodic lattice and
+// up to one period beyond it either way (wrapping on every axis, compact
+// with the wrapped pairs), and a lattice with a solid plane (the stencils
+// that reach it full, with weight zero there).
+TEST(Coupling, compactStencilsAsTheGeneralOnes)
 {
     const int n = 12;
     lbm::Lattice L({n, n + 2, n + 4}, {true, true, true}, lbm::Storage::Double, lbm::Scheme::AA);
@@ -395,14 +398,38 @@ TEST(Coupling, eightStencilsAtOnceAsOneByOne)
     X[9] = Vec3(-n, 1, 1);
     // (a point exactly on a node plane: weight zero at some nodes)
     X[5] = Vec3(3, 4.5, 6);
+    // (every pair wrapped)
+    X[6] = Vec3(n - 0.5, n + 1.5, n + 3.5);
     ASSERT_TRUE(S.fluidBox(X.data(), X.size()));
-    std::vector<coupling::Stencil> one(X.size()), eight(X.size()), general(X.size());
+    auto same = [](const coupling::Stencil& a, const coupling::Stencil& b)
+    {
+        return std::memcmp(a.node, b.node, sizeof a.node) == 0
+            && std::memcmp(a.w, b.w, sizeof a.w) == 0
+            && a.k[0] == b.k[0] && a.k[1] == b.k[1];
+    };
+    std::vector<coupling::PointStencil> one(X.size()), eight(X.size());
+    std::size_t wrapped = 0;
     for (std::size_t j = 0; j < X.size(); ++j)
     {
-        ASSERT_TRUE(S(X[j], one[j]));
-        ASSERT_TRUE(coupling::ibStencil(L, X[j], general[j]));
-        EXPECT_EQ(0, std::memcmp(&one[j], &general[j], sizeof one[j])) << j;
+        coupling::Stencil general, s, t;
+        ASSERT_TRUE(coupling::ibStencil(L, X[j], general));
+        ASSERT_TRUE(S(X[j], s));
+        EXPECT_TRUE(same(s, general)) << j;
+        // all fluid: compact, with or without the flags read
+        for (const bool fluid : {false, true})
+        {
+            ASSERT_TRUE(S(X[j], one[j], t, fluid));
+            ASSERT_TRUE(one[j].compact()) << j;
+            EXPECT_TRUE(same(S.expand(one[j]), general)) << j;
+        }
+        wrapped += !one[j].plain();
     }
+    // (the periodic seams are crossed: about 1 - (11/12)(13/14)(15/16) of
+    // the points)
+    EXPECT_GT(wrapped, X.size()/10);
+    EXPECT_FALSE(one[6].plain());
+    for (int a = 0; a < 3; ++a) EXPECT_TRUE(one[6].wraps(a));
+
     std::vector<std::uint8_t> marks(L.blocks()[0].nNodes() + 1, 0);
     bool offered = false;
     for (std::size_t j = 0; j < X.size(); j += 8)
@@ -417,11 +444,9 @@ TEST(Coupling, eightStencilsAtOnceAsOneByOne)
     {
         for (std::size_t j = 0; j < X.size(); ++j)
         {
-            EXPECT_EQ(0, std::memcmp(one[j].node, eight[j].node, sizeof one[j].node)) << j;
-            EXPECT_EQ(0, std::memcmp(one[j].w, eight[j].w, sizeof one[j].w)) << j;
-            EXPECT_EQ(one[j].k[0], eight[j].k[0]);
-            EXPECT_EQ(one[j].k[1], eight[j].k[1]);
-            for (int q = 0; q < 8; ++q) EXPECT_EQ(1, marks[one[j].node[q]]);
+            EXPECT_EQ(0, std::memcmp(&one[j], &eight[j], sizeof one[j])) << j;
+            const coupling::Stencil s = S.expand(eight[j]);
+            for (int q = 0; q < 8; ++q) EXPECT_EQ(1, marks[s.node[q]]);
         }
         // a point beyond the common case (or not a number) declines its 8
         std::vector<Vec3> Y(X.begin(), X.begin() + 8);
@@ -431,7 +456,8 @@ TEST(Coupling, eightStencilsAtOnceAsOneByOne)
         EXPECT_FALSE(S.eight(Y.data(), eight.data(), nullptr));
     }
 
-    // a solid plane at y = 5: a box that reaches it is not all fluid
+    // a solid plane at y = 5: a box that reaches it is not all fluid, and
+    // a stencil with a node there is full, its weight zero
     lbm::Lattice W({n, n, n}, {true, true, true}, lbm::Storage::Double, lbm::Scheme::AA);
     W.setAllFluid();
     for (int i = 0; i < n; ++i)
@@ -444,6 +470,24 @@ TEST(Coupling, eightStencilsAtOnceAsOneByOne)
     std::vector<Vec3> near = {Vec3(1, 1.2, 1), Vec3(3, 4.1, 2)};
     EXPECT_TRUE(SW.fluidBox(far.data(), far.size()));
     EXPECT_FALSE(SW.fluidBox(near.data(), near.size()));
+    for (const Vec3& x : {far[1], near[1]})
+    {
+        coupling::PointStencil p;
+        coupling::Stencil s, general;
+        ASSERT_TRUE(SW(x, p, s));
+        ASSERT_TRUE(coupling::ibStencil(W, x, general));
+        if (x[1] < 4)
+        {
+            ASSERT_TRUE(p.compact());
+            EXPECT_TRUE(same(SW.expand(p), general));
+        }
+        else
+        {
+            ASSERT_FALSE(p.compact());
+            EXPECT_TRUE(same(s, general));
+            EXPECT_EQ(general.w[2], 0.0);
+        }
+    }
 }
 
 
