@@ -14,7 +14,8 @@
 //   spread       the drag reaction to the lattice (ImmersedSystem::spreadForces)
 //   coupled      the whole point update (ImmersedSystem::advance: kick,
 //                drift, stencils, forces, interpolation, implicit drag)
-// and the fluid step of the same lattice for comparison (ns per point too).
+// and the fluid step of the same lattice for comparison (ns per point too);
+// the last three timed apart within whole coupled steps.
 #include "Lattice.H"
 #include "LbmSolver.H"
 #include "ImmersedSystem.H"
@@ -46,8 +47,13 @@ int main(int argc, char* argv[])
     const int reps = repetitions();
     const std::vector<int> threads = threadCounts();
 
-    // Red cell of radius 3.91 lattice units (dx = 1 um), 400 points
-    membrane::CellType rbcType("RBC", membrane::evansFung(3.91, 400), 1.0, 1.17);
+    // Red cell of radius 3.91 lattice units (dx = 1 um), 400 points, the
+    // seed's friction 1.17 pg/us in lattice units: with tau 1 and water
+    // (nu = 1e-6 m^2/s) dt = 1/6 us, xi dt/(rho dx^3) = 0.195 (the solver
+    // warns above 1: 1.17, taken as a lattice value, let a lone cell's
+    // drag overshoot until it tore)
+    const double xi = 1.17e-9*(1.0/6.0*1e-12/1e-6)/(1e3*1e-18);
+    membrane::CellType rbcType("RBC", membrane::evansFung(3.91, 400), 1.0, xi);
     rbcType.addForce("stretching", {{"ks", 0.008}});
     rbcType.addForce("bending", {{"kb", 0.0016}});
     rbcType.addForce("localArea", {{"kal", 0.01}});
@@ -138,17 +144,27 @@ int main(int argc, char* argv[])
                 ti.push_back(1e9*seconds(t0, Clock::now())/(steps*points));
                 if (!std::isfinite(sink)) std::printf("# warning: not finite\n");
 
-                t0 = Clock::now();
-                for (int t = 0; t < steps; ++t) sys.spreadForces();
-                ts.push_back(1e9*seconds(t0, Clock::now())/(steps*points));
-
-                t0 = Clock::now();
-                for (int t = 0; t < steps; ++t) sys.advance();
-                tc.push_back(1e9*seconds(t0, Clock::now())/(steps*points));
-
-                t0 = Clock::now();
-                for (int t = 0; t < steps; ++t) fluid.step();
-                tl.push_back(1e9*seconds(t0, Clock::now())/(steps*points));
+                // whole coupled steps (ImmersedSystem::step), each part
+                // timed: the cells move with the fluid as in a run (timing
+                // each part over many calls of its own would step the
+                // fluid with a stale force and the cells in a frozen flow)
+                double spread = 0, coupled = 0, lattice = 0;
+                for (int t = 0; t < steps; ++t)
+                {
+                    const auto a = Clock::now();
+                    sys.spreadForces();
+                    const auto b = Clock::now();
+                    fluid.step();
+                    const auto c = Clock::now();
+                    sys.advance();
+                    const auto d = Clock::now();
+                    spread += seconds(a, b);
+                    lattice += seconds(b, c);
+                    coupled += seconds(c, d);
+                }
+                ts.push_back(1e9*spread/(steps*points));
+                tc.push_back(1e9*coupled/(steps*points));
+                tl.push_back(1e9*lattice/(steps*points));
             }
             std::printf
             (
