@@ -377,9 +377,38 @@ void ImmersedSystem::spreadForces()
         else for (std::size_t c = 0; c < cells_.size(); ++c)
         {
             const membrane::Cell& cell = cells_[c];
+            const PointStencil* st = stencils_[c].data();
+            const std::size_t sy = maker.sy(), sz = maker.sz();
             for (std::size_t j = 0; j < cell.size(); ++j)
             {
                 const Vec3 F = -cell.drag[j];
+                const PointStencil& p = st[j];
+                if (p.plain())
+                {
+                    // the layers of the thread's planes, as the one-thread
+                    // loop does them
+                    const double wx[2] = {1 - p.f[0], p.f[0]};
+                    const double wy[2] = {1 - p.f[1], p.f[1]};
+                    const double wz[2] = {1 - p.f[2], p.f[2]};
+                    for (int dk = 0; dk < 2; ++dk)
+                    {
+                        const int z = p.z() + dk;
+                        if (z < k0 || z >= k1) continue;
+                        for (int dj = 0; dj < 2; ++dj)
+                        {
+                            const double w = wy[dj]*wz[dk];
+                            const double w0 = wx[0]*w, w1 = wx[1]*w;
+                            const std::size_t i =
+                                p.node + std::size_t(dj)*sy + std::size_t(dk)*sz;
+                            for (int a = 0; a < 3; ++a)
+                            {
+                                f[a*nn + i] += w0*F[a];
+                                f[a*nn + i + 1] += w1*F[a];
+                            }
+                        }
+                    }
+                    continue;
+                }
                 const Stencil s = stencil(c, j, maker);
                 for (int q = 0; q < 8; ++q)
                 {
