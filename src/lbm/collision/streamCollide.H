@@ -667,7 +667,9 @@ void streamCollideKernel
     if (taps) B.indexTaps();
     std::array<double, 4>* tapSums = taps ? B.tapSumsData() : nullptr;
 
-    #pragma omp parallel
+    // (a small block on one thread: split between cores, its step costs
+    // more than the work it shares, and its lines then sit in two caches)
+    #pragma omp parallel if (nn >= Block::threadedNodes)
     {
     struct PendingTaps
     {

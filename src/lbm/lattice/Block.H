@@ -143,6 +143,12 @@ public:
     //  multiple of 8 nodes)
     static constexpr int xPad = 7;
 
+    //- Nodes (halo and padding included) from which the kernel's sweep
+    //  runs on every thread; a smaller block runs on one (measured, AA
+    //  TRT double, solver step on 1 and 2 threads: 12^3 86 and 58 MLUPS,
+    //  16^3 101 and 78, 24^3 87 and 111)
+    static constexpr std::size_t threadedNodes = 16384;
+
 private:
 
     std::array<int, 3> origin_;   //!< global index of first interior node
