@@ -37,9 +37,9 @@ namespace coupling
 using membrane::Vec3;
 
 //- The 8 nodes around a point, x fastest: node c = di + 2 dj + 4 dk.
-//  104 bytes (a point's stencil is written, and read three times, every
-//  step): 32-bit node indices (ImmersedSystem refuses a block of more
-//  nodes) and one z index per layer of 4.
+//  104 bytes: 32-bit node indices (ImmersedSystem refuses a block of more
+//  nodes) and one z index per layer of 4. The coupling stores it only for
+//  points with a node that is not fluid (PointStencil).
 struct Stencil
 {
     std::uint32_t node[8];  //!< node index in the block
@@ -64,7 +64,8 @@ struct alignas(32) PointStencil
     std::uint32_t node;     //!< node 0, floor(X) (wrapped) in the block
     //- >= 0: compact, its bits 0-27 the z index of nodes 0-3 and bits
     //  28, 29, 30 set where the x, y, z pair wraps round a periodic axis;
-    //  < 0: the full Stencil -1 - k of the cell's list
+    //  < 0: the full Stencil -1 - k of the cell's list. (A block of fewer
+    //  than 2^32 nodes, rows of 24 or more, has fewer than 2^28 planes.)
     std::int32_t k;
 
     static constexpr int wrapShift = 28;
