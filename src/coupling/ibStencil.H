@@ -65,7 +65,8 @@ struct alignas(32) PointStencil
     //- >= 0: compact, its bits 0-27 the z index of nodes 0-3 and bits
     //  28, 29, 30 set where the x, y, z pair wraps round a periodic axis;
     //  < 0: the full Stencil -1 - k of the cell's list. (A block of fewer
-    //  than 2^32 nodes, rows of 24 or more, has fewer than 2^28 planes.)
+    //  than 2^32 nodes has fewer than 2^28 planes: a plane holds at least
+    //  16 x 3 nodes, padding and halo included.)
     std::int32_t k;
 
     static constexpr int wrapShift = 28;
