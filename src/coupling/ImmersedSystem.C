@@ -302,13 +302,32 @@ void ImmersedSystem::spreadForces()
             double* fy = f + nn;
             double* fz = f + 2*nn;
             const std::size_t sy = maker.sy(), sz = maker.sz();
+            // the force F with the weights w on the x pair of neighbours
+            // from node i, as two-wide vectors
+            typedef double D2 __attribute__((vector_size(16)));
+            auto addPair = [fx, fy, fz]
+            (
+                const std::size_t i, const D2 w,
+                const double Fx, const double Fy, const double Fz
+            )
+            {
+                D2 a, b, c;
+                std::memcpy(&a, fx + i, 16);
+                std::memcpy(&b, fy + i, 16);
+                std::memcpy(&c, fz + i, 16);
+                a += w*Fx;
+                b += w*Fy;
+                c += w*Fz;
+                std::memcpy(fx + i, &a, 16);
+                std::memcpy(fy + i, &b, 16);
+                std::memcpy(fz + i, &c, 16);
+            };
             for (std::size_t c = 0; c < cells_.size(); ++c)
             {
                 const PointStencil* st = stencils_[c].data();
                 const Stencil* full = fullStencils_[c].data();
                 const Vec3* drag = cells_[c].drag.data();
                 const std::size_t np = cells_[c].size();
-                typedef double D2 __attribute__((vector_size(16)));
                 for (std::size_t j = 0; j < np; ++j)
                 {
                     const double Fx = -drag[j][0], Fy = -drag[j][1], Fz = -drag[j][2];
@@ -324,19 +343,11 @@ void ImmersedSystem::spreadForces()
                         for (int dk = 0; dk < 2; ++dk)
                         for (int dj = 0; dj < 2; ++dj)
                         {
-                            const D2 w = wx*(wy[dj]*wz[dk]);
-                            const std::size_t i =
-                                p.node + std::size_t(dj)*sy + std::size_t(dk)*sz;
-                            D2 a, b, c;
-                            std::memcpy(&a, fx + i, 16);
-                            std::memcpy(&b, fy + i, 16);
-                            std::memcpy(&c, fz + i, 16);
-                            a += w*Fx;
-                            b += w*Fy;
-                            c += w*Fz;
-                            std::memcpy(fx + i, &a, 16);
-                            std::memcpy(fy + i, &b, 16);
-                            std::memcpy(fz + i, &c, 16);
+                            addPair
+                            (
+                                p.node + std::size_t(dj)*sy + std::size_t(dk)*sz,
+                                wx*(wy[dj]*wz[dk]), Fx, Fy, Fz
+                            );
                         }
                         continue;
                     }
@@ -347,18 +358,8 @@ void ImmersedSystem::spreadForces()
                         const std::size_t i = s.node[q];
                         if (s.node[q + 1] == i + 1 && w0 != 0 && w1 != 0)
                         {
-                            // (an x pair of neighbours: as two-wide vectors)
-                            const D2 w = {w0, w1};
-                            D2 a, b, c;
-                            std::memcpy(&a, fx + i, 16);
-                            std::memcpy(&b, fy + i, 16);
-                            std::memcpy(&c, fz + i, 16);
-                            a += w*Fx;
-                            b += w*Fy;
-                            c += w*Fz;
-                            std::memcpy(fx + i, &a, 16);
-                            std::memcpy(fy + i, &b, 16);
-                            std::memcpy(fz + i, &c, 16);
+                            // (an x pair of neighbours)
+                            addPair(i, D2{w0, w1}, Fx, Fy, Fz);
                             continue;
                         }
                         for (int r = q; r < q + 2; ++r)
