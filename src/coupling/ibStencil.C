@@ -79,6 +79,12 @@ bool StencilMaker::operator()
             else if (i0 >= n_[a]) i0 -= n_[a];
             if (i0 == n_[a] - 1) k |= 1 << (PointStencil::wrapShift + a);
         }
+        else if (i0 < 0)
+        {
+            // (node -1 is the ghost layer of a wall)
+            compact = false;
+            break;
+        }
         node += std::size_t(i0 + shift_[a])*stride_[a];
         if (a == 2) k |= i0;
     }

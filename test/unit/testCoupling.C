@@ -470,6 +470,24 @@ TEST(Coupling, compactStencilsAsTheGeneralOnes)
     std::vector<Vec3> near = {Vec3(1, 1.2, 1), Vec3(3, 4.1, 2)};
     EXPECT_TRUE(SW.fluidBox(far.data(), far.size()));
     EXPECT_FALSE(SW.fluidBox(near.data(), near.size()));
+    // and walls at z = -1 and z = n (the ghost layers of a non-periodic
+    // axis): a stencil that reaches one is full
+    lbm::Lattice Z({n, n, n}, {true, true, false}, lbm::Storage::Double, lbm::Scheme::AA);
+    Z.setAllFluid();
+    Z.finaliseGeometry();
+    const coupling::StencilMaker SZ(Z);
+    for (const double z : {-0.5, 0.25, n - 1.5, n - 0.5})
+    {
+        const Vec3 x(n - 0.5, 3.5, z);
+        coupling::PointStencil p;
+        coupling::Stencil s, general;
+        ASSERT_TRUE(SZ(x, p, s));
+        ASSERT_TRUE(coupling::ibStencil(Z, x, general));
+        const bool wall = z < 0 || z > n - 1;
+        ASSERT_EQ(p.compact(), !wall) << z;
+        EXPECT_TRUE(same(wall ? s : SZ.expand(p), general)) << z;
+        if (wall) EXPECT_EQ(general.w[z < 0 ? 0 : 4], 0.0);
+    }
     for (const Vec3& x : {far[1], near[1]})
     {
         coupling::PointStencil p;
