@@ -151,6 +151,9 @@ TEST(Coupling, spreadPlusInterpolationConserveMomentum)
         const Vec3 Ppts0 = P0 - Vec3(pf0[0], pf0[1], pf0[2]);
         EXPECT_GT(dPf.norm(), 0.5*Ppts0.norm());
 
+        // (this lattice and cell are small enough to run on one thread
+        // either way: sameCellsOnOneAndTwoThreads compares thread counts
+        // where they do not)
         static Vec3 c1;
         if (threads == 1) c1 = cell.centroid();
         else EXPECT_EQ((cell.centroid() - c1).norm(), 0.0)
@@ -256,7 +259,8 @@ TEST(Coupling, nodeVelocityCacheMatchesInterpolation)
     // each node's streamed populations afresh. Both are the same sums, so
     // they agree to rounding: for both schemes, on both parities of the
     // AA pattern, in a flow stirred by a cell thrown through the fluid,
-    // on 1 and 2 threads. The velocity of point j in the update is
+    // on 1 and 2 threads (a lone cell in a block this small runs on one
+    // either way). The velocity of point j in the update is
     // u_j = v_j + drag_j/xi (F_d = -xi (v - u)); bound 1e-12 of the
     // largest speed (rounding of sums of 19 values: about 1e-15)
     const membrane::TriMesh mesh = membrane::evansFung(3.91, 400);
@@ -506,6 +510,84 @@ TEST(Coupling, compactStencilsAsTheGeneralOnes)
             EXPECT_EQ(general.w[2], 0.0);
         }
     }
+}
+
+
+// The coupled step gives the same cells on 1 and 2 threads, to the last
+// bit, where both the fluid and the coupling run threaded (a block of
+// 16 384 nodes or more, 4000 points or more: below, either runs on one
+// thread and a comparison of thread counts tells nothing): 16 red cells
+// in two batches of 8 in a channel (walls in y, periodic in x and z),
+// some across the periodic seam (compact stencils with a wrapped pair),
+// some touching a wall (full stencils), the rest plain; the threaded
+// spreading by z slabs against the one-thread one.
+TEST(Coupling, sameCellsOnOneAndTwoThreads)
+{
+    const membrane::TriMesh mesh = membrane::evansFung(3.91, 400);
+    membrane::CellType type("rbc", mesh, 1.0, 0.2);
+    rbcTest::addFiveTerms(type, {0.02, 0.004, 0.02, 0.2, 0.05});
+    type.setMass(std::max(1.0, 4*type.maxStiffness()));
+    std::vector<Points> result;
+    for (const int threads : {1, 2})
+    {
+        #ifdef _OPENMP
+        omp_set_num_threads(threads);
+        #endif
+        lbm::Lattice lat({48, 24, 24}, {true, false, true});
+        lat.setAllFluid();
+        lbm::LbmSolver solver(lat, lbm::CollisionModel::New("TRT", {{"tau", 0.8}}));
+        const int wall = solver.addBoundary(lbm::BoundaryCondition::New("bounceBack", "walls"));
+        const auto n = lat.n();
+        for (int k = -1; k <= n[2]; ++k)
+        for (int i = -1; i <= n[0]; ++i)
+        for (int j : {-1, n[1]})
+        {
+            lat.setFlag(i, j, k, lbm::SOLID);
+            lat.setBoundaryId(i, j, k, wall);
+        }
+        lat.finaliseGeometry();
+        lat.initialise(1.0, {0.01, 0, 0});
+        solver.buildLinks();
+        ASSERT_GE(lat.blocks()[0].nNodes(), lbm::Block::threadedNodes);
+        coupling::ImmersedSystem sys(solver);
+        std::size_t plain = 0, wrapped = 0, full = 0;
+        const coupling::StencilMaker S(lat);
+        for (const double x : {1.0, 13.0, 25.0, 37.0})
+        for (const double y : {3.6, 16.0})
+        for (const double z : {6.0, 18.0})
+        {
+            const Points X = placed(mesh, Vec3(x, y, z));
+            sys.addCell(type, X, Vec3(0.01, 0.004, -0.003));
+            for (const Vec3& p : X)
+            {
+                coupling::PointStencil c;
+                coupling::Stencil st;
+                ASSERT_TRUE(S(p, c, st));
+                plain += c.plain();
+                wrapped += c.compact() && !c.plain();
+                full += !c.compact();
+            }
+        }
+        ASSERT_GE(sys.nPoints(), 4000u);
+        EXPECT_GT(plain, 0u);
+        EXPECT_GT(wrapped, 0u);
+        EXPECT_GT(full, 0u);
+        const Vec3 c0 = sys.cells()[0].centroid();
+        for (int t = 0; t < 30; ++t) sys.step();
+        // (the cells moved with the flow: about 0.5 in x)
+        EXPECT_GT((sys.cells()[0].centroid() - c0).norm(), 0.1);
+        result.emplace_back();
+        for (const auto& cell : sys.cells())
+        {
+            result.back().insert(result.back().end(), cell.x.begin(), cell.x.end());
+        }
+    }
+    #ifdef _OPENMP
+    omp_set_num_threads(1);
+    #endif
+    ASSERT_EQ(result[0].size(), result[1].size());
+    EXPECT_EQ(0, std::memcmp(result[0].data(), result[1].data(), result[0].size()*sizeof(Vec3)))
+        << "the coupled step depends on the number of threads";
 }
 
 
