@@ -93,7 +93,9 @@ int main(int argc, char* argv[])
                 sys.addCell(rbcType, x, membrane::Vec3::Zero());
             }
             const double points = double(nc)*np;
-            const int steps = std::max(1, int(2e5/points));
+            // (at least 5 steps a repetition: a single step of 1000 cells
+            // is one cold pass over 150 MB, and its time scatters)
+            const int steps = std::max(5, int(2e5/points));
 
             std::vector<double> tf, ti, ts, tc, tl;
             membrane::Points F(np);
