@@ -37,7 +37,7 @@ public:
         (
             [&](auto f)
             {
-                #pragma omp parallel for schedule(static) if (n > 2048)
+                #pragma omp parallel for schedule(static)
                 for (long m = 0; m < n; ++m)
                 {
                     const BoundaryLink& l = links_[m];

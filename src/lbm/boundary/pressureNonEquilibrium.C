@@ -123,7 +123,7 @@ public:
         const std::size_t* src = sources_.data();
         const bool tapped = b.tapsFresh();
         const int* slot = tapSlot_.data();
-        #pragma omp parallel if (ns > 2048)
+        #pragma omp parallel
         {
             #pragma omp for schedule(static) nowait
             for (long s = 0; s < ns; ++s)
@@ -159,7 +159,7 @@ public:
         }
 
         const long n = long(links_.size());
-        #pragma omp parallel for schedule(static) if (n > 2048)
+        #pragma omp parallel for schedule(static)
         for (long k = 0; k < n; ++k)
         {
             const std::size_t m = order_[k];
