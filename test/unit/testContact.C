@@ -3,6 +3,7 @@
 #include "ImmersedSystem.H"
 #include "meshGenerators.H"
 #include "cellHelpers.H"
+#include "channelHelper.H"
 
 #include <gtest/gtest.h>
 
@@ -15,28 +16,7 @@ using membrane::Points;
 namespace
 {
 
-//- Periodic in x and z, walls in the ghost layer below and above y
-std::unique_ptr<lbm::LbmSolver> channel(lbm::Lattice& lat)
-{
-    const auto n = lat.n();
-    lat.setAllFluid();
-    lbm::LbmSolver* s = new lbm::LbmSolver
-    (
-        lat, lbm::CollisionModel::New("TRT", {{"tau", 0.8}})
-    );
-    const int wall = s->addBoundary(lbm::BoundaryCondition::New("bounceBack", "walls"));
-    for (int k = -1; k <= n[2]; ++k)
-    for (int i = -1; i <= n[0]; ++i)
-    for (int j : {-1, n[1]})
-    {
-        lat.setFlag(i, j, k, lbm::SOLID);
-        lat.setBoundaryId(i, j, k, wall);
-    }
-    lat.finaliseGeometry();
-    lat.initialise(1.0, {0, 0, 0});
-    s->buildLinks();
-    return std::unique_ptr<lbm::LbmSolver>(s);
-}
+using rbcTest::channel;
 
 Points placed(const membrane::TriMesh& m, const Vec3& c)
 {

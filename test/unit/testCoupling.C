@@ -3,6 +3,7 @@
 #include "ImmersedSystem.H"
 #include "meshGenerators.H"
 #include "cellHelpers.H"
+#include "channelHelper.H"
 
 #include <gtest/gtest.h>
 
@@ -534,22 +535,9 @@ TEST(Coupling, sameCellsOnOneAndTwoThreads)
         omp_set_num_threads(threads);
         #endif
         lbm::Lattice lat({48, 24, 24}, {true, false, true});
-        lat.setAllFluid();
-        lbm::LbmSolver solver(lat, lbm::CollisionModel::New("TRT", {{"tau", 0.8}}));
-        const int wall = solver.addBoundary(lbm::BoundaryCondition::New("bounceBack", "walls"));
-        const auto n = lat.n();
-        for (int k = -1; k <= n[2]; ++k)
-        for (int i = -1; i <= n[0]; ++i)
-        for (int j : {-1, n[1]})
-        {
-            lat.setFlag(i, j, k, lbm::SOLID);
-            lat.setBoundaryId(i, j, k, wall);
-        }
-        lat.finaliseGeometry();
-        lat.initialise(1.0, {0.01, 0, 0});
-        solver.buildLinks();
+        auto solver = rbcTest::channel(lat, {0.01, 0, 0});
         ASSERT_GE(lat.blocks()[0].nNodes(), lbm::Block::threadedNodes);
-        coupling::ImmersedSystem sys(solver);
+        coupling::ImmersedSystem sys(*solver);
         std::size_t plain = 0, wrapped = 0, full = 0;
         const coupling::StencilMaker S(lat);
         for (const double x : {1.0, 13.0, 25.0, 37.0})
