@@ -80,7 +80,7 @@ class ImmersedSystem
 
     //- Stencil of every point of every cell at its current position
     //  (compact where it can be), and each cell's full stencils of the
-    //  points where not (near walls, wrapped round a periodic axis)
+    //  points where not (a node not fluid: near walls)
     std::deque<std::vector<PointStencil>> stencils_;
     std::deque<std::vector<Stencil>> fullStencils_;
 
