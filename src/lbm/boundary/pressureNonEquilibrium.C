@@ -158,10 +158,20 @@ public:
             }
         }
 
+        // The links' sources are a row apart (784 bytes at 96^3), each a
+        // line of its own that the sweep has long evicted: fetched 32
+        // links ahead (walled duct 96^3, 1 thread, the fill's share of
+        // the kernel's time 13.6-14.2% -> 10.4-11.9%; 128 ahead 12.6-13.1%)
+        constexpr long ahead = 32;
         const long n = long(links_.size());
         #pragma omp parallel for schedule(static)
         for (long k = 0; k < n; ++k)
         {
+            if (k + ahead < n)
+            {
+                const BoundaryLink& a = links_[order_[k + ahead]];
+                __builtin_prefetch(f.raw(L::opp[a.q]) + a.source, 0, 3);
+            }
             const std::size_t m = order_[k];
             const BoundaryLink& l = links_[m];
             const int o = L::opp[l.q];

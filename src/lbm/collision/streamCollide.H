@@ -280,6 +280,27 @@ inline void storeLanes(float* p, const simdDouble& v, const unsigned mask)
 template<class T>
 constexpr int lanesOf() { return std::is_same<T, float>::value ? 2*simdWidth : simdWidth; }
 
+//- Software prefetch of the line of every direction prefetchBytes ahead
+//  of node i, into all cache levels. A row reads 19 streams (and AA
+//  writes them back), more than the hardware prefetchers of some machines
+//  follow: there the loads waited on memory. Measured, AMD EPYC (Zen 5),
+//  128^3 TRT, MLUPS without -> with, 1 and 2 threads, median of 3:
+//      AA double  129 -> 161-169,  245 -> 326-330
+//      AB double   71 ->  86,      106 -> 165
+//      AA single  125 -> 148,      213 -> 281-294
+//      AB single   47 ->  70-74,    98 -> 153
+//  (256, 512 and 1024 bytes ahead tried: 512 is best in double and
+//  within the noise of 256 in single; 1024 loses 5%.)
+constexpr int prefetchBytes = 512;
+
+template<class T>
+[[gnu::always_inline]] inline void prefetchAhead(const T* const* s, const int i)
+{
+    constexpr int ahead = prefetchBytes/int(sizeof(T));
+    #pragma GCC unroll 19
+    for (int q = 0; q < D3Q19::Q; ++q) __builtin_prefetch(s[q] + i + ahead, 0, 3);
+}
+
 inline simdDouble loadU(const double* p)
 {
     simdDouble v;
@@ -540,6 +561,7 @@ inline void streamCollideFullRow
     int i = i0;
     for (; i + W <= nx; i += W)
     {
+        prefetchAhead(s, i);
         streamCollideVector<Model, withForce, false, T>
         (
             model, s, d, fl, Fx, Fy, Fz, body, i
@@ -610,6 +632,10 @@ inline void streamCollideRowAA
         const unsigned mask =
             fluidBits(fl + i)
           & (i + simdWidth <= nx ? (1u << simdWidth) - 1 : (1u << (nx - i)) - 1);
+        if (std::is_same<T, double>::value || i % (2*simdWidth) == 0)
+        {
+            prefetchAhead(s, i);
+        }
         if (!mask) continue;
         collideLanes<Model, withForce>
         (
