@@ -51,7 +51,9 @@ t = ["<!-- tables -->",
      "scale a = s a (every line read and written back, as the AA kernel does)",
      "runs faster than any triad here; it is a second, stricter bound (last",
      "column). Bytes per update: 304 in double, 152 in single storage. All",
-     "arrays on transparent huge pages.", ""]
+     "arrays on transparent huge pages. The issue states its goals against",
+     "STREAM's plain triad (about 42 GB/s on 1 thread, 79 on 2, where it was",
+     "measured): that fraction is the last column, and in brackets for the cases.", ""]
 val = [r for r in lbm if r["kind"] == "validation"]
 if val:
     t += ["### Validation error of each variant (plane Poiseuille, H = 32, TRT magic 3/16)", "",
@@ -60,10 +62,17 @@ if val:
         t.append(f"| {r.get('scheme', 'AB')} | {r['precision']} | {float(r['poiseuilleL2']):.2e} |")
     t.append("")
 t += ["### Lattice (`rbcBenchLbm`)", "",
-      "| threads | GB/s: triad plain / triad streaming / in-place scale | n³ | model | scheme | storage | kernel MLUPS | solver MLUPS | roofline MLUPS | kernel / roofline | solver / roofline | kernel / in-place bound |",
-      "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+      "| threads | GB/s: triad plain / triad streaming / in-place scale | n³ | model | scheme | storage | kernel MLUPS | solver MLUPS | roofline MLUPS | kernel / roofline | solver / roofline | kernel / in-place bound | kernel / STREAM triad |",
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 tri = {r["threads"]: f"{r['GBs']} / {r.get('streamingGBs', '')} / {r.get('inPlaceGBs', '')}"
        for r in lbm if r["kind"] == "triad"}
+# STREAM's own triad (plain stores, 24 bytes an element as STREAM counts):
+# the measure the issue states its goals in
+plain = {r["threads"]: float(r["GBs"]) for r in lbm if r["kind"] == "triad"}
+def plainFraction(mlups, threads, single):
+    if threads not in plain:
+        return "n/a"
+    return f"{float(mlups)/(plain[threads]*1e3/(152.0 if single else 304.0)):.0%}"
 for r in lbm:
     if r["kind"] != "lbm":
         continue
@@ -71,7 +80,8 @@ for r in lbm:
              f"{r.get('scheme', 'AB')} | {r.get('precision', 'double')} | "
              f"{r['kernelMLUPS']} | {r['solverMLUPS']} | {r['rooflineMLUPS']} | "
              f"{float(r['kernelFraction']):.0%} | {float(r['solverFraction']):.0%} | "
-             f"{float(r.get('kernelFractionInPlace', 'nan')):.0%} |")
+             f"{float(r.get('kernelFractionInPlace', 'nan')):.0%} | "
+             f"{plainFraction(r['kernelMLUPS'], r['threads'], r.get('precision') == 'single')} |")
 mem = rows("membrane.txt")
 t += ["", "### Membranes (`rbcBenchMembrane`, ns per point and step)", "",
       "| threads | cells | points | forces | interpolation | spreading | coupled update | fluid step of the same lattice, per point |",
@@ -92,6 +102,7 @@ for r in case:
                 if x["kind"] == "triad" and x["threads"] == r["threads"]]
         scale = 2.0 if r.get("storage") == "single" else 1.0   # 152 bytes, not 304
         frac = f", {float(r['MLUPS'])/(scale*statistics.median(roof)):.0%} of the roofline" if roof else ""
+        frac += f" ({plainFraction(r['MLUPS'], r['threads'], r.get('storage') == 'single')} of STREAM's triad)"
         t.append(f"| walled duct 96³, {r.get('scheme', 'AA')} {r.get('storage', 'double')}, {r.get('write', 'ascii')} write | {r['threads']} | "
                  f"{float(r['MLUPS']):.1f} MLUPS (solver log){frac} |")
     else:
