@@ -13,7 +13,8 @@ Description
     copies (A-B) the result goes to the other copy by streaming stores;
     with one (AA pattern, Block.H) an even step reads and writes a node's
     own slots and an odd step its neighbours', by cached masked stores.
-    OpenMP over z-y rows, each row vectorised along x. Rows without cells
+    OpenMP over z-y rows, each row vectorised along x, every direction's
+    line fetched 512 bytes ahead in software (prefetchAhead). Rows without cells
     take the body force's terms formed once (BodyForce); with AA the
     kernel also sums the populations of the pressure fills' source nodes
     (Block::addMomentTap).
