@@ -1,4 +1,5 @@
 #include "ImmersedSystem.H"
+#include "parallelRegion.H"
 
 #include <sstream>
 #include <algorithm>
@@ -242,15 +243,18 @@ void ImmersedSystem::spreadForces()
         double* f = B.force().data();
         const std::size_t nn = B.nNodes();
         const long nRuns = long(spreadRuns_.size());
-        #pragma omp parallel for schedule(dynamic, 64) if (threaded)
-        for (long r = 0; r < nRuns; ++r)
+        parallelRegion(threaded, [&]()
         {
-            const auto& run = spreadRuns_[std::size_t(r)];
-            for (int a = 0; a < 3; ++a)
+            #pragma omp for schedule(dynamic, 64) nowait
+            for (long r = 0; r < nRuns; ++r)
             {
-                std::fill(f + a*nn + run.first, f + a*nn + run.second, 0.0);
+                const auto& run = spreadRuns_[std::size_t(r)];
+                for (int a = 0; a < 3; ++a)
+                {
+                    std::fill(f + a*nn + run.first, f + a*nn + run.second, 0.0);
+                }
             }
-        }
+        });
     }
     else
     {
@@ -283,7 +287,7 @@ void ImmersedSystem::spreadForces()
     const int nz = fluid_.lattice().n()[2];
     const StencilMaker maker(fluid_.lattice());
 
-    #pragma omp parallel if (threaded)
+    parallelRegion(threaded, [&]()
     {
         int nth = 1, tid = 0;
         #ifdef _OPENMP
@@ -421,7 +425,7 @@ void ImmersedSystem::spreadForces()
                 }
             }
         }
-    }
+    });
 }
 
 
@@ -560,15 +564,18 @@ void ImmersedSystem::cacheNodeVelocities()
                     U[3*n + 2] = (mz[t] + 0.5*Fz)*invRho;
                 }
             };
-            #pragma omp parallel for schedule(dynamic, 16) if (threaded)
-            for (long r = 0; r < nRuns; ++r)
+            parallelRegion(threaded, [&]()
             {
-                // blocks of 8 nodes, then the rest one by one
-                const std::size_t end = runs_[std::size_t(r)].second;
-                std::size_t n0 = runs_[std::size_t(r)].first;
-                for (; n0 + 8 <= end; n0 += 8) nodes(n0, std::integral_constant<int, 8>());
-                for (; n0 < end; ++n0) nodes(n0, std::integral_constant<int, 1>());
-            }
+                #pragma omp for schedule(dynamic, 16) nowait
+                for (long r = 0; r < nRuns; ++r)
+                {
+                    // blocks of 8 nodes, then the rest one by one
+                    const std::size_t end = runs_[std::size_t(r)].second;
+                    std::size_t n0 = runs_[std::size_t(r)].first;
+                    for (; n0 + 8 <= end; n0 += 8) nodes(n0, std::integral_constant<int, 8>());
+                    for (; n0 < end; ++n0) nodes(n0, std::integral_constant<int, 1>());
+                }
+            });
         }
     );
 }
@@ -638,46 +645,49 @@ void ImmersedSystem::advance()
     // lane (CellType::addElasticForces; the same forces as cell by cell)
     makeBatches();
     const long nBatches = long(batches_.size()) - 1;
-    #pragma omp parallel for schedule(dynamic) if (threaded)
-    for (long k = 0; k < nBatches; ++k)
+    parallelRegion(threaded, [&]()
     {
-        int thread = 0;
-        #ifdef _OPENMP
-        thread = omp_get_thread_num();
-        #endif
-        const std::size_t* b = batchCells_.data() + batches_[std::size_t(k)];
-        const int n = int(batches_[std::size_t(k) + 1] - batches_[std::size_t(k)]);
-        const membrane::Points* x[membrane::batchLanes];
-        membrane::Points* F[membrane::batchLanes];
-        try
+        #pragma omp for schedule(dynamic) nowait
+        for (long k = 0; k < nBatches; ++k)
         {
-            for (int i = 0; i < n; ++i)
+            int thread = 0;
+            #ifdef _OPENMP
+            thread = omp_get_thread_num();
+            #endif
+            const std::size_t* b = batchCells_.data() + batches_[std::size_t(k)];
+            const int n = int(batches_[std::size_t(k) + 1] - batches_[std::size_t(k)]);
+            const membrane::Points* x[membrane::batchLanes];
+            membrane::Points* F[membrane::batchLanes];
+            try
             {
-                membrane::Cell& cell = cells_[b[i]];
-                const double h = 0.5/cell.type->mass();
-                double* xc = cell.x.front().data();
-                double* v = cell.v.front().data();
-                const double* Fc = cell.F.front().data();
-                const std::size_t n3 = 3*cell.size();
-                #pragma omp simd
-                for (std::size_t j = 0; j < n3; ++j)
+                for (int i = 0; i < n; ++i)
                 {
-                    v[j] += h*Fc[j];
-                    xc[j] += v[j];
+                    membrane::Cell& cell = cells_[b[i]];
+                    const double h = 0.5/cell.type->mass();
+                    double* xc = cell.x.front().data();
+                    double* v = cell.v.front().data();
+                    const double* Fc = cell.F.front().data();
+                    const std::size_t n3 = 3*cell.size();
+                    #pragma omp simd
+                    for (std::size_t j = 0; j < n3; ++j)
+                    {
+                        v[j] += h*Fc[j];
+                        xc[j] += v[j];
+                    }
+                    updateStencils(b[i], touchedMarks_[std::size_t(thread)].data());
+                    for (Vec3& f : cell.F) f.setZero();
+                    x[i] = &cell.x;
+                    F[i] = &cell.F;
                 }
-                updateStencils(b[i], touchedMarks_[std::size_t(thread)].data());
-                for (Vec3& f : cell.F) f.setZero();
-                x[i] = &cell.x;
-                F[i] = &cell.F;
+                cells_[b[0]].type->addElasticForces(x, F, n);
             }
-            cells_[b[0]].type->addElasticForces(x, F, n);
+            catch (const CouplingError& e)
+            {
+                #pragma omp critical
+                error = e.what();
+            }
         }
-        catch (const CouplingError& e)
-        {
-            #pragma omp critical
-            error = e.what();
-        }
-    }
+    });
     if (!error.empty())
     {
         for (std::vector<std::uint8_t>& marks : touchedMarks_)
@@ -691,66 +701,69 @@ void ImmersedSystem::advance()
     runsCover_ = true;
     const StencilMaker maker(fluid_.lattice());
 
-    #pragma omp parallel for schedule(dynamic) if (threaded)
-    for (std::size_t c = 0; c < cells_.size(); ++c)
+    parallelRegion(threaded, [&]()
     {
-        membrane::Cell& cell = cells_[c];
-        const double m = cell.type->mass();
-        const double xi = cell.type->friction();
-        const double h = 0.5/m;
-
-        // the elastic forces (of the first loop), contact and external
-        // forces (added as addExternalForces adds them, in this loop), and
-        // the drag, implicit
-        const Vec3* Fcontact = contactForceOf(c);
-        const Vec3* Fpoint = cell.pointForce.empty() ? nullptr : cell.pointForce.data();
-        const Vec3 Fcell = cell.cellForce*(1.0/double(cell.size()));
-        const double denom = 1.0/(1 + xi*h);
-        const PointStencil* st = stencils_[c].data();
-        const Stencil* full = fullStencils_[c].data();
-        const std::size_t sy = maker.sy(), sz = maker.sz();
-        const Vec3* U = nodeVelocity_.data();
-        Vec3* v = cell.v.data();
-        Vec3* drag = cell.drag.data();
-        Vec3* F = cell.F.data();
-        const std::size_t np = cell.size();
-        for (std::size_t j = 0; j < np; ++j)
+        #pragma omp for schedule(dynamic) nowait
+        for (std::size_t c = 0; c < cells_.size(); ++c)
         {
-            const PointStencil& p = st[j];
-            Vec3 u = Vec3::Zero();
-            if (p.plain())
+            membrane::Cell& cell = cells_[c];
+            const double m = cell.type->mass();
+            const double xi = cell.type->friction();
+            const double h = 0.5/m;
+
+            // the elastic forces (of the first loop), contact and external
+            // forces (added as addExternalForces adds them, in this loop), and
+            // the drag, implicit
+            const Vec3* Fcontact = contactForceOf(c);
+            const Vec3* Fpoint = cell.pointForce.empty() ? nullptr : cell.pointForce.data();
+            const Vec3 Fcell = cell.cellForce*(1.0/double(cell.size()));
+            const double denom = 1.0/(1 + xi*h);
+            const PointStencil* st = stencils_[c].data();
+            const Stencil* full = fullStencils_[c].data();
+            const std::size_t sy = maker.sy(), sz = maker.sz();
+            const Vec3* U = nodeVelocity_.data();
+            Vec3* v = cell.v.data();
+            Vec3* drag = cell.drag.data();
+            Vec3* F = cell.F.data();
+            const std::size_t np = cell.size();
+            for (std::size_t j = 0; j < np; ++j)
             {
-                // the 8 nodes in order, x pairs of neighbours (a weight
-                // zero adds a zero: the sum of the nodes of nonzero weight)
-                const double wx[2] = {1 - p.f[0], p.f[0]};
-                const double wy[2] = {1 - p.f[1], p.f[1]};
-                const double wz[2] = {1 - p.f[2], p.f[2]};
-                for (int dk = 0; dk < 2; ++dk)
-                for (int dj = 0; dj < 2; ++dj)
+                const PointStencil& p = st[j];
+                Vec3 u = Vec3::Zero();
+                if (p.plain())
                 {
-                    const double w = wy[dj]*wz[dk];
-                    const Vec3* Ur = U + p.node + std::size_t(dj)*sy + std::size_t(dk)*sz;
-                    u += (wx[0]*w)*Ur[0];
-                    u += (wx[1]*w)*Ur[1];
+                    // the 8 nodes in order, x pairs of neighbours (a weight
+                    // zero adds a zero: the sum of the nodes of nonzero weight)
+                    const double wx[2] = {1 - p.f[0], p.f[0]};
+                    const double wy[2] = {1 - p.f[1], p.f[1]};
+                    const double wz[2] = {1 - p.f[2], p.f[2]};
+                    for (int dk = 0; dk < 2; ++dk)
+                    for (int dj = 0; dj < 2; ++dj)
+                    {
+                        const double w = wy[dj]*wz[dk];
+                        const Vec3* Ur = U + p.node + std::size_t(dj)*sy + std::size_t(dk)*sz;
+                        u += (wx[0]*w)*Ur[0];
+                        u += (wx[1]*w)*Ur[1];
+                    }
                 }
-            }
-            else
-            {
-                const Stencil s = p.compact() ? maker.expand(p) : full[-1 - p.k];
-                for (int k = 0; k < 8; ++k)
+                else
                 {
-                    if (s.w[k] != 0) u += s.w[k]*U[s.node[k]];
+                    const Stencil s = p.compact() ? maker.expand(p) : full[-1 - p.k];
+                    for (int k = 0; k < 8; ++k)
+                    {
+                        if (s.w[k] != 0) u += s.w[k]*U[s.node[k]];
+                    }
                 }
+                Vec3 Fo = F[j];
+                if (Fcontact) Fo += Fcontact[j];
+                Fo += Fcell;
+                if (Fpoint) Fo += Fpoint[j];
+                v[j] = (v[j] + h*(Fo + xi*u))*denom;
+                drag[j] = -xi*(v[j] - u);
+                F[j] = Fo + drag[j];
             }
-            Vec3 Fo = F[j];
-            if (Fcontact) Fo += Fcontact[j];
-            Fo += Fcell;
-            if (Fpoint) Fo += Fpoint[j];
-            v[j] = (v[j] + h*(Fo + xi*u))*denom;
-            drag[j] = -xi*(v[j] - u);
-            F[j] = Fo + drag[j];
         }
-    }
+    });
     if (!error.empty()) throw CouplingError(error);
 }
 

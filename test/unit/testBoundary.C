@@ -4,6 +4,9 @@
 #include "LbmSolver.H"
 
 #include <gtest/gtest.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <cmath>
 #include <algorithm>
 #include <random>
@@ -351,13 +354,14 @@ namespace
 // every node after `steps` steps. rows 0: the per-node force everywhere;
 // 1: only in the rows j = 1, 2, every row marked as forced; 2: the same,
 // only those rows marked (Block::forceRows); 3: everywhere, only those
-// rows marked
+// rows marked. nz: the depth (nodes)
 std::vector<double> channelState
 (
-    Storage st, Scheme sc, const char* outlet, int steps, int rows = 0
+    Storage st, Scheme sc, const char* outlet, int steps, int rows = 0,
+    int nz = 2
 )
 {
-    const int nx = 20, ny = 7, nz = 2;
+    const int nx = 20, ny = 7;
     Lattice lat({nx, ny, nz}, {false, false, true}, st, sc);
     LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.7}}));
     const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
@@ -453,6 +457,41 @@ TEST(Boundary, AAPatternEqualsAB)
             << outlet << (st == Storage::Single ? " single" : " double")
             << " after " << steps << " steps";
         EXPECT_GT(std::abs(ab[1]), 1e-4);   // the flow is going
+    }
+}
+
+TEST(Boundary, SameStateOnOneAndTwoThreads)
+{
+    // Every node's update, every fill and every copy is the same
+    // arithmetic whichever thread does it, so the channel (128 deep: 17920
+    // nodes, enough for the kernel's and the wall copies' parallel
+    // regions) ends in the same state to the last bit on one thread,
+    // where the regions are left out (parallelRegion.H), and on two
+    for (const Storage st : {Storage::Double, Storage::Single})
+    for (const Scheme sc : {Scheme::AB, Scheme::AA})
+    for (const char* outlet : {"pressureNonEquilibrium", "pressureAntiBounceBack"})
+    {
+        std::vector<double> state[2];
+        for (const int threads : {1, 2})
+        {
+            #ifdef _OPENMP
+            omp_set_num_threads(threads);
+            #endif
+            state[threads - 1] = channelState(st, sc, outlet, 41, 0, 128);
+        }
+        #ifdef _OPENMP
+        omp_set_num_threads(1);
+        #endif
+        ASSERT_EQ(state[0].size(), state[1].size());
+        EXPECT_GT(std::abs(state[0][1]), 1e-4);   // the flow is going
+        std::size_t differ = 0;
+        for (std::size_t m = 0; m < state[0].size(); ++m)
+        {
+            differ += state[0][m] != state[1][m];
+        }
+        EXPECT_EQ(differ, 0u)
+            << outlet << (st == Storage::Single ? " single" : " double")
+            << (sc == Scheme::AA ? " AA" : " AB");
     }
 }
 

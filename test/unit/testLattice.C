@@ -87,3 +87,103 @@ TEST(D3Q19, EquilibriumMoments)
         }
     }
 }
+
+
+// parallelRegion (parallelRegion.H): where the region's team would be one
+// thread, the body runs on the calling thread outside any region, and its
+// worksharing loop still covers every index once; with two threads it
+// runs in a region of two; inside a running region it gets a team of its
+// own, so its loop never binds to the enclosing team's
+#include "parallelRegion.H"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#include <atomic>
+#include <vector>
+
+namespace
+{
+// Run a worksharing loop of n indices through parallelRegion(threaded):
+// how many times each index ran, the team size seen and whether the body
+// ran inside a region
+struct RegionRun
+{
+    std::vector<int> count;
+    int team = 0;
+    bool inRegion = false;
+};
+
+void runRegion(const bool threaded, const int n, RegionRun& r)
+{
+    rbc::parallelRegion(threaded, [&]()
+    {
+        #pragma omp for schedule(dynamic) nowait
+        for (int i = 0; i < n; ++i)
+        {
+            #pragma omp atomic
+            ++r.count[std::size_t(i)];
+        }
+        #ifdef _OPENMP
+        #pragma omp critical
+        {
+            r.team = std::max(r.team, omp_get_num_threads());
+            r.inRegion = r.inRegion || omp_in_parallel();
+        }
+        #endif
+    });
+}
+}
+
+TEST(ParallelRegion, OneThreadNoRegionEveryIndexOnce)
+{
+    const int n = 1000;
+    for (const bool threaded : {true, false})
+    {
+        #ifdef _OPENMP
+        omp_set_num_threads(threaded ? 1 : 2);
+        #endif
+        RegionRun r;
+        r.count.assign(n, 0);
+        runRegion(threaded, n, r);
+        EXPECT_EQ(std::count(r.count.begin(), r.count.end(), 1), n);
+        EXPECT_EQ(r.team, 1);
+        EXPECT_FALSE(r.inRegion);
+    }
+    #ifdef _OPENMP
+    omp_set_num_threads(1);
+    #endif
+}
+
+#ifdef _OPENMP
+TEST(ParallelRegion, TwoThreadsShareTheLoop)
+{
+    const int n = 1000;
+    omp_set_num_threads(2);
+    RegionRun r;
+    r.count.assign(n, 0);
+    runRegion(true, n, r);
+    omp_set_num_threads(1);
+    EXPECT_EQ(std::count(r.count.begin(), r.count.end(), 1), n);
+    EXPECT_EQ(r.team, 2);
+    EXPECT_TRUE(r.inRegion);
+}
+
+TEST(ParallelRegion, InsideARegionEachCallerRunsTheWholeLoop)
+{
+    // (nesting off, the default: each enclosing thread gets a team of one
+    // and runs every index, as `#pragma omp parallel` inside would)
+    const int n = 1000;
+    omp_set_num_threads(2);
+    RegionRun r;
+    r.count.assign(n, 0);
+    int outer = 0;
+    #pragma omp parallel reduction(+: outer)
+    {
+        outer += 1;
+        runRegion(true, n, r);
+    }
+    omp_set_num_threads(1);
+    EXPECT_EQ(outer, 2);
+    EXPECT_EQ(std::count(r.count.begin(), r.count.end(), outer), n);
+}
+#endif

@@ -1,4 +1,5 @@
 #include "BoundaryCondition.H"
+#include "parallelRegion.H"
 
 #include <sstream>
 #include <stdexcept>
@@ -56,13 +57,19 @@ void copyPopulations
 {
     if (add)
     {
-        #pragma omp parallel for schedule(static) if(n > 2048)
-        for (long m = 0; m < n; ++m) f[to[m]] = T(f[from[m]] + add[m]);
+        parallelRegion(n > 2048, [&]()
+        {
+            #pragma omp for schedule(static) nowait
+            for (long m = 0; m < n; ++m) f[to[m]] = T(f[from[m]] + add[m]);
+        });
     }
     else
     {
-        #pragma omp parallel for schedule(static) if(n > 2048)
-        for (long m = 0; m < n; ++m) f[to[m]] = f[from[m]];
+        parallelRegion(n > 2048, [&]()
+        {
+            #pragma omp for schedule(static) nowait
+            for (long m = 0; m < n; ++m) f[to[m]] = f[from[m]];
+        });
     }
 }
 

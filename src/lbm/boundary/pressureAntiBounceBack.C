@@ -11,6 +11,7 @@ Description
 
 \*---------------------------------------------------------------------------*/
 #include "BoundaryCondition.H"
+#include "parallelRegion.H"
 
 namespace rbc
 {
@@ -37,25 +38,28 @@ public:
         (
             [&](auto f)
             {
-                #pragma omp parallel for schedule(static)
-                for (long m = 0; m < n; ++m)
+                parallelRegion(true, [&]()
                 {
-                    const BoundaryLink& l = links_[m];
-                    const int q = l.q;
-                    double rho;
-                    std::array<double, 3> u;
-                    nodeMoments(b, l.source, g, rho, u);
-                    const double eu =
-                        L::cx[q]*u[0] + L::cy[q]*u[1] + L::cz[q]*u[2];
-                    const double uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
-                    const std::size_t y = l.node + b.offset(q);
-                    f.set
-                    (
-                        L::opp[q], y,
-                       -f(q, l.node)
-                      + 2.0*L::w[q]*l.value[0]*(1.0 + 4.5*eu*eu - 1.5*uu)
-                    );
-                }
+                    #pragma omp for schedule(static) nowait
+                    for (long m = 0; m < n; ++m)
+                    {
+                        const BoundaryLink& l = links_[m];
+                        const int q = l.q;
+                        double rho;
+                        std::array<double, 3> u;
+                        nodeMoments(b, l.source, g, rho, u);
+                        const double eu =
+                            L::cx[q]*u[0] + L::cy[q]*u[1] + L::cz[q]*u[2];
+                        const double uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
+                        const std::size_t y = l.node + b.offset(q);
+                        f.set
+                        (
+                            L::opp[q], y,
+                           -f(q, l.node)
+                          + 2.0*L::w[q]*l.value[0]*(1.0 + 4.5*eu*eu - 1.5*uu)
+                        );
+                    }
+                });
             }
         );
     }

@@ -16,6 +16,7 @@ Description
 
 \*---------------------------------------------------------------------------*/
 #include "BoundaryCondition.H"
+#include "parallelRegion.H"
 
 #include <algorithm>
 #include <unordered_map>
@@ -123,7 +124,7 @@ public:
         const std::size_t* src = sources_.data();
         const bool tapped = b.tapsFresh();
         const int* slot = tapSlot_.data();
-        #pragma omp parallel
+        parallelRegion(true, [&]()
         {
             #pragma omp for schedule(static) nowait
             for (long s = 0; s < ns; ++s)
@@ -146,7 +147,7 @@ public:
                     mom[s][3] += cz*v;
                 }
             }
-            #pragma omp for schedule(static)
+            #pragma omp for schedule(static) nowait
             for (long s = 0; s < ns; ++s)
             {
                 for (int a = 0; a < 3; ++a)
@@ -156,7 +157,7 @@ public:
                     mom[s][1 + a] = (mom[s][1 + a] - 0.5*F)/mom[s][0];
                 }
             }
-        }
+        });
 
         // The links' sources are a row apart (784 bytes at 96^3), each a
         // line of its own that the sweep has long evicted: fetched 32
@@ -164,28 +165,31 @@ public:
         // the kernel's time 13.6-14.2% -> 10.4-11.9%; 128 ahead 12.6-13.1%)
         constexpr long ahead = 32;
         const long n = long(links_.size());
-        #pragma omp parallel for schedule(static)
-        for (long k = 0; k < n; ++k)
+        parallelRegion(true, [&]()
         {
-            if (k + ahead < n)
+            #pragma omp for schedule(static) nowait
+            for (long k = 0; k < n; ++k)
             {
-                const BoundaryLink& a = links_[order_[k + ahead]];
-                __builtin_prefetch(f.raw(L::opp[a.q]) + a.source, 0, 3);
+                if (k + ahead < n)
+                {
+                    const BoundaryLink& a = links_[order_[k + ahead]];
+                    __builtin_prefetch(f.raw(L::opp[a.q]) + a.source, 0, 3);
+                }
+                const std::size_t m = order_[k];
+                const BoundaryLink& l = links_[m];
+                const int o = L::opp[l.q];
+                const std::array<double, 4>& mo = moments_[linkSource_[m]];
+                const double rho = mo[0];
+                const double rhoY = 2.0*l.value[0] - rho;
+                const std::size_t y = l.node + b.offset(l.q);
+                f.set
+                (
+                    o, y,
+                    L::equilibrium(o, rhoY, mo[1], mo[2], mo[3])
+                  + f(o, l.source) - L::equilibrium(o, rho, mo[1], mo[2], mo[3])
+                );
             }
-            const std::size_t m = order_[k];
-            const BoundaryLink& l = links_[m];
-            const int o = L::opp[l.q];
-            const std::array<double, 4>& mo = moments_[linkSource_[m]];
-            const double rho = mo[0];
-            const double rhoY = 2.0*l.value[0] - rho;
-            const std::size_t y = l.node + b.offset(l.q);
-            f.set
-            (
-                o, y,
-                L::equilibrium(o, rhoY, mo[1], mo[2], mo[3])
-              + f(o, l.source) - L::equilibrium(o, rho, mo[1], mo[2], mo[3])
-            );
-        }
+        });
     }
 };
 

@@ -24,13 +24,21 @@ Description
 #define rbcLbm_streamCollide_H
 
 #include "CollisionModel.H"
+#include "parallelRegion.H"
 
 #include <cstdint>
 #include <cstring>
 #include <algorithm>
 #include <type_traits>
 #if defined(__AVX512F__) || defined(__AVX__)
+// (GCC 12 warns of an uninitialised __Y inside its own AVX-512 headers
+// wherever their casts are inlined, hundreds of times a build: its
+// bug 105593, fixed in GCC 13)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
 #endif
 
 namespace rbc
@@ -342,7 +350,7 @@ inline simdLong fluidLanes(const std::uint8_t* fl)
     for (int l = 0; l < simdWidth; ++l) v[l] = fl[l];
     const simdLong& w = v;
 #endif
-    return reinterpret_cast<const simdLong&>(w) == (simdLong{} + (long long)(FLUID));
+    return reinterpret_cast<const simdLong&>(w) == (simdLong{} + static_cast<long long>(FLUID));
 }
 
 //- The same as bits, lane l in bit l
@@ -696,7 +704,8 @@ void streamCollideKernel
 
     // (a small block on one thread: split between cores, its step costs
     // more than the work it shares, and its lines then sit in two caches)
-    #pragma omp parallel if (nn >= Block::threadedNodes)
+    // (the region's futex call saved on one thread: parallelRegion.H)
+    parallelRegion(nn >= Block::threadedNodes, [&]()
     {
     struct PendingTaps
     {
@@ -794,7 +803,8 @@ void streamCollideKernel
                 // have just written wait for those stores)
                 sumTaps(pending);
                 const std::size_t r = std::size_t(k)*std::size_t(ny) + std::size_t(j);
-                pending = {B.rowTapsBegin(r), B.rowTapsEnd(r)};
+                pending.begin = B.rowTapsBegin(r);
+                pending.end = B.rowTapsEnd(r);
                 for (int q = 0; q < Q; ++q) pending.d[q] = d[q];
             }
         }
@@ -804,7 +814,7 @@ void streamCollideKernel
 #if defined(__AVX512F__) || defined(__AVX__)
     _mm_sfence();   // the streamed stores are visible before the next step
 #endif
-    }
+    });
     B.setTapsFresh(taps);
 }
 

@@ -1,4 +1,5 @@
 #include "Lattice.H"
+#include "parallelRegion.H"
 
 #include <stdexcept>
 #include <string>
@@ -200,19 +201,22 @@ void Lattice::exchangeHalos()
             {
                 using T = std::remove_pointer_t<decltype(fd.p)>;
                 const auto fs = S.template populations<T>();
-                #pragma omp parallel for schedule(dynamic) if(m > 4096)
-                for (int q = 1; q < D3Q19::Q; ++q)
+                parallelRegion(m > 4096, [&]()
                 {
-                    T* d = fd.raw(q);
-                    const T* s = fs.raw(q);
-                    const std::size_t* dq = c.dstQ[q].data();
-                    const std::size_t* sq = c.srcQ[q].data();
-                    const std::size_t mq = c.dstQ[q].size();
-                    for (std::size_t p = 0; p < mq; ++p)
+                    #pragma omp for schedule(dynamic) nowait
+                    for (int q = 1; q < D3Q19::Q; ++q)
                     {
-                        d[dq[p]] = s[sq[p]];
+                        T* d = fd.raw(q);
+                        const T* s = fs.raw(q);
+                        const std::size_t* dq = c.dstQ[q].data();
+                        const std::size_t* sq = c.srcQ[q].data();
+                        const std::size_t mq = c.dstQ[q].size();
+                        for (std::size_t p = 0; p < mq; ++p)
+                        {
+                            d[dq[p]] = s[sq[p]];
+                        }
                     }
-                }
+                });
             }
         );
         // (the per-node force is not copied: the kernel, the boundaries
