@@ -187,3 +187,83 @@ TEST(ParallelRegion, InsideARegionEachCallerRunsTheWholeLoop)
     EXPECT_EQ(std::count(r.count.begin(), r.count.end(), outer), n);
 }
 #endif
+
+
+// The halo exchange (Lattice::exchangeHalos, its copies as runs of a
+// stride): after it, every halo node holds, in each direction an interior
+// node pulls from it, the stored value of its periodic image, faces,
+// edges and corners alike, in both schemes and storages; the directions
+// no interior node pulls are left as they were
+#include "Lattice.H"
+
+TEST(Lattice, HaloHoldsThePeriodicImageOfEveryPulledPopulation)
+{
+    using namespace rbc::lbm;
+    using L = D3Q19;
+    const std::array<int, 3> n = {9, 5, 6};
+    const std::array<std::array<bool, 3>, 4> periodic =
+        {{{true, false, false}, {false, true, true}, {true, true, false}, {true, true, true}}};
+    for (const auto& per : periodic)
+    for (const Scheme sc : {Scheme::AB, Scheme::AA})
+    for (const Storage st : {Storage::Double, Storage::Single})
+    {
+        Lattice lat(n, per, st, sc);
+        lat.setAllFluid();
+        lat.finaliseGeometry();
+        Block& B = lat.blocks()[0];
+        // a value of its own for every stored slot (exact in single),
+        // and a mark in the halo
+        auto value = [&](int q, int i, int j, int k)
+        {
+            return double(((q*16 + i)*16 + j)*16 + k);
+        };
+        B.visit([&](auto f)
+        {
+            for (int k = -1; k <= n[2]; ++k)
+            for (int j = -1; j <= n[1]; ++j)
+            for (int i = -1; i <= n[0]; ++i)
+            for (int q = 0; q < L::Q; ++q)
+            {
+                using T = std::remove_pointer_t<decltype(f.p)>;
+                f.raw(q)[B.index(i, j, k)] =
+                    B.isHalo(i, j, k) ? T(-1) : T(value(q, i, j, k));
+            }
+        });
+        lat.exchangeHalos();
+        std::size_t copied = 0, bad = 0;
+        B.visit([&](auto f)
+        {
+            for (int k = -1; k <= n[2]; ++k)
+            for (int j = -1; j <= n[1]; ++j)
+            for (int i = -1; i <= n[0]; ++i)
+            {
+                if (!B.isHalo(i, j, k)) continue;
+                const int c[3] = {i, j, k};
+                int w[3];
+                bool image = true;
+                for (int a = 0; a < 3; ++a)
+                {
+                    w[a] = c[a];
+                    if (c[a] < 0 || c[a] >= n[a])
+                    {
+                        image = image && per[a];
+                        w[a] = (c[a] + n[a]) % n[a];
+                    }
+                }
+                for (int q = 0; q < L::Q; ++q)
+                {
+                    const bool pulled = !B.isHalo(i + L::cx[q], j + L::cy[q], k + L::cz[q]);
+                    const double expect =
+                        image && pulled ? value(q, w[0], w[1], w[2]) : -1.0;
+                    const double got = double(f.raw(q)[B.index(i, j, k)]);
+                    copied += image && pulled;
+                    bad += got != expect;
+                }
+            }
+        });
+        EXPECT_EQ(bad, 0u)
+            << "periodic " << per[0] << per[1] << per[2]
+            << (sc == Scheme::AA ? " AA" : " AB") << (st == Storage::Single ? " single" : " double");
+        EXPECT_GT(copied, 0u);
+    }
+}

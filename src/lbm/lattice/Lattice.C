@@ -1,6 +1,7 @@
 #include "Lattice.H"
 #include "parallelRegion.H"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -104,7 +105,7 @@ void Lattice::buildHaloCopies()
             }
             if (!hc)
             {
-                haloCopies_.push_back(HaloCopy{bi, sb, {}, {}, {}, {}});
+                haloCopies_.push_back(HaloCopy{bi, sb, {}, {}, {}});
                 hc = &haloCopies_.back();
             }
             hc->dst.push_back(B.index(i, j, k));
@@ -119,8 +120,30 @@ void Lattice::buildHaloCopies()
                     )
                 )
                 {
-                    hc->dstQ[q].push_back(B.index(i, j, k));
-                    hc->srcQ[q].push_back(sidx);
+                    // (a run goes on while both indices step by its
+                    // stride, set by its second pair)
+                    const std::size_t d = B.index(i, j, k);
+                    std::vector<HaloCopy::Run>& runs = hc->runsQ[q];
+                    HaloCopy::Run* r = runs.empty() ? nullptr : &runs.back();
+                    if (r && r->count == 1 && d > r->dst && sidx > r->src
+                     && d - r->dst == sidx - r->src)
+                    {
+                        r->stride = d - r->dst;
+                        r->count = 2;
+                    }
+                    else if
+                    (
+                        r && r->count > 1
+                     && d == r->dst + r->count*r->stride
+                     && sidx == r->src + r->count*r->stride
+                    )
+                    {
+                        ++r->count;
+                    }
+                    else
+                    {
+                        runs.push_back({d, sidx, 1, 1});
+                    }
                 }
             }
         }
@@ -208,12 +231,21 @@ void Lattice::exchangeHalos()
                     {
                         T* d = fd.raw(q);
                         const T* s = fs.raw(q);
-                        const std::size_t* dq = c.dstQ[q].data();
-                        const std::size_t* sq = c.srcQ[q].data();
-                        const std::size_t mq = c.dstQ[q].size();
-                        for (std::size_t p = 0; p < mq; ++p)
+                        for (const HaloCopy::Run& r : c.runsQ[q])
                         {
-                            d[dq[p]] = s[sq[p]];
+                            T* dr = d + r.dst;
+                            const T* sr = s + r.src;
+                            if (r.stride == 1)
+                            {
+                                std::copy(sr, sr + r.count, dr);
+                            }
+                            else
+                            {
+                                for (std::size_t p = 0; p < r.count; ++p)
+                                {
+                                    dr[p*r.stride] = sr[p*r.stride];
+                                }
+                            }
                         }
                     }
                 });

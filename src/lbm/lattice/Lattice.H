@@ -37,11 +37,18 @@ public:
         int srcBlock;
         std::vector<std::size_t> dst;
         std::vector<std::size_t> src;
-        //- Per direction, the (dst, src) pairs whose population q is
-        //  pulled by an interior node (dst + e_q inside the block): 5 of
-        //  the 19 on a face, fewer on edges and corners
-        std::array<std::vector<std::size_t>, D3Q19::Q> dstQ;
-        std::array<std::vector<std::size_t>, D3Q19::Q> srcQ;
+        //- count (dst, src) pairs dst + m stride <- src + m stride
+        struct Run
+        {
+            std::size_t dst, src, count, stride;
+        };
+
+        //- Per direction, the pairs whose population q is pulled by an
+        //  interior node (dst + e_q inside the block: 5 of the 19 on a
+        //  face, fewer on edges and corners), as runs: a row of a face
+        //  normal to y or z is one run of stride 1, a face normal to x
+        //  one run of stride one row per plane
+        std::array<std::vector<Run>, D3Q19::Q> runsQ;
     };
 
 private:
