@@ -188,7 +188,6 @@ void Foam::lbmFluid::initialise()
     // voxelised mesh has nodes that are no cell's nearest node)
     lmesh_.lattice().initialise(1.0, {0, 0, 0});
     Block& B = lmesh_.lattice().blocks()[0];
-    const std::size_t nn = B.nNodes();
     const List<Vector<label>>& cn = lmesh_.cellNode();
     B.visitBoth
     (

@@ -1,11 +1,18 @@
+// (first, before Eigen includes it: GCC 12 warns of an uninitialised __Y
+// in its own AVX-512 headers wherever their casts are inlined, its bug
+// 105593)
+#ifdef __AVX512F__
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+#pragma GCC diagnostic pop
+#endif
 #include "shapeMeasures.H"
 #include "vec4.H"
 
 #include <cmath>
 
-#ifdef __AVX512F__
-#include <immintrin.h>
-#endif
 
 namespace rbc
 {
