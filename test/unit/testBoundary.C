@@ -520,6 +520,38 @@ TEST(Boundary, WideCopyIndicesAsNarrow)
     }
 }
 
+TEST(Boundary, CopyRunsAsOneByOne)
+{
+    // The bounce-back copies of a wall's links that are consecutive in
+    // both indices run as runs (BoundaryCondition::minCopyRun): the same
+    // state to the last bit as every copy one by one (walls, a velocity
+    // inlet with adds, AA and A-B, both storages), and the channel has
+    // runs (its walls are 20 nodes long)
+    for (const Storage st : {Storage::Double, Storage::Single})
+    for (const Scheme sc : {Scheme::AB, Scheme::AA})
+    {
+        const auto runs = channelState(st, sc, "pressureNonEquilibrium", 301);
+        const std::size_t minRun = BoundaryCondition::minCopyRun;
+        BoundaryCondition::minCopyRun = std::size_t(-1);
+        const auto single = channelState(st, sc, "pressureNonEquilibrium", 301);
+        BoundaryCondition::minCopyRun = minRun;
+        ASSERT_EQ(runs.size(), single.size());
+        std::size_t differ = 0;
+        for (std::size_t m = 0; m < runs.size(); ++m) differ += runs[m] != single[m];
+        EXPECT_EQ(differ, 0u) << (sc == Scheme::AA ? "AA" : "AB");
+        EXPECT_GT(std::abs(runs[1]), 1e-4);   // the flow is going
+    }
+    // (and a wall has runs: a closed box's links in runs of its side)
+    Lattice lat({12, 12, 12});
+    LbmSolver s(lat, CollisionModel::New("BGK", {{"tau", 0.8}}));
+    const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
+    closedBox(lat, wall);
+    lat.initialise(1.0, {0, 0, 0});
+    s.buildLinks();
+    s.step();
+    EXPECT_GT(s.boundary(wall).copyRuns(), 0u);
+}
+
 TEST(Boundary, ForceFreeRowsAsForcedWithZeroForce)
 {
     // A row marked as holding no per-node force runs the kernel without

@@ -11,6 +11,7 @@ namespace lbm
 {
 
 std::size_t BoundaryCondition::narrowIndexLimit = UINT32_MAX;
+std::size_t BoundaryCondition::minCopyRun = 4;
 
 
 BoundaryCondition::BoundaryCondition(const std::string& name)
@@ -44,33 +45,42 @@ void BoundaryCondition::addLink
 namespace
 {
 
-// f[to] = f[from] + add, or f[to] = f[from] without adds
-template<class T, class I>
-void copyPopulations
-(
-    T* f,
-    const I* from,
-    const I* to,
-    const double* add,
-    const long n
-)
+// The copies of c: its runs, then its copies one by one (index arrays I),
+// f[to] = f[from] + add, or f[to] = f[from] where c has no adds; all on
+// the threads of one region (no copy reads another's target)
+template<class T, class I, class Copies>
+void copyPopulations(T* f, const Copies& c, const I* from, const I* to, const long ns)
 {
-    if (add)
+    const double* add = c.add.empty() ? nullptr : c.add.data();
+    const long nr = long(c.runs.size());
+    // (the adds of the copies one by one follow those of the runs)
+    const std::size_t addSingles = c.n - std::size_t(ns);
+    parallelRegion(c.n > 2048, [&]()
     {
-        parallelRegion(n > 2048, [&]()
+        #pragma omp for schedule(static) nowait
+        for (long r = 0; r < nr; ++r)
         {
-            #pragma omp for schedule(static) nowait
-            for (long m = 0; m < n; ++m) f[to[m]] = T(f[from[m]] + add[m]);
-        });
-    }
-    else
-    {
-        parallelRegion(n > 2048, [&]()
+            const auto& run = c.runs[std::size_t(r)];
+            T* d = f + run.to;
+            const T* s = f + run.from;
+            if (add)
+            {
+                const double* a = add + run.add;
+                #pragma omp simd
+                for (std::size_t p = 0; p < run.count; ++p) d[p] = T(s[p] + a[p]);
+            }
+            else
+            {
+                #pragma omp simd
+                for (std::size_t p = 0; p < run.count; ++p) d[p] = s[p];
+            }
+        }
+        #pragma omp for schedule(static) nowait
+        for (long m = 0; m < ns; ++m)
         {
-            #pragma omp for schedule(static) nowait
-            for (long m = 0; m < n; ++m) f[to[m]] = f[from[m]];
-        });
-    }
+            f[to[m]] = add ? T(f[from[m]] + add[addSingles + std::size_t(m)]) : f[from[m]];
+        }
+    });
 }
 
 }
@@ -81,26 +91,17 @@ void BoundaryCondition::fillCopies(Block& b) const
     // Stored values copied as they are: the stored shift w_q is the same
     // for q and opp(q)
     const Copies& c = copies_[b.layout()];
-    const double* add = c.add.empty() ? nullptr : c.add.data();
     b.visit
     (
         [&](auto fv)
         {
-            if (!c.to32.empty())
+            if (c.from64.empty())
             {
-                copyPopulations
-                (
-                    fv.p, c.from32.data(), c.to32.data(), add,
-                    long(c.to32.size())
-                );
+                copyPopulations(fv.p, c, c.from32.data(), c.to32.data(), long(c.to32.size()));
             }
-            else if (!c.to64.empty())
+            else
             {
-                copyPopulations
-                (
-                    fv.p, c.from64.data(), c.to64.data(), add,
-                    long(c.to64.size())
-                );
+                copyPopulations(fv.p, c, c.from64.data(), c.to64.data(), long(c.to64.size()));
             }
         }
     );

@@ -40,6 +40,7 @@ SourceFiles
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -88,15 +89,31 @@ protected:
     // a copy instead of 16), and a kind whose adds are all zero keeps none
     // (x + 0 is x, but for the sign of a zero)
 
+        //- count copies f[to + p] = f[from + p] + add[add + p]: a wall's
+        //  links in one direction along a row are consecutive in both
+        //  indices, and copied as one run (no index read per copy)
+        struct CopyRun
+        {
+            std::size_t from, to, count, add;
+        };
+
         struct Copies
         {
+            //- Runs of at least minCopyRun copies
+            std::vector<CopyRun> runs;
+            //- The other copies, one by one
             std::vector<std::uint32_t> from32, to32;
             std::vector<std::size_t> from64, to64;
-            //- Empty when every add is zero
+            //- Of the runs, then of the copies one by one; empty when
+            //  every add is zero
             std::vector<double> add;
+            //- Copies in all
+            std::size_t n = 0;
             std::size_t version = std::size_t(-1);
             std::size_t nodes = 0;
         };
+
+
         //- One set per layout of the block (A-B, AA before an even and
         //  before an odd step: the slots differ)
         mutable Copies copies_[3];
@@ -114,6 +131,11 @@ public:
     //- The largest population index the copies store in 32 bits
     //  (UINT32_MAX; a test lowers it to run the 64-bit path)
     static std::size_t narrowIndexLimit;
+
+    //- The shortest run of copies kept as a run (4: a shorter one costs
+    //  more as a run than as single copies; a test raises it to copy one
+    //  by one)
+    static std::size_t minCopyRun;
 
     using Factory =
         std::function<std::unique_ptr<BoundaryCondition>(const std::string&)>;
@@ -151,6 +173,12 @@ public:
     );
 
     const std::vector<BoundaryLink>& links() const { return links_; }
+
+    //- The runs of the copies built so far, all layouts (the tests)
+    std::size_t copyRuns() const
+    {
+        return copies_[0].runs.size() + copies_[1].runs.size() + copies_[2].runs.size();
+    }
 
     //- Fill the ghost slots of the links
     virtual void fill(Block& b, const std::array<double, 3>& g) const = 0;
@@ -216,27 +244,75 @@ void BoundaryCondition::buildCopies(const Block& b, AddFn add) const
         last = std::max(last, base[q] + std::ptrdiff_t(b.nNodes()));
     }
     const bool narrow = std::size_t(last) <= narrowIndexLimit;
+    c.runs.clear();
     c.from32.clear(); c.to32.clear(); c.from64.clear(); c.to64.clear();
-    c.add.resize(n);
-    bool anyAdd = false;
+    c.add.clear();
+    c.n = n;
+    std::vector<std::size_t> from(n);
     for (std::size_t m = 0; m < n; ++m)
     {
-        const BoundaryLink& l = links_[order[m]];
-        const std::size_t from = std::size_t(base[l.q] + std::ptrdiff_t(l.node));
+        from[m] = std::size_t(base[links_[order[m]].q] + std::ptrdiff_t(links_[order[m]].node));
+    }
+    // (the copies run in any order and on any thread: no copy may read
+    // the target of another; the targets are sorted)
+    for (std::size_t m = 0; m < n; ++m)
+    {
+        const auto t = std::lower_bound
+        (
+            order.begin(), order.end(), from[m],
+            [&](std::size_t o, std::size_t f) { return to[o] < f; }
+        );
+        if (t != order.end() && to[*t] == from[m])
+        {
+            throw std::logic_error
+            (
+                "boundary '" + name_ + "': a copy reads the target of another"
+            );
+        }
+    }
+    // the runs first (their adds in copy order), then the single copies
+    std::vector<std::size_t> single;
+    for (std::size_t m0 = 0; m0 < n;)
+    {
+        std::size_t m1 = m0 + 1;
+        while
+        (
+            m1 < n
+         && from[m1] == from[m1 - 1] + 1
+         && to[order[m1]] == to[order[m1 - 1]] + 1
+        )
+        {
+            ++m1;
+        }
+        if (m1 - m0 >= minCopyRun)
+        {
+            c.runs.push_back({from[m0], to[order[m0]], m1 - m0, c.add.size()});
+            for (std::size_t m = m0; m < m1; ++m) c.add.push_back(add(links_[order[m]]));
+        }
+        else
+        {
+            for (std::size_t m = m0; m < m1; ++m) single.push_back(m);
+        }
+        m0 = m1;
+    }
+    for (const std::size_t m : single)
+    {
         if (narrow)
         {
-            c.from32.push_back(std::uint32_t(from));
+            c.from32.push_back(std::uint32_t(from[m]));
             c.to32.push_back(std::uint32_t(to[order[m]]));
         }
         else
         {
-            c.from64.push_back(from);
+            c.from64.push_back(from[m]);
             c.to64.push_back(to[order[m]]);
         }
-        c.add[m] = add(l);
-        anyAdd = anyAdd || c.add[m] != 0;
+        c.add.push_back(add(links_[order[m]]));
     }
-    if (!anyAdd) c.add.clear();
+    if (std::all_of(c.add.begin(), c.add.end(), [](double a) { return a == 0; }))
+    {
+        c.add.clear();
+    }
     c.version = linksVersion_;
     c.nodes = nn;
 }

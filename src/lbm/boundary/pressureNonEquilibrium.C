@@ -35,8 +35,23 @@ class pressureNonEquilibrium : public BoundaryCondition
         mutable std::vector<std::size_t> sources_;
         mutable std::vector<int> linkSource_;
         mutable std::vector<std::array<double, 4>> moments_;
-        mutable std::vector<std::size_t> order_;
         mutable std::size_t indexedVersion_ = std::size_t(-1);
+
+    // The links in the order they are filled (direction, then node), what
+    // the fill needs of each in a row of its own: the fill streams through
+    // them (each link read through a permutation of links_ had cost a
+    // cache miss: walled duct 96^3, 1 thread, the fill's time 12% -> 6% of
+    // the kernel's)
+
+        struct FillLink
+        {
+            std::size_t node;       //!< the fluid node x
+            std::size_t source;     //!< the node whose moments it takes
+            int q;                  //!< the link's direction
+            int slot;               //!< its source's entry of moments_
+            double rhoB2;           //!< 2 rho_b
+        };
+        mutable std::vector<FillLink> fillLinks_;
 
     // Each source's moment tap (Block::addMomentTap) in the block that
     // holds them: the AA kernel sums the populations it stores there, so
@@ -60,11 +75,11 @@ class pressureNonEquilibrium : public BoundaryCondition
         }
         moments_.resize(sources_.size());
         // Links in direction order (constant strides again, see fill)
-        order_.resize(links_.size());
-        for (std::size_t m = 0; m < links_.size(); ++m) order_[m] = m;
+        std::vector<std::size_t> order(links_.size());
+        for (std::size_t m = 0; m < links_.size(); ++m) order[m] = m;
         std::sort
         (
-            order_.begin(), order_.end(),
+            order.begin(), order.end(),
             [this](std::size_t a, std::size_t c)
             {
                 return
@@ -72,6 +87,13 @@ class pressureNonEquilibrium : public BoundaryCondition
                  || (links_[a].q == links_[c].q && links_[a].node < links_[c].node);
             }
         );
+        fillLinks_.resize(links_.size());
+        for (std::size_t k = 0; k < order.size(); ++k)
+        {
+            const BoundaryLink& l = links_[order[k]];
+            fillLinks_[k] =
+                {l.node, l.source, l.q, linkSource_[order[k]], 2.0*l.value[0]};
+        }
         indexedVersion_ = linksVersion_;
     }
 
@@ -164,7 +186,8 @@ public:
         // links ahead (walled duct 96^3, 1 thread, the fill's share of
         // the kernel's time 13.6-14.2% -> 10.4-11.9%; 128 ahead 12.6-13.1%)
         constexpr long ahead = 32;
-        const long n = long(links_.size());
+        const long n = long(fillLinks_.size());
+        const FillLink* fl = fillLinks_.data();
         parallelRegion(true, [&]()
         {
             #pragma omp for schedule(static) nowait
@@ -172,15 +195,14 @@ public:
             {
                 if (k + ahead < n)
                 {
-                    const BoundaryLink& a = links_[order_[k + ahead]];
+                    const FillLink& a = fl[k + ahead];
                     __builtin_prefetch(f.raw(L::opp[a.q]) + a.source, 0, 3);
                 }
-                const std::size_t m = order_[k];
-                const BoundaryLink& l = links_[m];
+                const FillLink& l = fl[k];
                 const int o = L::opp[l.q];
-                const std::array<double, 4>& mo = moments_[linkSource_[m]];
+                const std::array<double, 4>& mo = moments_[std::size_t(l.slot)];
                 const double rho = mo[0];
-                const double rhoY = 2.0*l.value[0] - rho;
+                const double rhoY = l.rhoB2 - rho;
                 const std::size_t y = l.node + b.offset(l.q);
                 f.set
                 (
