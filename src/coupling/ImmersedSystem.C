@@ -1,13 +1,5 @@
-// (first, before Eigen includes it: GCC 12 warns of an uninitialised __Y
-// in its own AVX-512 headers wherever their casts are inlined, its bug
-// 105593)
-#ifdef __AVX512BW__
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <immintrin.h>
-#pragma GCC diagnostic pop
-#endif
+// (first: before Eigen includes <immintrin.h> itself)
+#include "simdIntrinsics.H"
 #include "ImmersedSystem.H"
 #include "parallelRegion.H"
 

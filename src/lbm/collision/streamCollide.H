@@ -30,16 +30,7 @@ Description
 #include <cstring>
 #include <algorithm>
 #include <type_traits>
-#if defined(__AVX512F__) || defined(__AVX__)
-// (GCC 12 warns of an uninitialised __Y inside its own AVX-512 headers
-// wherever their casts are inlined, hundreds of times a build: its
-// bug 105593, fixed in GCC 13)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <immintrin.h>
-#pragma GCC diagnostic pop
-#endif
+#include "simdIntrinsics.H"
 
 namespace rbc
 {

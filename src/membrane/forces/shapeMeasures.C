@@ -1,6 +1,6 @@
-// (first, before Eigen includes it: GCC 12 warns of an uninitialised __Y
-// in its own AVX-512 headers wherever their casts are inlined, its bug
-// 105593)
+// (first, before Eigen includes it: GCC 12's false warnings from its own
+// AVX-512 headers silenced, as the lattice's simdIntrinsics.H does, which
+// this library must not include)
 #ifdef __AVX512F__
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
