@@ -49,13 +49,17 @@ namespace
 // f[to] = f[from] + add, or f[to] = f[from] where c has no adds; all on
 // the threads of one region (no copy reads another's target)
 template<class T, class I, class Copies>
-void copyPopulations(T* f, const Copies& c, const I* from, const I* to, const long ns)
+void copyPopulations
+(
+    T* f, const Copies& c, const I* from, const I* to, const long ns,
+    const bool threaded
+)
 {
     const double* add = c.add.empty() ? nullptr : c.add.data();
     const long nr = long(c.runs.size());
     // (the adds of the copies one by one follow those of the runs)
     const std::size_t addSingles = c.n - std::size_t(ns);
-    parallelRegion(c.n > 2048, [&]()
+    parallelRegion(threaded && c.n > 2048, [&]()
     {
         #pragma omp for schedule(static) nowait
         for (long r = 0; r < nr; ++r)
@@ -91,17 +95,20 @@ void BoundaryCondition::fillCopies(Block& b) const
     // Stored values copied as they are: the stored shift w_q is the same
     // for q and opp(q)
     const Copies& c = copies_[b.layout()];
+    // (a block the kernel sweeps on one thread is filled on one: split
+    // between the cores, its lines would then sit in two caches)
+    const bool threaded = b.nNodes() >= Block::threadedNodes;
     b.visit
     (
         [&](auto fv)
         {
             if (c.from64.empty())
             {
-                copyPopulations(fv.p, c, c.from32.data(), c.to32.data(), long(c.to32.size()));
+                copyPopulations(fv.p, c, c.from32.data(), c.to32.data(), long(c.to32.size()), threaded);
             }
             else
             {
-                copyPopulations(fv.p, c, c.from64.data(), c.to64.data(), long(c.to64.size()));
+                copyPopulations(fv.p, c, c.from64.data(), c.to64.data(), long(c.to64.size()), threaded);
             }
         }
     );

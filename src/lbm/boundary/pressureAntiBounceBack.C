@@ -38,7 +38,7 @@ public:
         (
             [&](auto f)
             {
-                parallelRegion(true, [&]()
+                parallelRegion(b.nNodes() >= Block::threadedNodes, [&]()
                 {
                     #pragma omp for schedule(static) nowait
                     for (long m = 0; m < n; ++m)

@@ -146,7 +146,7 @@ public:
         const std::size_t* src = sources_.data();
         const bool tapped = b.tapsFresh();
         const int* slot = tapSlot_.data();
-        parallelRegion(true, [&]()
+        parallelRegion(b.nNodes() >= Block::threadedNodes, [&]()
         {
             #pragma omp for schedule(static) nowait
             for (long s = 0; s < ns; ++s)
@@ -188,7 +188,7 @@ public:
         constexpr long ahead = 32;
         const long n = long(fillLinks_.size());
         const FillLink* fl = fillLinks_.data();
-        parallelRegion(true, [&]()
+        parallelRegion(b.nNodes() >= Block::threadedNodes, [&]()
         {
             #pragma omp for schedule(static) nowait
             for (long k = 0; k < n; ++k)
