@@ -46,6 +46,28 @@ inline std::vector<int> threadCounts()
     return t;
 }
 
+//- The rate of a chain of dependent integer additions, in billions a
+//  second: the core's clock as the benchmark saw it (one addition a cycle
+//  on x86-64), printed beside timings that have no bandwidth of their own
+//  to compare with, so that a slow moment of a shared machine shows
+inline double clockReference()
+{
+    const long n = 200000000;
+    unsigned long x = 0;
+    const auto a = Clock::now();
+    for (long i = 0; i < n; ++i)
+    {
+#if defined(__x86_64__)
+        __asm__ volatile("add $1, %0" : "+r"(x));
+#else
+        x = x*3 + 1;
+        __asm__ volatile("" : "+r"(x));
+#endif
+    }
+    const double t = seconds(a, Clock::now());
+    return x == 0 ? 0.0 : 1e-9*double(n)/t;
+}
+
 } // End namespace rbcBench
 
 #endif

@@ -15,7 +15,8 @@
 // solver step (halo exchange included), in double and single storage,
 // with two copies (A-B) and with one (AA pattern, TRT),
 // and the fraction of the roofline bandwidth/bytesPerUpdate (304 bytes in
-// double, 152 in single). Lines are "key value" pairs for bench/run.
+// double, 152 in single), the bandwidth measured again right before and
+// right after each kernel. Lines are "key value" pairs for bench/run.
 #include "Lattice.H"
 #include "LbmSolver.H"
 
@@ -255,13 +256,19 @@ int main(int argc, char* argv[])
         for (const char* model : {"BGK", "TRT"})
         {
             if (c == 1 && std::string(model) == "BGK") continue;
-            const Result r = lbm(n, model, reps, storages[p], schemes[c]);
-            // the bandwidths again right after, the machine is shared
+            // the bandwidths right before and right after each kernel,
+            // averaged: the machine is shared, and its slow phases last
+            // minutes (a bandwidth from the start of the run, averaged in
+            // before, put a kernel of a slow phase at 73% of a roofline
+            // it reached at 100% of its own moment's)
             const int r2 = std::max(1, reps/2);
+            const double before = triad(r2, true);
+            const double beforeIn = inPlaceScale(r2);
+            const Result r = lbm(n, model, reps, storages[p], schemes[c]);
             const double roof =
-                0.5*(streamed + triad(r2, true))*1e3/bytesOf[p];
+                0.5*(before + triad(r2, true))*1e3/bytesOf[p];
             const double roofIn =
-                0.5*(inPlace + inPlaceScale(r2))*1e3/bytesOf[p];
+                0.5*(beforeIn + inPlaceScale(r2))*1e3/bytesOf[p];
             std::printf
             (
                 "lbm threads %d n %d model %s scheme %s precision %s"

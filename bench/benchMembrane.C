@@ -14,7 +14,9 @@
 //   spread       the drag reaction to the lattice (ImmersedSystem::spreadForces)
 //   coupled      the whole point update (ImmersedSystem::advance: kick,
 //                drift, stencils, forces, interpolation, implicit drag)
-// and the fluid step of the same lattice for comparison (ns per point too);
+// and the fluid step of the same lattice for comparison (ns per point too;
+// with the next step's halo exchange and boundary fills, LbmSolver::
+// prepareStep, which advance needs done before it reads the velocities);
 // the last three timed apart within whole coupled steps.
 #include "Lattice.H"
 #include "LbmSolver.H"
@@ -157,6 +159,10 @@ int main(int argc, char* argv[])
                     sys.spreadForces();
                     const auto b = Clock::now();
                     fluid.step();
+                    // (the halo exchange and boundary fills of the next
+                    // step, which advance would otherwise start with:
+                    // fluid work, with or without cells)
+                    fluid.prepareStep();
                     const auto c = Clock::now();
                     sys.advance();
                     const auto d = Clock::now();
@@ -171,8 +177,10 @@ int main(int argc, char* argv[])
             std::printf
             (
                 "membrane threads %d cells %d points %.0f lattice %d forcesNs %.1f"
-                " interpolateNs %.1f spreadNs %.1f coupledNs %.1f fluidNsPerPoint %.1f\n",
-                nt, nc, points, n, median(tf), median(ti), median(ts), median(tc), median(tl)
+                " interpolateNs %.1f spreadNs %.1f coupledNs %.1f fluidNsPerPoint %.1f"
+                " clockGHz %.2f\n",
+                nt, nc, points, n, median(tf), median(ti), median(ts), median(tc), median(tl),
+                clockReference()
             );
             std::fflush(stdout);
         }

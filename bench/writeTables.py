@@ -45,9 +45,10 @@ lbm = rows("lbm.txt")
 t = ["<!-- tables -->",
      f"Measured {datetime.date.today()} on {machine()}.",
      "Medians of the repetitions. The roofline is the STREAM-like triad with",
-     "streaming stores (as the A-B kernel writes), measured in the same run",
-     "before and again after each lattice size; STREAM's plain-store triad,",
-     "which also reads every written line, is shown beside it. The in-place",
+     "streaming stores (as the A-B kernel writes), measured right before and",
+     "right after each kernel (the mean of the two: the machine is shared);",
+     "STREAM's plain-store triad (the first column, measured once per thread",
+     "count), which also reads every written line, is shown beside it. The in-place",
      "scale a = s a (every line read and written back, as the AA kernel does)",
      "runs faster than any triad here; it is a second, stricter bound (last",
      "column). Bytes per update: 304 in double, 152 in single storage. All",
@@ -84,11 +85,12 @@ for r in lbm:
              f"{plainFraction(r['kernelMLUPS'], r['threads'], r.get('precision') == 'single')} |")
 mem = rows("membrane.txt")
 t += ["", "### Membranes (`rbcBenchMembrane`, ns per point and step)", "",
-      "| threads | cells | points | forces | interpolation | spreading | coupled update | fluid step of the same lattice, per point |",
-      "|---|---|---|---|---|---|---|---|"]
+      "| threads | cells | points | forces | interpolation | spreading | coupled update | update + spreading (goal: 100 on 1 thread) | fluid step of the same lattice, per point | clock (GHz, dependent adds, after the timings) |",
+      "|---|---|---|---|---|---|---|---|---|---|"]
 for r in mem:
+    both = float(r['spreadNs']) + float(r['coupledNs'])
     t.append(f"| {r['threads']} | {r['cells']} | {r['points']} | {r['forcesNs']} | {r['interpolateNs']} | "
-             f"{r['spreadNs']} | {r['coupledNs']} | {r['fluidNsPerPoint']} |")
+             f"{r['spreadNs']} | {r['coupledNs']} | {both:.1f} | {r['fluidNsPerPoint']} | {r.get('clockGHz', '—')} |")
 case = rows("case.txt")
 t += ["", "### Cases (`rbcLbmFoam`)", "",
       "| case | threads | result |", "|---|---|---|"]
