@@ -113,7 +113,6 @@ protected:
             std::size_t nodes = 0;
         };
 
-
         //- One set per layout of the block (A-B, AA before an even and
         //  before an odd step: the slots differ)
         mutable Copies copies_[3];
