@@ -177,7 +177,7 @@ std::vector<Triangle> convexHull(const Points& p)
                 for (int k = 0; k < 3; ++k)
                 {
                     vEdges.insert(
-                        (long long)faces[f][k]*n + faces[f][(k + 1) % 3]);
+                        static_cast<long long>(faces[f][k])*n + faces[f][(k + 1) % 3]);
                 }
             }
         }
@@ -192,7 +192,7 @@ std::vector<Triangle> convexHull(const Points& p)
             for (int k = 0; k < 3; ++k)
             {
                 const int a = F[k], b = F[(k + 1) % 3];
-                if (!vEdges.count((long long)b*n + a))   // horizon edge
+                if (!vEdges.count(static_cast<long long>(b)*n + a))   // horizon edge
                 {
                     faces.push_back({a, b, i});
                     alive.push_back(1);
@@ -210,7 +210,7 @@ std::vector<Triangle> convexHull(const Points& p)
 
 inline long long edgeKey(int a, int b, int n)
 {
-    return a < b ? (long long)a*n + b : (long long)b*n + a;
+    return a < b ? static_cast<long long>(a)*n + b : static_cast<long long>(b)*n + a;
 }
 
 double angleAt(const Vec3& c, const Vec3& a, const Vec3& b)

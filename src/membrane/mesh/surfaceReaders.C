@@ -43,7 +43,7 @@ std::string readAll(const std::string& file)
 
 std::string lower(std::string s)
 {
-    for (char& c : s) c = char(std::tolower((unsigned char)c));
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
     return s;
 }
 
@@ -316,8 +316,8 @@ TriMesh toMesh(const std::string& file, Soup s, double scale)
     for (std::size_t p = 0; p < s.points.size(); ++p)
     {
         const Vec3 c = ((s.points[p] - lo)/cell).array().floor();
-        const long long ci = (long long)c[0], cj = (long long)c[1],
-            ck = (long long)c[2];
+        const long long ci = static_cast<long long>(c[0]), cj = static_cast<long long>(c[1]),
+            ck = static_cast<long long>(c[2]);
         int found = -1;
         for (int di = -1; di <= 1 && found < 0; ++di)
         for (int dj = -1; dj <= 1 && found < 0; ++dj)
