@@ -1,8 +1,17 @@
-// Identities of the D3Q19 velocity set and its equilibrium, to rounding.
+// Identities of the D3Q19 velocity set and its equilibrium, to rounding;
+// the halo exchange of a periodic lattice; parallelRegion's contract.
 #include "D3Q19.H"
+#include "Lattice.H"
+#include "parallelRegion.H"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <vector>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 using rbc::lbm::D3Q19;
 
@@ -94,12 +103,6 @@ TEST(D3Q19, EquilibriumMoments)
 // worksharing loop still covers every index once; with two threads it
 // runs in a region of two; inside a running region it gets a team of its
 // own, so its loop never binds to the enclosing team's
-#include "parallelRegion.H"
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-#include <atomic>
-#include <vector>
 
 namespace
 {
@@ -194,8 +197,6 @@ TEST(ParallelRegion, InsideARegionEachCallerRunsTheWholeLoop)
 // node pulls from it, the stored value of its periodic image, faces,
 // edges and corners alike, in both schemes and storages; the directions
 // no interior node pulls are left as they were
-#include "Lattice.H"
-
 TEST(Lattice, HaloHoldsThePeriodicImageOfEveryPulledPopulation)
 {
     using namespace rbc::lbm;
