@@ -356,38 +356,70 @@ inline unsigned fluidBits(const std::uint8_t* fl)
 #endif
 }
 
-//- simdWidth nodes from i on: all nodes are computed and each stored
-//  deviation handed to store(q, f_q - w_q), solid lanes as the rest state 0
-//  (only the boundary fills write, and read, solid nodes)
-template<class Model, bool withForce, class T, class Store>
-[[gnu::always_inline]] inline void collideLanes
+//- The moments of simdWidth nodes from i on: rho - 1 and u (solid lanes
+//  as rho = 1), and the fluid lanes
+struct LaneMoments
+{
+    simdDouble dRho;
+    simdDouble u[3];
+    simdLong fluid;
+};
+
+//- The body force, plus the per-node force of the lanes from i on
+template<class Model, bool withForce>
+[[gnu::always_inline]] inline void laneForce
 (
-    const Model& model,
-    const T* const* s,
-    const std::uint8_t* __restrict fl,
     const double* __restrict Fx,
     const double* __restrict Fy,
     const double* __restrict Fz,
     const BodyForce<Model>& body,
     const int i,
-    Store&& store
+    simdDouble* F
 )
 {
-    using L = D3Q19;
-    constexpr int Q = L::Q;
     typedef simdDouble V;
-    // the stored deviations g = f - w: the model takes them as they are
-    V f[Q];
-    #pragma GCC unroll 19
-    for (int q = 0; q < Q; ++q) f[q] = loadU(s[q] + i);
-
-    V F[3] = {body.g[0] - V{}, body.g[1] - V{}, body.g[2] - V{}};
+    F[0] = body.g[0] - V{};
+    F[1] = body.g[1] - V{};
+    F[2] = body.g[2] - V{};
     if (withForce)
     {
         F[0] += loadU(Fx + i);
         F[1] += loadU(Fy + i);
         F[2] += loadU(Fz + i);
     }
+}
+
+//- The stored deviations g = f - w of simdWidth nodes from i on, as
+//  doubles: the model takes them as they are
+template<class T>
+[[gnu::always_inline]] inline void loadLanes
+(
+    const T* const* s,
+    const int i,
+    simdDouble* f
+)
+{
+    #pragma GCC unroll 19
+    for (int q = 0; q < D3Q19::Q; ++q) f[q] = loadU(s[q] + i);
+}
+
+template<class Model, bool withForce>
+[[gnu::always_inline]] inline LaneMoments laneMoments
+(
+    const simdDouble* f,
+    const std::uint8_t* __restrict fl,
+    const double* __restrict Fx,
+    const double* __restrict Fy,
+    const double* __restrict Fz,
+    const BodyForce<Model>& body,
+    const int i
+)
+{
+    using L = D3Q19;
+    constexpr int Q = L::Q;
+    typedef simdDouble V;
+    V F[3];
+    laneForce<Model, withForce>(Fx, Fy, Fz, body, i, F);
     // Moments from the sums and differences of opposite pairs (q, q+1),
     // as balanced trees: 39 operations, at most 4 deep (a running sum
     // over the 19 is 18 deep, and its latency, not the arithmetic, bounds
@@ -407,6 +439,7 @@ template<class Model, bool withForce, class T, class Store>
         sp[q] = f[q] + f[q + 1];
         dm[q] = f[q] - f[q + 1];
     }
+    LaneMoments m;
     // rho - 1 = the sum of the deviations (the weights sum to 1; the
     // momentum of the weights is zero)
     V dRho =
@@ -415,26 +448,69 @@ template<class Model, bool withForce, class T, class Store>
     const V mx = ((dm[1] + dm[7]) + (dm[9] + dm[11])) + dm[13];
     const V my = ((dm[3] + dm[7]) + (dm[15] + dm[17])) - dm[9];
     const V mz = ((dm[5] + dm[11]) + dm[15]) - (dm[13] + dm[17]);
-    const simdLong fluid = fluidLanes(fl + i);
+    m.fluid = fluidLanes(fl + i);
     const V one = V{} + 1.0;
-    dRho = fluid ? dRho : V{};
-    const V rinv = one/(one + dRho);
-    const V u[3] =
-    {
-        (mx + 0.5*F[0])*rinv,
-        (my + 0.5*F[1])*rinv,
-        (mz + 0.5*F[2])*rinv
-    };
+    m.dRho = m.fluid ? dRho : V{};
+    const V rinv = one/(one + m.dRho);
+    m.u[0] = (mx + 0.5*F[0])*rinv;
+    m.u[1] = (my + 0.5*F[1])*rinv;
+    m.u[2] = (mz + 0.5*F[2])*rinv;
+    return m;
+}
 
-    auto keep = [&](const int q, const V& v) { store(q, fluid ? v : V{}); };
+//- The relaxation of simdWidth nodes from i on, their deviations f and
+//  moments given: each stored deviation handed to store(q, f_q - w_q),
+//  solid lanes as the rest state 0 (only the boundary fills write, and
+//  read, solid nodes)
+template<class Model, bool withForce, class Store>
+[[gnu::always_inline]] inline void relaxLanes
+(
+    const Model& model,
+    const simdDouble* f,
+    const double* __restrict Fx,
+    const double* __restrict Fy,
+    const double* __restrict Fz,
+    const BodyForce<Model>& body,
+    const int i,
+    const LaneMoments& m,
+    Store&& store
+)
+{
+    typedef simdDouble V;
+    V F[3];
+    laneForce<Model, withForce>(Fx, Fy, Fz, body, i, F);
+
+    auto keep = [&](const int q, const V& v) { store(q, m.fluid ? v : V{}); };
     if constexpr (!withForce && UniformForceOf<Model>::value)
     {
-        model.collide(f, dRho, u, F, body.uniform, keep);
+        model.collide(f, m.dRho, m.u, F, body.uniform, keep);
     }
     else
     {
-        model.collide(f, dRho, u, F, keep);
+        model.collide(f, m.dRho, m.u, F, keep);
     }
+}
+
+//- simdWidth nodes from i on: their moments, then their relaxation
+template<class Model, bool withForce, class T, class Store>
+[[gnu::always_inline]] inline void collideLanes
+(
+    const Model& model,
+    const T* const* s,
+    const std::uint8_t* __restrict fl,
+    const double* __restrict Fx,
+    const double* __restrict Fy,
+    const double* __restrict Fz,
+    const BodyForce<Model>& body,
+    const int i,
+    Store&& store
+)
+{
+    simdDouble f[D3Q19::Q];
+    loadLanes(s, i, f);
+    const LaneMoments m =
+        laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i);
+    relaxLanes<Model, withForce>(model, f, Fx, Fy, Fz, body, i, m, store);
 }
 
 //- lanesOf<T>() nodes from i on, d[q] + i aligned to a line (or, masked,
@@ -627,24 +703,75 @@ inline void streamCollideRowAA
 )
 {
 #if defined(__AVX512F__) || defined(__AVX__)
-    for (int i = 0; i < nx; i += simdWidth)
+    auto mask = [&](const int i)
     {
-        const unsigned mask =
+        return
             fluidBits(fl + i)
           & (i + simdWidth <= nx ? (1u << simdWidth) - 1 : (1u << (nx - i)) - 1);
-        if (std::is_same<T, double>::value || i % (2*simdWidth) == 0)
-        {
-            prefetchAhead(s, i);
-        }
-        if (!mask) continue;
-        collideLanes<Model, withForce>
+    };
+    // (always inlined: as a call, the kernel's vectors go through the
+    // stack)
+    auto relax = [&](const int i, const unsigned m, const LaneMoments& mom)
+        __attribute__((always_inline))
+    {
+        // (from the first-level cache: the moments have just read them)
+        simdDouble f[D3Q19::Q];
+        loadLanes(s, i, f);
+        relaxLanes<Model, withForce>
         (
-            model, s, fl, Fx, Fy, Fz, body, i,
+            model, f, Fx, Fy, Fz, body, i, mom,
             [&](const int q, const simdDouble& sv)
             {
-                storeLanes(d[q] + i, sv, mask);
+                storeLanes(d[q] + i, sv, m);
             }
         );
+    };
+    auto moments = [&](const int i) __attribute__((always_inline))
+    {
+        simdDouble f[D3Q19::Q];
+        loadLanes(s, i, f);
+        return laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i);
+    };
+    if constexpr (std::is_same<T, float>::value)
+    {
+        // Single storage, software-pipelined: the moments of the next
+        // vector (its loads, conversions and division) come before the
+        // relaxation of this one, which reads its populations again.
+        // Measured, 128^3 AA TRT, alternating builds, 4 rounds: 165-170
+        // -> 192-205 MLUPS on 1 thread, 325-337 -> 378-394 on 2; in
+        // double it lost (157-167 -> 150-154 on 1 thread), so double
+        // takes one vector at a time.
+        if (nx <= 0) return;
+        LaneMoments mom = moments(0);
+        int i = 0;
+        for (; i + simdWidth < nx; i += simdWidth)
+        {
+            const unsigned m = mask(i);
+            if (i % (2*simdWidth) == 0) prefetchAhead(s, i);
+            const LaneMoments next = moments(i + simdWidth);
+            if (m) relax(i, m, mom);
+            mom = next;
+        }
+        const unsigned m = mask(i);
+        if (i % (2*simdWidth) == 0) prefetchAhead(s, i);
+        if (m) relax(i, m, mom);
+    }
+    else
+    {
+        for (int i = 0; i < nx; i += simdWidth)
+        {
+            const unsigned m = mask(i);
+            prefetchAhead(s, i);
+            if (!m) continue;
+            collideLanes<Model, withForce>
+            (
+                model, s, fl, Fx, Fy, Fz, body, i,
+                [&](const int q, const simdDouble& sv)
+                {
+                    storeLanes(d[q] + i, sv, m);
+                }
+            );
+        }
     }
 #else
     streamCollideRow<Model, withForce, T>(model, s, d, fl, Fx, Fy, Fz, body, nx);
