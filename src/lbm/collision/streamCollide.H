@@ -14,7 +14,9 @@ Description
     with one (AA pattern, Block.H) an even step reads and writes a node's
     own slots and an odd step its neighbours', by cached masked stores.
     OpenMP over z-y rows, each row vectorised along x, every direction's
-    line fetched 512 bytes ahead in software (prefetchAhead). Rows without cells
+    line fetched 512 bytes ahead in software (prefetchAhead); with AA in
+    single storage each vector's moments are formed one vector ahead of
+    its relaxation (software pipelining). Rows without cells
     take the body force's terms formed once (BodyForce); with AA the
     kernel also sums the populations of the pressure fills' source nodes
     (Block::addMomentTap).
