@@ -48,6 +48,7 @@ class TRT
         double bRho;        // 4.5 omega+
         double mRho;        // 3 omega-
         double hP, hM;      // -omega+-/2
+        double keep, cross; // 1 + hP + hM, hP - hM
         double eP[2], eM[2];// 9 w c+, 3 w c- (axes, diagonals)
     } r_;
 
@@ -101,6 +102,8 @@ class TRT
         r_.mRho = 3.0*omegaM_;
         r_.hP = -0.5*omegaP_;
         r_.hM = -0.5*omegaM_;
+        r_.keep = 1.0 + r_.hP + r_.hM;
+        r_.cross = r_.hP - r_.hM;
         for (int k = 0; k < 2; ++k)
         {
             const double w = D3Q19::w[k == 0 ? 1 : 7];
@@ -253,6 +256,7 @@ private:
         const T a1 = L::w[1]*base, a2 = L::w[7]*base;
         const T b1 = L::w[1]*bRho, b2 = L::w[7]*bRho;
         const T m1 = L::w[1]*mRho, m2 = L::w[7]*mRho;
+        const T keep = r.keep + T{}, cross = r.cross + T{};
 
         forEachDirection
         (
@@ -280,13 +284,10 @@ private:
                     fM = r.eM[k]*eF;
                 }
 
-                const T sum = g[q] + g[q + 1];
-                const T dif = g[q] - g[q + 1];
-                const T dP = r.hP*sum + (a + eu*mulAdd(b, eu, fP));
-                const T dM = r.hM*dif + mulAdd(m, eu, fM);
-
-                out(q, g[q] + (dP + dM));
-                out(q + 1, g[q + 1] + (dP - dM));
+                const T Y = mulAdd(eu, mulAdd(b, eu, fP), a);
+                const T Z = mulAdd(m, eu, fM);
+                out(q, mulAdd(keep, g[q], mulAdd(cross, g[q + 1], Y + Z)));
+                out(q + 1, mulAdd(keep, g[q + 1], mulAdd(cross, g[q], Y - Z)));
             }
         );
     }
