@@ -48,7 +48,7 @@ class TRT
         double bRho;        // 4.5 omega+
         double mRho;        // 3 omega-
         double hP, hM;      // -omega+-/2
-        double keep, cross; // 1 + hP + hM, hP - hM
+        double keep, cross; // k = 1 + hP + hM, x = hP - hM
         double eP[2], eM[2];// 9 w c+, 3 w c- (axes, diagonals)
     } r_;
 
@@ -195,6 +195,12 @@ public:
     //      dM = -omega- d/2 + m_w eu + 3 c- w eF
     //      g*_q = g_q + dP + dM,   g*_q' = g_q' + dP - dM:
     //  the relaxation of the Description in about half its operations.
+    //  With Y = a_w + eu (b_w eu + 9 c+ w eF), Z = m_w eu + 3 c- w eF,
+    //  k = 1 - (omega+ + omega-)/2 and x = (omega- - omega+)/2 that is
+    //      g*_q = k g_q + (x g_q' + (Y + Z)),
+    //      g*_q' = k g_q' + (x g_q + (Y - Z)),
+    //  two fused multiply-adds per population (9 operations a pair, not
+    //  11-12; measured, AA single 128^3: 199-204 -> 213-214 MLUPS).
     //  Always inlined: as a call, the 19 vectors of the kernel go through
     //  the stack (measured: 97 -> 148 MLUPS per core in cache with both)
     template<class T, class Out>
