@@ -555,14 +555,26 @@ inline void streamCollideVector
 #if defined(__AVX512F__)
         const unsigned m0 = masked ? (mask & 0xFFu) : 0xFFu;
         const unsigned m1 = masked ? ((mask >> 8) & 0xFFu) : 0xFFu;
-        collideLanes<Model, withForce>
+        // both vectors' moments first, then their relaxations (as the AA
+        // rows in single storage: the second division overlaps the first
+        // relaxation)
+        simdDouble f[D3Q19::Q];
+        loadLanes(s, i, f);
+        const LaneMoments mom0 =
+            laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i);
+        loadLanes(s, i + simdWidth, f);
+        const LaneMoments mom1 =
+            laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i + simdWidth);
+        loadLanes(s, i, f);
+        relaxLanes<Model, withForce>
         (
-            model, s, fl, Fx, Fy, Fz, body, i,
+            model, f, Fx, Fy, Fz, body, i, mom0,
             [&](const int q, const simdDouble& sv) { storeLanes(d[q] + i, sv, m0); }
         );
-        collideLanes<Model, withForce>
+        loadLanes(s, i + simdWidth, f);
+        relaxLanes<Model, withForce>
         (
-            model, s, fl, Fx, Fy, Fz, body, i + simdWidth,
+            model, f, Fx, Fy, Fz, body, i + simdWidth, mom1,
             [&](const int q, const simdDouble& sv) { storeLanes(d[q] + i + simdWidth, sv, m1); }
         );
 #else
