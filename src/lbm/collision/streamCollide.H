@@ -753,8 +753,8 @@ inline void streamCollideRowAA
         // relaxation of this one, which reads its populations again.
         // Measured, 128^3 AA TRT, alternating builds, 4 rounds: 165-170
         // -> 192-205 MLUPS on 1 thread, 325-337 -> 378-394 on 2; in
-        // double it lost (157-167 -> 150-154 on 1 thread), so double
-        // takes one vector at a time.
+        // double it lost on 2 threads (271-284 -> 224-254) and gained
+        // nothing on 1, so double takes one vector at a time.
         if (nx <= 0) return;
         LaneMoments mom = moments(0);
         int i = 0;
