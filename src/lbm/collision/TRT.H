@@ -47,8 +47,7 @@ class TRT
         double base3cP;     // 3 c+
         double bRho;        // 4.5 omega+
         double mRho;        // 3 omega-
-        double hP, hM;      // -omega+-/2
-        double keep, cross; // k = 1 + hP + hM, x = hP - hM
+        double keep, cross; // k = 1 - (omega+ + omega-)/2, x = (omega- - omega+)/2
         double eP[2], eM[2];// 9 w c+, 3 w c- (axes, diagonals)
     } r_;
 
@@ -100,10 +99,9 @@ class TRT
         r_.base3cP = 3.0*cP;
         r_.bRho = 4.5*omegaP_;
         r_.mRho = 3.0*omegaM_;
-        r_.hP = -0.5*omegaP_;
-        r_.hM = -0.5*omegaM_;
-        r_.keep = 1.0 + r_.hP + r_.hM;
-        r_.cross = r_.hP - r_.hM;
+        const double hP = -0.5*omegaP_, hM = -0.5*omegaM_;
+        r_.keep = 1.0 + hP + hM;
+        r_.cross = hP - hM;
         for (int k = 0; k < 2; ++k)
         {
             const double w = D3Q19::w[k == 0 ? 1 : 7];

@@ -723,31 +723,31 @@ inline void streamCollideRowAA
             fluidBits(fl + i)
           & (i + simdWidth <= nx ? (1u << simdWidth) - 1 : (1u << (nx - i)) - 1);
     };
-    // (always inlined: as a call, the kernel's vectors go through the
-    // stack)
-    auto relax = [&](const int i, const unsigned m, const LaneMoments& mom)
-        __attribute__((always_inline))
-    {
-        // (from the first-level cache: the moments have just read them)
-        simdDouble f[D3Q19::Q];
-        loadLanes(s, i, f);
-        relaxLanes<Model, withForce>
-        (
-            model, f, Fx, Fy, Fz, body, i, mom,
-            [&](const int q, const simdDouble& sv)
-            {
-                storeLanes(d[q] + i, sv, m);
-            }
-        );
-    };
-    auto moments = [&](const int i) __attribute__((always_inline))
-    {
-        simdDouble f[D3Q19::Q];
-        loadLanes(s, i, f);
-        return laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i);
-    };
     if constexpr (std::is_same<T, float>::value)
     {
+        // (always inlined: as calls, the kernel's vectors go through the
+        // stack)
+        auto relax = [&](const int i, const unsigned m, const LaneMoments& mom)
+            __attribute__((always_inline))
+        {
+            // (from the first-level cache: the moments have just read them)
+            simdDouble f[D3Q19::Q];
+            loadLanes(s, i, f);
+            relaxLanes<Model, withForce>
+            (
+                model, f, Fx, Fy, Fz, body, i, mom,
+                [&](const int q, const simdDouble& sv)
+                {
+                    storeLanes(d[q] + i, sv, m);
+                }
+            );
+        };
+        auto moments = [&](const int i) __attribute__((always_inline))
+        {
+            simdDouble f[D3Q19::Q];
+            loadLanes(s, i, f);
+            return laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i);
+        };
         // Single storage, software-pipelined: the moments of the next
         // vector (its loads, conversions and division) come before the
         // relaxation of this one, which reads its populations again.
