@@ -405,7 +405,34 @@ template<class T>
     for (int q = 0; q < D3Q19::Q; ++q) f[q] = loadU(s[q] + i);
 }
 
-template<class Model, bool withForce>
+#if defined(__AVX512F__)
+inline simdDouble fusedMulAdd
+(
+    const simdDouble& a,
+    const simdDouble& b,
+    const simdDouble& c
+)
+{
+    const __m512d r = _mm512_fmadd_pd
+    (
+        reinterpret_cast<const __m512d&>(a),
+        reinterpret_cast<const __m512d&>(b),
+        reinterpret_cast<const __m512d&>(c)
+    );
+    return reinterpret_cast<const simdDouble&>(r);
+}
+#endif
+
+//- The moments of simdWidth nodes from i on, their deviations f given.
+//  pairsOnFma: the sums and differences of the opposite pairs as fused
+//  multiply-adds by 1 and -1, on AVX-512 (elsewhere as additions). Zen 5
+//  converts float to double and back on the adder pipes, so in single
+//  storage those are the busier and the multiply-add pipes have room
+//  (measured, AA single 128^3, alternating builds: 2 threads 374 -> 416
+//  MLUPS, medians of 4; 1 thread 195 -> 199; a block in the second-level
+//  cache about 4%); in double, without conversions, the multiply-add pipes
+//  are the busier and it lost (in cache 204 -> 162)
+template<class Model, bool withForce, bool pairsOnFma = false>
 [[gnu::always_inline]] inline LaneMoments laneMoments
 (
     const simdDouble* f,
@@ -435,11 +462,29 @@ template<class Model, bool withForce>
         "D3Q19 ordering assumed by the moment trees"
     );
     V sp[Q], dm[Q];
-    #pragma GCC unroll 9
-    for (int q = 1; q < Q; q += 2)
+#if defined(__AVX512F__)
+    if constexpr (pairsOnFma)
     {
-        sp[q] = f[q] + f[q + 1];
-        dm[q] = f[q] - f[q + 1];
+        // a 1 + b and a (-1) + b, rounded once as a + b: the same bits.
+        // The asm hides the ones from GCC, which would fold them back.
+        V one = V{} + 1.0, minusOne = V{} - 1.0;
+        __asm__("" : "+v"(one), "+v"(minusOne));
+        #pragma GCC unroll 9
+        for (int q = 1; q < Q; q += 2)
+        {
+            sp[q] = fusedMulAdd(f[q], one, f[q + 1]);
+            dm[q] = fusedMulAdd(f[q + 1], minusOne, f[q]);
+        }
+    }
+    else
+#endif
+    {
+        #pragma GCC unroll 9
+        for (int q = 1; q < Q; q += 2)
+        {
+            sp[q] = f[q] + f[q + 1];
+            dm[q] = f[q] - f[q + 1];
+        }
     }
     LaneMoments m;
     // rho - 1 = the sum of the deviations (the weights sum to 1; the
@@ -727,12 +772,18 @@ inline void streamCollideRowAA
     {
         // (always inlined: as calls, the kernel's vectors go through the
         // stack)
-        auto relax = [&](const int i, const unsigned m, const LaneMoments& mom)
+        // The deviations the moments converted, kept for the relaxation
+        // of the step after (two sets, used in turn), instead of loaded
+        // and converted again: 19 conversions fewer per vector, for 19
+        // stores and loads of the first-level cache (measured with
+        // pairsOnFma below, AA single 128^3, alternating builds, 2
+        // threads: 374 -> 416 MLUPS, medians of 4; in cache about 5% of
+        // it)
+        alignas(64) simdDouble held[2][D3Q19::Q];
+        auto relax =
+            [&](const int i, const unsigned m, const LaneMoments& mom, const simdDouble* f)
             __attribute__((always_inline))
         {
-            // (from the first-level cache: the moments have just read them)
-            simdDouble f[D3Q19::Q];
-            loadLanes(s, i, f);
             relaxLanes<Model, withForce>
             (
                 model, f, Fx, Fy, Fz, body, i, mom,
@@ -742,33 +793,33 @@ inline void streamCollideRowAA
                 }
             );
         };
-        auto moments = [&](const int i) __attribute__((always_inline))
+        auto moments = [&](const int i, simdDouble* f) __attribute__((always_inline))
         {
-            simdDouble f[D3Q19::Q];
             loadLanes(s, i, f);
-            return laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i);
+            return laneMoments<Model, withForce, true>(f, fl, Fx, Fy, Fz, body, i);
         };
         // Single storage, software-pipelined: the moments of the next
         // vector (its loads, conversions and division) come before the
-        // relaxation of this one, which reads its populations again.
+        // relaxation of this one.
         // Measured, 128^3 AA TRT, alternating builds, 4 rounds: 165-170
         // -> 192-205 MLUPS on 1 thread, 325-337 -> 378-394 on 2; in
         // double it lost on 2 threads (271-284 -> 224-254) and gained
         // nothing on 1, so double takes one vector at a time.
         if (nx <= 0) return;
-        LaneMoments mom = moments(0);
-        int i = 0;
+        LaneMoments mom = moments(0, held[0]);
+        int i = 0, h = 0;
         for (; i + simdWidth < nx; i += simdWidth)
         {
             const unsigned m = mask(i);
             if (i % (2*simdWidth) == 0) prefetchAhead(s, i);
-            const LaneMoments next = moments(i + simdWidth);
-            if (m) relax(i, m, mom);
+            const LaneMoments next = moments(i + simdWidth, held[h ^ 1]);
+            if (m) relax(i, m, mom, held[h]);
             mom = next;
+            h ^= 1;
         }
         const unsigned m = mask(i);
         if (i % (2*simdWidth) == 0) prefetchAhead(s, i);
-        if (m) relax(i, m, mom);
+        if (m) relax(i, m, mom, held[h]);
     }
     else
     {
