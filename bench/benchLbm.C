@@ -16,7 +16,8 @@
 // with two copies (A-B) and with one (AA pattern, TRT),
 // and the fraction of the roofline bandwidth/bytesPerUpdate (304 bytes in
 // double, 152 in single), the bandwidth measured again right before and
-// right after each kernel. Lines are "key value" pairs for bench/run.
+// right after each kernel; then single against double storage (AA,
+// TRT), the two timed in turn. Lines are "key value" pairs for bench/run.
 #include "Lattice.H"
 #include "LbmSolver.H"
 
@@ -133,40 +134,111 @@ double triad(int reps, bool streaming)
 
 struct Result { double kernel, solver; };
 
+// A periodic cube of n^3 fluid nodes in slow flow, set up and stepped
+// twice, with the steps of a repetition (about 0.4 s each)
+struct Cube
+{
+    Lattice lat;
+    LbmSolver s;
+    int steps = 2;
+    double nodes;
+    const std::array<double, 3> g{1e-6, 0, 0};
+
+    Cube(int n, const std::string& model, Storage storage, Scheme scheme)
+    :
+        lat({n, n, n}, {true, true, true}, storage, scheme),
+        s(lat, CollisionModel::New(model, {{"tau", 0.8}})),
+        nodes(double(n)*n*n)
+    {
+        lat.setAllFluid();
+        lat.finaliseGeometry();
+        lat.initialise(1.0, {0.01, 0.0, 0.0});
+        s.buildLinks();
+        auto t0 = Clock::now();
+        s.step();
+        const double one = seconds(t0, Clock::now());
+        steps = std::max(2, int(0.4/std::max(one, 1e-6)))/2*2;
+    }
+
+    //- MLUPS of one repetition of the kernel alone
+    double kernel()
+    {
+        Block& B = lat.blocks()[0];
+        const auto t0 = Clock::now();
+        for (int t = 0; t < steps; ++t) s.collision().streamCollide(B, g);
+        return nodes*steps/seconds(t0, Clock::now())/1e6;
+    }
+
+    //- MLUPS of one repetition of the whole solver step
+    double solver()
+    {
+        const auto t0 = Clock::now();
+        for (int t = 0; t < steps; ++t) s.step();
+        return nodes*steps/seconds(t0, Clock::now())/1e6;
+    }
+
+    //- keep the result alive: a finite state after all the steps
+    void check()
+    {
+        if (!s.checkHealth().ok) std::printf("# warning: state not healthy\n");
+    }
+};
+
 Result lbm
 (
     int n, const std::string& model, int reps, Storage storage, Scheme scheme
 )
 {
-    Lattice lat({n, n, n}, {true, true, true}, storage, scheme);
-    LbmSolver s(lat, CollisionModel::New(model, {{"tau", 0.8}}));
-    lat.setAllFluid();
-    lat.finaliseGeometry();
-    lat.initialise(1.0, {0.01, 0.0, 0.0});
-    s.buildLinks();
-    const double nodes = double(n)*n*n;
-    Block& B = lat.blocks()[0];
-    const std::array<double, 3> g{1e-6, 0, 0};
-
-    // steps per repetition: about 0.4 s each
-    auto t0 = Clock::now();
-    s.step();
-    const double one = seconds(t0, Clock::now());
-    const int steps = std::max(2, int(0.4/std::max(one, 1e-6)));
-
+    Cube c(n, model, storage, scheme);
     std::vector<double> k, w;
     for (int r = 0; r < reps; ++r)
     {
-        t0 = Clock::now();
-        for (int t = 0; t < steps; ++t) s.collision().streamCollide(B, g);
-        k.push_back(nodes*steps/seconds(t0, Clock::now())/1e6);
-        t0 = Clock::now();
-        for (int t = 0; t < steps; ++t) s.step();
-        w.push_back(nodes*steps/seconds(t0, Clock::now())/1e6);
+        k.push_back(c.kernel());
+        w.push_back(c.solver());
     }
-    // keep the result alive: a finite state after all the steps
-    if (!s.checkHealth().ok) std::printf("# warning: state not healthy\n");
+    c.check();
     return {median(k), median(w)};
+}
+
+
+// Single against double storage (AA, TRT): the two kernels timed in
+// turn, double then single, then single then double, so that both see
+// the same phase of the shared machine (its slow phases last minutes and
+// move either storage's median by a third): the ratio of each pair, their
+// median and range
+void storageRatio(int n, int pairs, int nt)
+{
+    Cube d(n, "TRT", Storage::Double, Scheme::AA);
+    Cube f(n, "TRT", Storage::Single, Scheme::AA);
+    std::vector<double> md, mf, ratio;
+    for (int r = 0; r < pairs; ++r)
+    {
+        double a, b;
+        if (r % 2 == 0)
+        {
+            a = d.kernel();
+            b = f.kernel();
+        }
+        else
+        {
+            b = f.kernel();
+            a = d.kernel();
+        }
+        md.push_back(a);
+        mf.push_back(b);
+        ratio.push_back(b/a);
+    }
+    d.check();
+    f.check();
+    std::printf
+    (
+        "ratio threads %d n %d doubleMLUPS %.1f singleMLUPS %.1f"
+        " singleOverDouble %.3f min %.3f max %.3f pairs %d\n",
+        nt, n, median(md), median(mf), median(ratio),
+        *std::min_element(ratio.begin(), ratio.end()),
+        *std::max_element(ratio.begin(), ratio.end()), pairs
+    );
+    std::fflush(stdout);
 }
 
 
@@ -281,6 +353,7 @@ int main(int argc, char* argv[])
             );
             std::fflush(stdout);
         }
+        for (const int n : sizes) storageRatio(n, 2*reps, nt);
     }
     return 0;
 }

@@ -83,6 +83,17 @@ for r in lbm:
              f"{float(r['kernelFraction']):.0%} | {float(r['solverFraction']):.0%} | "
              f"{float(r.get('kernelFractionInPlace', 'nan')):.0%} | "
              f"{plainFraction(r['kernelMLUPS'], r['threads'], r.get('precision') == 'single')} |")
+ratio = [r for r in lbm if r["kind"] == "ratio"]
+if ratio:
+    t += ["", "### Single against double storage (AA, TRT, kernel alone)", "",
+          "The two kernels timed in turn, double then single, then single then double,",
+          "so that each pair sees the same phase of the shared machine; the ratio is",
+          "the median of the pairs' ratios, its range in brackets.", "",
+          "| threads | n³ | double MLUPS | single MLUPS | single / double (range) | pairs |",
+          "|---|---|---|---|---|---|"]
+    for r in ratio:
+        t.append(f"| {r['threads']} | {r['n']} | {r['doubleMLUPS']} | {r['singleMLUPS']} | "
+                 f"{float(r['singleOverDouble']):.2f} ({float(r['min']):.2f}–{float(r['max']):.2f}) | {r['pairs']} |")
 mem = rows("membrane.txt")
 t += ["", "### Membranes (`rbcBenchMembrane`, ns per point and step)", "",
       "| threads | cells | points | forces | interpolation | spreading | coupled update | update + spreading (goal: 100 on 1 thread) | fluid step of the same lattice, per point | clock (GHz, dependent adds, after the timings) |",
