@@ -22,7 +22,7 @@ Description
 #include <cmath>
 #include <stdexcept>
 #include <type_traits>
-#include "simdIntrinsics.H"
+#include "mulAdd.H"
 
 namespace rbc
 {
@@ -50,46 +50,6 @@ class TRT
         double keep, cross; // k = 1 - (omega+ + omega-)/2, x = (omega- - omega+)/2
         double eP[2], eM[2];// 9 w c+, 3 w c- (axes, diagonals)
     } r_;
-
-    //- a b + c in one rounding where the machine has FMA (a b + c as
-    //  written may contract either product of b eu + r.eP eF: the force
-    //  free and the forced kernel must round alike, ForceFreeRows test)
-    template<class T>
-    [[gnu::always_inline]] static inline T mulAdd(const T& a, const T& b, const T& c)
-    {
-#if defined(__FMA__)
-        if constexpr (std::is_same<T, double>::value)
-        {
-            return std::fma(a, b, c);
-        }
-#if defined(__AVX512F__)
-        else if constexpr (sizeof(T) == 64)
-        {
-            const __m512d r = _mm512_fmadd_pd
-            (
-                reinterpret_cast<const __m512d&>(a),
-                reinterpret_cast<const __m512d&>(b),
-                reinterpret_cast<const __m512d&>(c)
-            );
-            return reinterpret_cast<const T&>(r);
-        }
-#endif
-        else if constexpr (sizeof(T) == 32)
-        {
-            const __m256d r = _mm256_fmadd_pd
-            (
-                reinterpret_cast<const __m256d&>(a),
-                reinterpret_cast<const __m256d&>(b),
-                reinterpret_cast<const __m256d&>(c)
-            );
-            return reinterpret_cast<const T&>(r);
-        }
-        else
-#endif
-        {
-            return a*b + c;
-        }
-    }
 
     void setRates()
     {

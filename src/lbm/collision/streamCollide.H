@@ -33,6 +33,7 @@ Description
 #include <algorithm>
 #include <type_traits>
 #include "simdIntrinsics.H"
+#include "mulAdd.H"
 
 namespace rbc
 {
@@ -405,24 +406,6 @@ template<class T>
     for (int q = 0; q < D3Q19::Q; ++q) f[q] = loadU(s[q] + i);
 }
 
-#if defined(__AVX512F__)
-inline simdDouble fusedMulAdd
-(
-    const simdDouble& a,
-    const simdDouble& b,
-    const simdDouble& c
-)
-{
-    const __m512d r = _mm512_fmadd_pd
-    (
-        reinterpret_cast<const __m512d&>(a),
-        reinterpret_cast<const __m512d&>(b),
-        reinterpret_cast<const __m512d&>(c)
-    );
-    return reinterpret_cast<const simdDouble&>(r);
-}
-#endif
-
 //- The moments of simdWidth nodes from i on, their deviations f given.
 //  pairsOnFma: the sums and differences of the opposite pairs as fused
 //  multiply-adds by 1 and -1, on AVX-512 (elsewhere as additions). Zen 5
@@ -472,8 +455,8 @@ template<class Model, bool withForce, bool pairsOnFma = false>
         #pragma GCC unroll 9
         for (int q = 1; q < Q; q += 2)
         {
-            sp[q] = fusedMulAdd(f[q], one, f[q + 1]);
-            dm[q] = fusedMulAdd(f[q + 1], minusOne, f[q]);
+            sp[q] = mulAdd(f[q], one, f[q + 1]);
+            dm[q] = mulAdd(f[q + 1], minusOne, f[q]);
         }
     }
     else
