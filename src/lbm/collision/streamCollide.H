@@ -507,6 +507,10 @@ template<class Model, bool withForce, class Store>
 )
 {
     typedef simdDouble V;
+    // The force formed again rather than carried in LaneMoments: three
+    // more vectors to copy with each pipelined vector's moments cost more
+    // (AA single 128^3, alternating builds, 6 rounds: 220 -> 203 MLUPS on
+    // 1 thread, 384 -> 380 on 2)
     V F[3];
     laneForce<Model, withForce>(Fx, Fy, Fz, body, i, F);
 
@@ -753,8 +757,6 @@ inline void streamCollideRowAA
     };
     if constexpr (std::is_same<T, float>::value)
     {
-        // (always inlined: as calls, the kernel's vectors go through the
-        // stack)
         // The deviations the moments converted, kept for the relaxation
         // of the step after (two sets, used in turn), instead of loaded
         // and converted again: 19 conversions fewer per vector, for 19
@@ -763,6 +765,8 @@ inline void streamCollideRowAA
         // threads: 374 -> 416 MLUPS, medians of 4; in cache about 5% of
         // it)
         alignas(64) simdDouble held[2][D3Q19::Q];
+        // (the two steps always inlined: as calls, the kernel's vectors
+        // go through the stack)
         auto relax =
             [&](const int i, const unsigned m, const LaneMoments& mom, const simdDouble* f)
             __attribute__((always_inline))
