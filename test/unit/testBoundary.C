@@ -358,11 +358,12 @@ namespace
 std::vector<double> channelState
 (
     Storage st, Scheme sc, const char* outlet, int steps, int rows = 0,
-    int nz = 2
+    int nz = 2, Arithmetic ar = Arithmetic::Double
 )
 {
     const int nx = 20, ny = 7;
     Lattice lat({nx, ny, nz}, {false, false, true}, st, sc);
+    lat.setArithmetic(ar);
     LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", 0.7}}));
     const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
     const int in = s.addBoundary(BoundaryCondition::New("velocityBounceBack", "inlet"));
@@ -572,6 +573,15 @@ TEST(Boundary, ForceFreeRowsAsForcedWithZeroForce)
         }
         EXPECT_LE(d, sameBits);
     }
+    // (and in single arithmetic, whose uniform force terms are formed in
+    // float as the forced rows form them)
+    {
+        const auto all = channelState(Storage::Single, Scheme::AA, "pressureNonEquilibrium", 301, 1, 2, Arithmetic::Single);
+        const auto marked = channelState(Storage::Single, Scheme::AA, "pressureNonEquilibrium", 301, 2, 2, Arithmetic::Single);
+        double d = 0;
+        for (std::size_t m = 0; m < all.size(); ++m) d = std::max(d, std::abs(all[m] - marked[m]));
+        EXPECT_LE(d, sameBits);
+    }
     {
         const auto full = channelState(Storage::Double, Scheme::AA, "pressureNonEquilibrium", 301, 0);
         const auto part = channelState(Storage::Double, Scheme::AA, "pressureNonEquilibrium", 301, 3);
@@ -665,4 +675,48 @@ TEST(Boundary, SingleStorageFollowsDouble)
     EXPECT_LT(du, 1e-5*U);
     EXPECT_NEAR(f.back()/d.back(), 1.0, 1e-6);
     EXPECT_GT(std::abs(d[1]), 1e-4);    // the flow is going
+}
+
+
+TEST(Boundary, SingleArithmeticFollowsDouble)
+{
+    // The channel of SingleStorageFollowsDouble with the collision in
+    // float too (Arithmetic::Single): float arithmetic on the deviations
+    // f - w rounds at the same relative 6e-8 as their storage, a few
+    // times a step instead of once (measured 1.2e-6 of the inlet velocity,
+    // 7 times single storage's 1.8e-7, both printed). Asserted: the
+    // bounds of single storage, velocities to 1e-5 of the inlet velocity
+    // and mass to 1e-6. Bad combinations are refused.
+    const auto d = channelState(Storage::Double, Scheme::AA, "pressureNonEquilibrium", 3000);
+    const auto f = channelState(Storage::Single, Scheme::AA, "pressureNonEquilibrium", 3000);
+    const auto a = channelState(Storage::Single, Scheme::AA, "pressureNonEquilibrium", 3000, 0, 2, Arithmetic::Single);
+    ASSERT_EQ(d.size(), a.size());
+    const double U = 2e-3;
+    double du = 0, dus = 0, dfa = 0;
+    for (std::size_t m = 0; m + 1 < d.size(); ++m)
+    {
+        if (m % 8 >= 1 && m % 8 <= 3)
+        {
+            du = std::max(du, std::abs(a[m] - d[m]));
+            dus = std::max(dus, std::abs(f[m] - d[m]));
+            dfa = std::max(dfa, std::abs(a[m] - f[m]));
+        }
+    }
+    std::printf
+    (
+        "single arithmetic vs double: max |du| %.3e of the inlet velocity"
+        " (single storage, double arithmetic: %.3e; the two singles: %.3e)\n",
+        du/U, dus/U, dfa/U
+    );
+    EXPECT_LT(du, 1e-5*U);
+    EXPECT_GT(dfa, 0.0);    // the float kernel ran
+    EXPECT_NEAR(a.back()/d.back(), 1.0, 1e-6);
+    EXPECT_GT(std::abs(a[1]), 1e-4);
+
+    Lattice dbl({4, 4, 4}, {true, true, true}, Storage::Double, Scheme::AA);
+    EXPECT_THROW(dbl.setArithmetic(Arithmetic::Single), std::invalid_argument);
+    Lattice ab({4, 4, 4}, {true, true, true}, Storage::Single, Scheme::AB);
+    EXPECT_THROW(ab.setArithmetic(Arithmetic::Single), std::invalid_argument);
+    EXPECT_THROW(arithmeticFromName("half"), std::invalid_argument);
+    EXPECT_EQ(arithmeticFromName("single"), Arithmetic::Single);
 }

@@ -26,10 +26,17 @@ Result poiseuille
     double tau,
     double magic,
     int H,
-    Storage storage = Storage::Double
+    Storage storage = Storage::Double,
+    Arithmetic arithmetic = Arithmetic::Double
 )
 {
-    Lattice lat({1, H, 1}, {true, false, true}, storage);
+    // (single arithmetic: with the AA scheme, Block::setArithmetic)
+    Lattice lat
+    (
+        {1, H, 1}, {true, false, true}, storage,
+        arithmetic == Arithmetic::Single ? Scheme::AA : Scheme::AB
+    );
+    lat.setArithmetic(arithmetic);
     Options o{{"tau", tau}};
     if (model == "TRT") o["magic"] = magic;
     LbmSolver s(lat, CollisionModel::New(model, o));
@@ -141,5 +148,24 @@ TEST(Poiseuille, SingleStorageCost)
                     H, d.l2, f.l2);
         EXPECT_LT(d.l2, 1e-8);
         EXPECT_LT(f.l2, 1e-5*(H/16.0)*(H/16.0));
+    }
+}
+
+TEST(Poiseuille, SingleArithmeticCost)
+{
+    // The collision in float as well (Arithmetic::Single, AA). Each of
+    // its operations rounds at the storage's relative 6e-8, on terms of
+    // the size of f - w, so the steady state carries about five such
+    // roundings a step instead of one: measured 2.1e-5 at H 16 and 6.5e-5
+    // at H 32 (5 and 4 times single storage's). Asserted: L2 below
+    // 5e-5 (H/16)^2, 2.4 and 3.1 times the measured values.
+    for (int H : {16, 32})
+    {
+        const Result f = poiseuille("TRT", 0.8, 3.0/16.0, H, Storage::Single);
+        const Result a =
+            poiseuille("TRT", 0.8, 3.0/16.0, H, Storage::Single, Arithmetic::Single);
+        std::printf("TRT 3/16 tau 0.80 H %d: L2 single storage %.3e, single arithmetic %.3e\n",
+                    H, f.l2, a.l2);
+        EXPECT_LT(a.l2, 5e-5*(H/16.0)*(H/16.0));
     }
 }

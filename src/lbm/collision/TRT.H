@@ -40,19 +40,33 @@ class TRT
     //  as members the kernel's multiplications take them as broadcast
     //  memory operands; formed in the kernel, GCC kept them as scalars
     //  and broadcast them into vectors on every node (the same products,
-    //  so the same roundings)
-    struct Rates
+    //  so the same roundings). In double, and rounded to float for the
+    //  single arithmetic (converted in the kernel, they cost a conversion
+    //  and a broadcast each on every vector)
+    template<class E>
+    struct RatesOf
     {
-        double restKeep;    // 1 - omega+
-        double base3cP;     // 3 c+
-        double bRho;        // 4.5 omega+
-        double mRho;        // 3 omega-
-        double keep, cross; // k = 1 - (omega+ + omega-)/2, x = (omega- - omega+)/2
-        double eP[2], eM[2];// 9 w c+, 3 w c- (axes, diagonals)
-    } r_;
+        E omegaP;           // omega+
+        E restKeep;         // 1 - omega+
+        E base3cP;          // 3 c+
+        E bRho;             // 4.5 omega+
+        E mRho;             // 3 omega-
+        E keep, cross;      // k = 1 - (omega+ + omega-)/2, x = (omega- - omega+)/2
+        E eP[2], eM[2];     // 9 w c+, 3 w c- (axes, diagonals)
+    };
+    RatesOf<double> r_;
+    RatesOf<float> rf_;
+
+    template<class E>
+    const RatesOf<E>& rates() const
+    {
+        if constexpr (std::is_same<E, float>::value) return rf_;
+        else return r_;
+    }
 
     void setRates()
     {
+        r_.omegaP = omegaP_;
         const double cP = 1.0 - 0.5*omegaP_;
         const double cM = 1.0 - 0.5*omegaM_;
         r_.restKeep = 1.0 - omegaP_;
@@ -68,6 +82,13 @@ class TRT
             r_.eP[k] = (9.0*w)*cP;
             r_.eM[k] = (3.0*w)*cM;
         }
+        const RatesOf<double>& d = r_;
+        rf_ =
+        {
+            float(d.omegaP), float(d.restKeep), float(d.base3cP), float(d.bRho),
+            float(d.mRho), float(d.keep), float(d.cross),
+            {float(d.eP[0]), float(d.eP[1])}, {float(d.eM[0]), float(d.eM[1])}
+        };
     }
 
 public:
@@ -105,11 +126,13 @@ public:
     //- A force the same on every node of a sweep (the body force, on
     //  rows without cells): its terms of each pair, r.eP eF and r.eM eF
     //  with eF = e_q.F, formed once instead of on every node (the same
-    //  products, so the same roundings)
+    //  products, so the same roundings), and in float
     struct UniformForce
     {
         double eP[D3Q19::Q];
         double eM[D3Q19::Q];
+        float ePf[D3Q19::Q];
+        float eMf[D3Q19::Q];
     };
 
     UniformForce uniformForce(const std::array<double, 3>& F) const
@@ -125,6 +148,11 @@ public:
                 const double eF = dotE<q>(F.data());
                 U.eP[q] = r_.eP[k]*eF;
                 U.eM[q] = r_.eM[k]*eF;
+                // (in float as the kernel forms them: the same bits)
+                const float Ff[3] = {float(F[0]), float(F[1]), float(F[2])};
+                const float eFf = dotE<q>(Ff);
+                U.ePf[q] = rf_.eP[k]*eFf;
+                U.eMf[q] = rf_.eM[k]*eFf;
             }
         );
         return U;
@@ -139,7 +167,8 @@ public:
     //- g the deviations f - w of the streamed populations, dRho = rho - 1;
     //  each new deviation handed to out(q, value) as soon as it is final
     //  (the kernel stores it at once, which keeps fewer values live); T:
-    //  double or a vector of doubles. For the pair (q, q') of opposite
+    //  double or a vector of doubles, or of floats (Arithmetic::Single:
+    //  the rates rounded to float, the operations the same). For the pair (q, q') of opposite
     //  directions, with s = g_q + g_q', d = g_q - g_q' (sums the moments
     //  use too) and w, eu = e_q.u, eF = e_q.F:
     //      f+ - eq+ = s/2 + w - w rho (1 + 4.5 eu^2 - 1.5 u.u)
@@ -203,23 +232,25 @@ private:
     ) const
     {
         using L = D3Q19;
+        // the scalars in the lanes' precision (double: as they are)
+        typedef typename ElementOf<T>::type E;
         const T uu = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
         const T uF = u[0]*F[0] + u[1]*F[1] + u[2]*F[2];
-        const Rates& r = r_;
+        const RatesOf<E>& r = rates<E>();
 
         // omega+ (rho (1 - 1.5 u.u) - 1) - 3 c+ u.F, the rest direction's
         // relaxation with w0 and the pairs' a_w with theirs (rho - 1 as
         // dRho: the mass is kept to the rounding of the deviations)
-        const T rho = 1.0 + dRho;
-        const T base = omegaP_*(dRho - 1.5*(rho*uu)) - r.base3cP*uF;
-        out(0, r.restKeep*g[0] + L::w[0]*base);
+        const T rho = E(1) + dRho;
+        const T base = r.omegaP*(dRho - E(1.5)*(rho*uu)) - r.base3cP*uF;
+        out(0, r.restKeep*g[0] + E(L::w[0])*base);
 
         const T bRho = r.bRho*rho;
         const T mRho = r.mRho*rho;
         // the two weights of the pairs: axes (1/18) and diagonals (1/36)
-        const T a1 = L::w[1]*base, a2 = L::w[7]*base;
-        const T b1 = L::w[1]*bRho, b2 = L::w[7]*bRho;
-        const T m1 = L::w[1]*mRho, m2 = L::w[7]*mRho;
+        const T a1 = E(L::w[1])*base, a2 = E(L::w[7])*base;
+        const T b1 = E(L::w[1])*bRho, b2 = E(L::w[7])*bRho;
+        const T m1 = E(L::w[1])*mRho, m2 = E(L::w[7])*mRho;
         const T keep = r.keep + T{}, cross = r.cross + T{};
 
         forEachDirection
@@ -238,8 +269,17 @@ private:
                 T fP, fM;
                 if constexpr (uniform)
                 {
-                    fP = U->eP[q] - T{};   // a broadcast (T{} + x adds a zero)
-                    fM = U->eM[q] - T{};
+                    // a broadcast (T{} + x adds a zero)
+                    if constexpr (std::is_same<E, float>::value)
+                    {
+                        fP = U->ePf[q] - T{};
+                        fM = U->eMf[q] - T{};
+                    }
+                    else
+                    {
+                        fP = U->eP[q] - T{};
+                        fM = U->eM[q] - T{};
+                    }
                 }
                 else
                 {

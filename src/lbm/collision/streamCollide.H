@@ -3,7 +3,9 @@
 
 Description
     The fused stream-collide kernel, templated on the collision model and
-    the storage type (double or float; the arithmetic is double). For
+    the storage type (double or float; the arithmetic is double, or with
+    AA in single storage float where the block asks, Arithmetic::Single:
+    vectors of twice the lanes, no conversions). For
     every fluid node x:
         f_i = f*_i(x - e_i)                 (pull; ghosts pre-filled)
         rho = sum f_i, rho u = sum f_i e_i + F/2
@@ -69,21 +71,33 @@ template<class Model>
 struct BodyForce
 {
     double g[3];
+    //- g rounded to float (single arithmetic)
+    float gf[3];
     typename UniformForceOf<Model>::type uniform;
 
     BodyForce(const Model& m, const std::array<double, 3>& a)
     :
         g{a[0], a[1], a[2]},
+        gf{float(a[0]), float(a[1]), float(a[2])},
         uniform(UniformForceOf<Model>::make(m, a))
     {}
+
+    //- g in the precision E
+    template<class E>
+    const E* of() const
+    {
+        if constexpr (std::is_same<E, float>::value) return gf;
+        else return g;
+    }
 };
 
 
 //- One z-y row of the block: unit-stride loads per direction, the lanes
 //  of the i loop vectorised (omp simd), stores masked to fluid nodes (a
 //  solid node keeps its populations: only boundary fills write them).
-//  Solid lanes are computed with rho = 1 so that nothing traps.
-template<class Model, bool withForce, class T>
+//  Solid lanes are computed with rho = 1 so that nothing traps. A: the
+//  arithmetic's type (float: Arithmetic::Single).
+template<class Model, bool withForce, class T, class A = double>
 inline void streamCollideRow
 (
     const Model& model,
@@ -103,19 +117,20 @@ inline void streamCollideRow
     for (int i = 0; i < nx; ++i)
     {
         // the stored deviations g = f - w
-        double f[Q];
+        A f[Q];
         #pragma GCC unroll 19
-        for (int q = 0; q < Q; ++q) f[q] = double(s[q][i]);
+        for (int q = 0; q < Q; ++q) f[q] = A(s[q][i]);
 
-        double F[3] = {body.g[0], body.g[1], body.g[2]};
+        const A* g = body.template of<A>();
+        A F[3] = {g[0], g[1], g[2]};
         if (withForce)
         {
-            F[0] += Fx[i];
-            F[1] += Fy[i];
-            F[2] += Fz[i];
+            F[0] += A(Fx[i]);
+            F[1] += A(Fy[i]);
+            F[2] += A(Fz[i]);
         }
 
-        double dRho = 0, mx = 0, my = 0, mz = 0;
+        A dRho = 0, mx = 0, my = 0, mz = 0;
         #pragma GCC unroll 19
         for (int q = 0; q < Q; ++q)
         {
@@ -125,27 +140,27 @@ inline void streamCollideRow
             mz += L::cz[q]*f[q];
         }
         const bool fluid = (fl[i] == FLUID);
-        dRho = fluid ? dRho : 0.0;
-        const double rinv = 1.0/(1.0 + dRho);
-        const double u[3] =
+        dRho = fluid ? dRho : A(0);
+        const A rinv = A(1)/(A(1) + dRho);
+        const A u[3] =
         {
-            (mx + 0.5*F[0])*rinv,
-            (my + 0.5*F[1])*rinv,
-            (mz + 0.5*F[2])*rinv
+            (mx + A(0.5)*F[0])*rinv,
+            (my + A(0.5)*F[1])*rinv,
+            (mz + A(0.5)*F[2])*rinv
         };
 
-        double out[Q];
-        auto put = [&out](const int q, const double v) { out[q] = v; };
+        A out[Q];
+        auto put = [&out](const int q, const A v) { out[q] = v; };
         // (the uniform force's terms as the vector path takes them: both
         // paths round alike, which keeps A-B, whose row ends come here
         // without AVX-512, equal to AA)
         if constexpr (!withForce && UniformForceOf<Model>::value)
         {
-            model.collide(static_cast<const double*>(f), dRho, u, F, body.uniform, put);
+            model.collide(static_cast<const A*>(f), dRho, u, F, body.uniform, put);
         }
         else
         {
-            model.collide(static_cast<const double*>(f), dRho, u, F, put);
+            model.collide(static_cast<const A*>(f), dRho, u, F, put);
         }
 
         if (fluid)
@@ -359,17 +374,110 @@ inline unsigned fluidBits(const std::uint8_t* fl)
 #endif
 }
 
-//- The moments of simdWidth nodes from i on: rho - 1 and u (solid lanes
-//  as rho = 1), and the fluid lanes
+//- Single arithmetic (Arithmetic::Single): vectors of floats of the same
+//  size, twice the lanes, loaded and stored as they are
+typedef float simdFloats __attribute__((vector_size(sizeof(simdDouble))));
+typedef int simdInt __attribute__((vector_size(sizeof(simdDouble))));
+
+//- What the kernel needs of its vector type V: loads of the stored
+//  populations and of the node force, the fluid lanes (as V's comparison
+//  type and as bits) and the masked store of V's lanes
+template<class V>
+struct LaneOps;
+
+template<>
+struct LaneOps<simdDouble>
+{
+    typedef simdLong Mask;
+    static constexpr int width = simdWidth;
+    template<class T>
+    static simdDouble load(const T* p) { return loadU(p); }
+    static Mask fluid(const std::uint8_t* fl) { return fluidLanes(fl); }
+    static unsigned bits(const std::uint8_t* fl) { return fluidBits(fl); }
+    template<class T>
+    static void store(T* p, const simdDouble& v, const unsigned mask)
+    {
+        storeLanes(p, v, mask);
+    }
+};
+
+template<>
+struct LaneOps<simdFloats>
+{
+    typedef simdInt Mask;
+    static constexpr int width = 2*simdWidth;
+    static simdFloats load(const float* p)
+    {
+        simdFloats v;
+        std::memcpy(&v, p, sizeof v);
+        return v;
+    }
+    //- The node force, rounded to float
+    static simdFloats load(const double* p)
+    {
+#if defined(__AVX512F__)
+        const __m256 lo = _mm512_cvtpd_ps(_mm512_loadu_pd(p));
+        const __m256 hi = _mm512_cvtpd_ps(_mm512_loadu_pd(p + 8));
+        const __m512 v = _mm512_castpd_ps
+        (
+            _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_castps_pd(lo)), _mm256_castps_pd(hi), 1)
+        );
+#else
+        const __m256 v = _mm256_set_m128
+        (
+            _mm256_cvtpd_ps(_mm256_loadu_pd(p + 4)), _mm256_cvtpd_ps(_mm256_loadu_pd(p))
+        );
+#endif
+        return reinterpret_cast<const simdFloats&>(v);
+    }
+    static Mask fluid(const std::uint8_t* fl)
+    {
+#if defined(__AVX512F__)
+        const __m512i w = _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(fl)));
+#else
+        const __m256i w = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(fl)));
+#endif
+        simdInt b;
+        std::memcpy(&b, &w, sizeof b);
+        return b == (simdInt{} + int(FLUID));
+    }
+    static unsigned bits(const std::uint8_t* fl)
+    {
+        const simdInt f = fluid(fl);
+#if defined(__AVX512F__)
+        const __m512i m = reinterpret_cast<const __m512i&>(f);
+        return _mm512_test_epi32_mask(m, m);
+#else
+        return unsigned(_mm256_movemask_ps(reinterpret_cast<const __m256&>(f)));
+#endif
+    }
+    static void store(float* p, const simdFloats& v, const unsigned mask)
+    {
+#if defined(__AVX512F__)
+        _mm512_mask_storeu_ps(p, __mmask16(mask), reinterpret_cast<const __m512&>(v));
+#else
+        simdInt m;
+        for (int l = 0; l < width; ++l) m[l] = (mask >> l) & 1 ? -1 : 0;
+        _mm256_maskstore_ps
+        (
+            p, reinterpret_cast<const __m256i&>(m), reinterpret_cast<const __m256&>(v)
+        );
+#endif
+    }
+};
+
+//- The moments of the lanes of V from node i on: rho - 1 and u (solid
+//  lanes as rho = 1), and the fluid lanes
+template<class V = simdDouble>
 struct LaneMoments
 {
-    simdDouble dRho;
-    simdDouble u[3];
-    simdLong fluid;
+    V dRho;
+    V u[3];
+    typename LaneOps<V>::Mask fluid;
 };
 
 //- The body force, plus the per-node force of the lanes from i on
-template<class Model, bool withForce>
+template<class Model, bool withForce, class V>
 [[gnu::always_inline]] inline void laneForce
 (
     const double* __restrict Fx,
@@ -377,33 +485,33 @@ template<class Model, bool withForce>
     const double* __restrict Fz,
     const BodyForce<Model>& body,
     const int i,
-    simdDouble* F
+    V* F
 )
 {
-    typedef simdDouble V;
-    F[0] = body.g[0] - V{};
-    F[1] = body.g[1] - V{};
-    F[2] = body.g[2] - V{};
+    const auto* g = body.template of<typename ElementOf<V>::type>();
+    F[0] = g[0] - V{};
+    F[1] = g[1] - V{};
+    F[2] = g[2] - V{};
     if (withForce)
     {
-        F[0] += loadU(Fx + i);
-        F[1] += loadU(Fy + i);
-        F[2] += loadU(Fz + i);
+        F[0] += LaneOps<V>::load(Fx + i);
+        F[1] += LaneOps<V>::load(Fy + i);
+        F[2] += LaneOps<V>::load(Fz + i);
     }
 }
 
-//- The stored deviations g = f - w of simdWidth nodes from i on, as
-//  doubles: the model takes them as they are
-template<class T>
+//- The stored deviations g = f - w of the lanes of V from node i on (as
+//  doubles, or as the floats they are): the model takes them as they are
+template<class T, class V>
 [[gnu::always_inline]] inline void loadLanes
 (
     const T* const* s,
     const int i,
-    simdDouble* f
+    V* f
 )
 {
     #pragma GCC unroll 19
-    for (int q = 0; q < D3Q19::Q; ++q) f[q] = loadU(s[q] + i);
+    for (int q = 0; q < D3Q19::Q; ++q) f[q] = LaneOps<V>::load(s[q] + i);
 }
 
 //- The moments of simdWidth nodes from i on, their deviations f given.
@@ -415,10 +523,10 @@ template<class T>
 //  MLUPS, medians of 4; 1 thread 195 -> 199; a block in the second-level
 //  cache about 4%); in double, without conversions, the multiply-add pipes
 //  are the busier and it lost (in cache 204 -> 162)
-template<class Model, bool withForce, bool pairsOnFma = false>
-[[gnu::always_inline]] inline LaneMoments laneMoments
+template<class Model, bool withForce, bool pairsOnFma = false, class V>
+[[gnu::always_inline]] inline LaneMoments<V> laneMoments
 (
-    const simdDouble* f,
+    const V* f,
     const std::uint8_t* __restrict fl,
     const double* __restrict Fx,
     const double* __restrict Fy,
@@ -429,7 +537,6 @@ template<class Model, bool withForce, bool pairsOnFma = false>
 {
     using L = D3Q19;
     constexpr int Q = L::Q;
-    typedef simdDouble V;
     V F[3];
     laneForce<Model, withForce>(Fx, Fy, Fz, body, i, F);
     // Moments from the sums and differences of opposite pairs (q, q+1),
@@ -469,7 +576,7 @@ template<class Model, bool withForce, bool pairsOnFma = false>
             dm[q] = f[q] - f[q + 1];
         }
     }
-    LaneMoments m;
+    LaneMoments<V> m;
     // rho - 1 = the sum of the deviations (the weights sum to 1; the
     // momentum of the weights is zero)
     V dRho =
@@ -478,7 +585,7 @@ template<class Model, bool withForce, bool pairsOnFma = false>
     const V mx = ((dm[1] + dm[7]) + (dm[9] + dm[11])) + dm[13];
     const V my = ((dm[3] + dm[7]) + (dm[15] + dm[17])) - dm[9];
     const V mz = ((dm[5] + dm[11]) + dm[15]) - (dm[13] + dm[17]);
-    m.fluid = fluidLanes(fl + i);
+    m.fluid = LaneOps<V>::fluid(fl + i);
     const V one = V{} + 1.0;
     m.dRho = m.fluid ? dRho : V{};
     const V rinv = one/(one + m.dRho);
@@ -492,21 +599,20 @@ template<class Model, bool withForce, bool pairsOnFma = false>
 //  moments given: each stored deviation handed to store(q, f_q - w_q),
 //  solid lanes as the rest state 0 (only the boundary fills write, and
 //  read, solid nodes)
-template<class Model, bool withForce, class Store>
+template<class Model, bool withForce, class V, class Store>
 [[gnu::always_inline]] inline void relaxLanes
 (
     const Model& model,
-    const simdDouble* f,
+    const V* f,
     const double* __restrict Fx,
     const double* __restrict Fy,
     const double* __restrict Fz,
     const BodyForce<Model>& body,
     const int i,
-    const LaneMoments& m,
+    const LaneMoments<V>& m,
     Store&& store
 )
 {
-    typedef simdDouble V;
     // The force formed again rather than carried in LaneMoments: three
     // more vectors to copy with each pipelined vector's moments cost more
     // (AA single 128^3, alternating builds, 6 rounds: 220 -> 203 MLUPS on
@@ -525,8 +631,8 @@ template<class Model, bool withForce, class Store>
     }
 }
 
-//- simdWidth nodes from i on: their moments, then their relaxation
-template<class Model, bool withForce, class T, class Store>
+//- The lanes of V from node i on: their moments, then their relaxation
+template<class Model, bool withForce, class V = simdDouble, class T, class Store>
 [[gnu::always_inline]] inline void collideLanes
 (
     const Model& model,
@@ -540,9 +646,9 @@ template<class Model, bool withForce, class T, class Store>
     Store&& store
 )
 {
-    simdDouble f[D3Q19::Q];
+    V f[D3Q19::Q];
     loadLanes(s, i, f);
-    const LaneMoments m =
+    const LaneMoments<V> m =
         laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i);
     relaxLanes<Model, withForce>(model, f, Fx, Fy, Fz, body, i, m, store);
 }
@@ -592,10 +698,10 @@ inline void streamCollideVector
         // relaxation)
         simdDouble f[D3Q19::Q];
         loadLanes(s, i, f);
-        const LaneMoments mom0 =
+        const LaneMoments<> mom0 =
             laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i);
         loadLanes(s, i + simdWidth, f);
-        const LaneMoments mom1 =
+        const LaneMoments<> mom1 =
             laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i + simdWidth);
         loadLanes(s, i, f);
         relaxLanes<Model, withForce>
@@ -733,8 +839,9 @@ inline void streamCollideFullRow
 //- A whole row of the AA pattern: s[q] + i and d[q] + i are node i's
 //  read and write slots (the same set of slots, so in place). Vectors
 //  from i = 0, fluid lanes stored through the cache (the lines were just
-//  read), solid lanes not at all.
-template<class Model, bool withForce, class T>
+//  read), solid lanes not at all. singleArith (single storage only): the
+//  arithmetic in float (Arithmetic::Single).
+template<class Model, bool withForce, class T, bool singleArith = false>
 inline void streamCollideRowAA
 (
     const Model& model,
@@ -755,7 +862,37 @@ inline void streamCollideRowAA
             fluidBits(fl + i)
           & (i + simdWidth <= nx ? (1u << simdWidth) - 1 : (1u << (nx - i)) - 1);
     };
-    if constexpr (std::is_same<T, float>::value)
+    if constexpr (singleArith)
+    {
+        // The floats as they are stored, in vectors of twice the lanes: no
+        // conversions, and half the operations per node (measured, 128^3
+        // TRT: 1 thread 282-290 MLUPS against 208-214 with double
+        // arithmetic and 145-150 in double storage; 2 threads 540-557
+        // against 409-427 and 275-285). One vector at a time: pipelined
+        // as the double-arithmetic rows below it lost (alternating
+        // builds, 128^3 1 thread 269-290 -> 257-262, in cache 246-277 ->
+        // 206-227)
+        static_assert(std::is_same<T, float>::value, "single arithmetic in single storage");
+        typedef simdFloats V;
+        constexpr int W = LaneOps<V>::width;
+        for (int i = 0; i < nx; i += W)
+        {
+            const unsigned m =
+                LaneOps<V>::bits(fl + i)
+              & (i + W <= nx ? (1u << W) - 1 : (1u << (nx - i)) - 1);
+            prefetchAhead(s, i);
+            if (!m) continue;
+            collideLanes<Model, withForce, V>
+            (
+                model, s, fl, Fx, Fy, Fz, body, i,
+                [&](const int q, const V& sv)
+                {
+                    LaneOps<V>::store(d[q] + i, sv, m);
+                }
+            );
+        }
+    }
+    else if constexpr (std::is_same<T, float>::value)
     {
         // The deviations the moments converted, kept for the relaxation
         // of the step after (two sets, used in turn), instead of loaded
@@ -768,7 +905,7 @@ inline void streamCollideRowAA
         // (the two steps always inlined: as calls, the kernel's vectors
         // go through the stack)
         auto relax =
-            [&](const int i, const unsigned m, const LaneMoments& mom, const simdDouble* f)
+            [&](const int i, const unsigned m, const LaneMoments<>& mom, const simdDouble* f)
             __attribute__((always_inline))
         {
             relaxLanes<Model, withForce>
@@ -793,13 +930,13 @@ inline void streamCollideRowAA
         // double it lost on 2 threads (271-284 -> 224-254) and gained
         // nothing on 1, so double takes one vector at a time.
         if (nx <= 0) return;
-        LaneMoments mom = moments(0, held[0]);
+        LaneMoments<> mom = moments(0, held[0]);
         int i = 0, h = 0;
         for (; i + simdWidth < nx; i += simdWidth)
         {
             const unsigned m = mask(i);
             if (i % (2*simdWidth) == 0) prefetchAhead(s, i);
-            const LaneMoments next = moments(i + simdWidth, held[h ^ 1]);
+            const LaneMoments<> next = moments(i + simdWidth, held[h ^ 1]);
             if (m) relax(i, m, mom, held[h]);
             mom = next;
             h ^= 1;
@@ -826,7 +963,8 @@ inline void streamCollideRowAA
         }
     }
 #else
-    streamCollideRow<Model, withForce, T>(model, s, d, fl, Fx, Fy, Fz, body, nx);
+    typedef std::conditional_t<singleArith, float, double> A;
+    streamCollideRow<Model, withForce, T, A>(model, s, d, fl, Fx, Fy, Fz, body, nx);
 #endif
 }
 
@@ -869,6 +1007,9 @@ void streamCollideKernel
     // no other node writes those slots in the sweep). A-B streams its
     // stores past the cache: there the fills read the populations
     const bool taps = aa != 0 && Block::recordTaps && B.hasTaps();
+    // (single arithmetic: AA in single storage, Block::setArithmetic)
+    const bool singleArith =
+        std::is_same<T, float>::value && aa != 0 && B.arithmetic() == Arithmetic::Single;
     if (taps) B.indexTaps();
     std::array<double, 4>* tapSums = taps ? B.tapSumsData() : nullptr;
 
@@ -949,6 +1090,26 @@ void streamCollideKernel
                         model, s, d, flag + row, fx, fy, fz,
                         body, nx
                     );
+                }
+            }
+            else if (singleArith)
+            {
+                if constexpr (std::is_same<T, float>::value)
+                {
+                    if (withForce)
+                    {
+                        streamCollideRowAA<Model, true, T, true>
+                        (
+                            model, s, d, flag + row, fx, fy, fz, body, nx
+                        );
+                    }
+                    else
+                    {
+                        streamCollideRowAA<Model, false, T, true>
+                        (
+                            model, s, d, flag + row, fx, fy, fz, body, nx
+                        );
+                    }
                 }
             }
             else if (withForce)

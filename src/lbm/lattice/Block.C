@@ -30,6 +30,30 @@ Storage storageFromName(const std::string& name)
 }
 
 
+Arithmetic arithmeticFromName(const std::string& name)
+{
+    if (name == "double") return Arithmetic::Double;
+    if (name == "single") return Arithmetic::Single;
+    throw std::invalid_argument
+    (
+        "unknown arithmetic '" + name + "', valid: double single"
+    );
+}
+
+
+void Block::setArithmetic(const Arithmetic a)
+{
+    if (a == Arithmetic::Single && (storage_ != Storage::Single || scheme_ != Scheme::AA))
+    {
+        throw std::invalid_argument
+        (
+            "single arithmetic needs single storage and the AA scheme"
+        );
+    }
+    arithmetic_ = a;
+}
+
+
 // The nodes padded to whole cache lines per direction (8 doubles or 16
 // floats), and further by a line at a time so that the 19 direction
 // arrays do not start at the same offset in a 4 KiB page (4K aliasing of

@@ -77,11 +77,20 @@ struct AlignedAllocator
     template<class U> bool operator!=(const AlignedAllocator<U>&) const { return false; }
 };
 
-//- Storage type of the populations (the arithmetic is double either way)
+//- Storage type of the populations (the arithmetic: Arithmetic)
 enum class Storage { Double, Single };
 
 //- Storage from its name: "double" or "single" (throws on anything else)
 Storage storageFromName(const std::string& name);
+
+//- Precision of the stream-collide arithmetic: double (the default, for
+//  either storage), or single, with single storage and the AA scheme only
+//  (the kernel's vectors then hold twice the nodes and convert nothing;
+//  builds without AVX compute in double either way)
+enum class Arithmetic { Double, Single };
+
+//- Arithmetic from its name: "double" or "single" (throws on anything else)
+Arithmetic arithmeticFromName(const std::string& name);
 
 //- Propagation scheme: two copies (fused pull, A-B), or one copy updated
 //  in place (the AA pattern, Bailey et al. 2009): an even step reads and
@@ -156,6 +165,7 @@ private:
     std::array<int, 3> N_;        //!< nodes per direction with halo
     Storage storage_;
     Scheme scheme_;
+    Arithmetic arithmetic_ = Arithmetic::Double;
     //- AA: 0 before an even step (as after an odd one, and at the start),
     //  1 before an odd step
     int parity_;
@@ -254,6 +264,11 @@ public:
         const std::array<int, 3>& N() const { return N_; }
         Storage storage() const { return storage_; }
         Scheme scheme() const { return scheme_; }
+        Arithmetic arithmetic() const { return arithmetic_; }
+
+        //- The precision of the kernel's arithmetic (single: throws
+        //  std::invalid_argument unless storage single and scheme AA)
+        void setArithmetic(Arithmetic a);
         //- AA: 0 before an even step, 1 before an odd one; A-B: 0
         int parity() const { return parity_; }
         //- The layout the views have now (0: A-B; AA: 1 + parity), for

@@ -76,6 +76,14 @@ public:
     const std::array<int, 3>& n() const { return n_; }
     Storage storage() const { return blocks_[0].storage(); }
     Scheme scheme() const { return blocks_[0].scheme(); }
+    Arithmetic arithmetic() const { return blocks_[0].arithmetic(); }
+
+    //- The kernel's arithmetic on every block (Block::setArithmetic)
+    void setArithmetic(const Arithmetic a)
+    {
+        for (Block& B : blocks_) B.setArithmetic(a);
+    }
+
     const std::array<bool, 3>& periodic() const { return periodic_; }
 
     std::vector<Block>& blocks() { return blocks_; }
