@@ -24,7 +24,8 @@ rbc_case_test(tutorialChannel tutorial 900 runTutorial.sh
 
 # Bad input: each must stop with a clear fatal error (message checked)
 foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
-        missingEntry unknownCollision unknownStorage unknownScheme diverging
+        missingEntry unknownCollision unknownStorage unknownScheme
+        unknownArithmetic arithmeticNeedsSingleStorage diverging
         negativeDensity latticeVelocityLimit velocityDimensions
         pressureInPascal writeIntervalZero viscosityDimensions)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
@@ -43,6 +44,11 @@ rbc_case_test(tutorialChannelVoxelised tutorial 300 voxelised.sh
 # against itself, fails (status 1) against a 20% faster inlet
 rbc_case_test(compareCases tutorial 300 compareCases.sh
     ${TUT}/channel ${W}/compareCases)
+
+# The channel in single storage with single arithmetic (lbmProperties
+# entries) against double: the same flow to 1e-4 (velocity L2, pressure drop)
+rbc_case_test(storageVariants tutorial 300 storageVariants.sh
+    ${TUT}/channel ${W}/storageVariants)
 
 # The open-boundary types that read phi (inletOutlet,
 # pressureInletOutletVelocity, totalPressure) at the channel's outlet: the

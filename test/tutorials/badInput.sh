@@ -43,6 +43,14 @@ unknownScheme)
     foamDictionary -entry scheme -add esotericTwist constant/lbmProperties > /dev/null || exit 1
     expect="scheme 'esotericTwist' unknown: the populations propagate by 'AA'"
     ;;
+unknownArithmetic)
+    foamDictionary -entry arithmetic -add half constant/lbmProperties > /dev/null || exit 1
+    expect="arithmetic 'half' unknown: the collision computes in 'double' \\(default\\) or 'single'"
+    ;;
+arithmeticNeedsSingleStorage)   # single arithmetic on double storage
+    foamDictionary -entry arithmetic -add single constant/lbmProperties > /dev/null || exit 1
+    expect="arithmetic 'single' needs storage single and scheme AA \\(here storage double, scheme AA\\)"
+    ;;
 diverging)        # tau = 0.5015 at lattice velocity 0.09 (Re about 2900 on
                   # 16 nodes): stable start, blows up within 100 steps
     set_entry constant/lbmProperties checkInterval 10

@@ -3,6 +3,8 @@
 #include "emptyPolyPatch.H"
 #include "meshSearch.H"
 
+#include <stdexcept>
+
 // * * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * //
 
 bool Foam::latticeMesh::checkUniform(word& why)
@@ -80,6 +82,32 @@ rbc::lbm::Storage Foam::latticeMesh::storage(const dictionary& dict) const
 }
 
 
+void Foam::latticeMesh::setArithmetic(const dictionary& dict)
+{
+    const word a = choice
+    (
+        dict, "arithmetic", {"double", "single"},
+        "the collision computes in 'double' (default) or 'single' (with"
+        " storage single and scheme AA: about twice as fast, at an error of"
+        " the same order as the single storage's)."
+    );
+    try
+    {
+        lattice_->setArithmetic(rbc::lbm::arithmeticFromName(a));
+    }
+    catch (const std::invalid_argument&)
+    {
+        FatalIOErrorInFunction(dict)
+            << "arithmetic '" << a << "' needs storage single and scheme AA"
+            << " (here storage "
+            << (lattice_->storage() == rbc::lbm::Storage::Single ? "single" : "double")
+            << ", scheme "
+            << (lattice_->scheme() == rbc::lbm::Scheme::AA ? "AA" : "AB")
+            << "): set both, or arithmetic double" << exit(FatalIOError);
+    }
+}
+
+
 rbc::lbm::Scheme Foam::latticeMesh::scheme(const dictionary& dict) const
 {
     return rbc::lbm::schemeFromName
@@ -147,6 +175,7 @@ void Foam::latticeMesh::buildFromCells(const dictionary& dict)
             scheme(dict)
         )
     );
+    setArithmetic(dict);
 
     // Fluid nodes: the cells
     const vectorField& C = mesh_.C().primitiveField();
@@ -272,6 +301,7 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
             scheme(dict)
         )
     );
+    setArithmetic(dict);
 
     meshSearch ms(mesh_);
     label nFluid = 0;

@@ -72,13 +72,17 @@ class latticeMesh
     //- Is the mesh a uniform hex mesh of spacing dx; sets dx_
     bool checkUniform(word& why);
 
-    //- Periodic directions from cyclic patches
     //- Population storage from the dictionary's 'storage' entry
     rbc::lbm::Storage storage(const dictionary& dict) const;
 
     //- Propagation scheme from the dictionary's 'scheme' entry
     rbc::lbm::Scheme scheme(const dictionary& dict) const;
 
+    //- The new lattice's arithmetic from the dictionary's 'arithmetic'
+    //  entry (fatal unless storage single and scheme AA where single)
+    void setArithmetic(const dictionary& dict);
+
+    //- Periodic directions from cyclic patches
     std::array<bool, 3> periodicDirections(const dictionary& dict) const;
 
     //- Uniform hex mesh: cells are nodes, faces lie halfway

@@ -476,6 +476,9 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
         << (lmesh_.lattice().storage() == rbc::lbm::Storage::Single
             ? "single" : "double")
         << " storage, "
+        << (lmesh_.lattice().arithmetic() == rbc::lbm::Arithmetic::Single
+            ? "single" : "double")
+        << " arithmetic, "
         << (lmesh_.lattice().scheme() == rbc::lbm::Scheme::AA ? "AA" : "AB")
         << " propagation" << nl;
     if (mag(g) > 0)

@@ -21,7 +21,8 @@ Usage
     collisionModel  TRT;            // TRT or BGK
     magic           0.1875;         // TRT magic parameter (default 3/16)
     storage         double;         // populations stored in double or single
-                                    // (arithmetic in double either way)
+    arithmetic      double;         // collision in double or single (single:
+                                    // storage single and scheme AA only)
     scheme          AA;             // AA (one copy, in place) or AB (two)
     rho             [1 -3 0 0 0 0 0] 1025;   // fluid density (forces)
     bodyForce       [0 1 -2 0 0 0 0] (0 0 0); // force per mass, e.g. -grad p
@@ -41,6 +42,7 @@ Usage
     | collisionModel | no       | TRT     |        |
     | magic          | no       | 0.1875  |        |
     | storage        | no       | double  | double or single |
+    | arithmetic     | no       | double  | double or single |
     | scheme         | no       | AA      | AA or AB |
     | rho            | no       | 1000    | kg/m3  |
     | bodyForce      | no       | (0 0 0) | m/s2   |
