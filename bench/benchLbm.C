@@ -16,8 +16,10 @@
 // with two copies (A-B) and with one (AA pattern, TRT),
 // and the fraction of the roofline bandwidth/bytesPerUpdate (304 bytes in
 // double, 152 in single), the bandwidth measured again right before and
-// right after each kernel; then single against double storage (AA,
-// TRT), the two timed in turn. Lines are "key value" pairs for bench/run.
+// right after each kernel; AA also in single storage with single
+// arithmetic (Arithmetic::Single); then single against double storage
+// (AA, TRT), the three timed in turn. Lines are "key value" pairs for
+// bench/run.
 #include "Lattice.H"
 #include "LbmSolver.H"
 
@@ -144,12 +146,17 @@ struct Cube
     double nodes;
     const std::array<double, 3> g{1e-6, 0, 0};
 
-    Cube(int n, const std::string& model, Storage storage, Scheme scheme)
+    Cube
+    (
+        int n, const std::string& model, Storage storage, Scheme scheme,
+        Arithmetic arithmetic = Arithmetic::Double
+    )
     :
         lat({n, n, n}, {true, true, true}, storage, scheme),
         s(lat, CollisionModel::New(model, {{"tau", 0.8}})),
         nodes(double(n)*n*n)
     {
+        lat.setArithmetic(arithmetic);
         lat.setAllFluid();
         lat.finaliseGeometry();
         lat.initialise(1.0, {0.01, 0.0, 0.0});
@@ -186,10 +193,11 @@ struct Cube
 
 Result lbm
 (
-    int n, const std::string& model, int reps, Storage storage, Scheme scheme
+    int n, const std::string& model, int reps, Storage storage, Scheme scheme,
+    Arithmetic arithmetic
 )
 {
-    Cube c(n, model, storage, scheme);
+    Cube c(n, model, storage, scheme, arithmetic);
     std::vector<double> k, w;
     for (int r = 0; r < reps; ++r)
     {
@@ -201,42 +209,47 @@ Result lbm
 }
 
 
-// Single against double storage (AA, TRT): the two kernels timed in
-// turn, double then single, then single then double, so that both see
-// the same phase of the shared machine (its slow phases last minutes and
-// move either storage's median by a third): the ratio of each pair, their
-// median and range
-void storageRatio(int n, int pairs, int nt)
+// Single against double storage (AA, TRT), the single one with double
+// and with single arithmetic: the three kernels timed in turn, in an
+// order rotated at each round, so that all see the same phase of the
+// shared machine (its slow phases last minutes and move any kernel's
+// median by a third): the ratios to double of each round, their median
+// and range
+void storageRatio(int n, int rounds, int nt)
 {
     Cube d(n, "TRT", Storage::Double, Scheme::AA);
     Cube f(n, "TRT", Storage::Single, Scheme::AA);
-    std::vector<double> md, mf, ratio;
-    for (int r = 0; r < pairs; ++r)
+    Cube a(n, "TRT", Storage::Single, Scheme::AA, Arithmetic::Single);
+    Cube* cubes[3] = {&d, &f, &a};
+    std::vector<double> m[3], rf, ra;
+    for (int r = 0; r < rounds; ++r)
     {
-        double a, b;
-        if (r % 2 == 0)
+        double v[3];
+        for (int k = 0; k < 3; ++k)
         {
-            a = d.kernel();
-            b = f.kernel();
+            const int c = (k + r) % 3;
+            v[c] = cubes[c]->kernel();
         }
-        else
-        {
-            b = f.kernel();
-            a = d.kernel();
-        }
-        md.push_back(a);
-        mf.push_back(b);
-        ratio.push_back(b/a);
+        for (int c = 0; c < 3; ++c) m[c].push_back(v[c]);
+        rf.push_back(v[1]/v[0]);
+        ra.push_back(v[2]/v[0]);
     }
-    d.check();
-    f.check();
+    for (Cube* c : cubes) c->check();
+    auto range = [](const std::vector<double>& x)
+    {
+        return std::make_pair
+        (
+            *std::min_element(x.begin(), x.end()), *std::max_element(x.begin(), x.end())
+        );
+    };
     std::printf
     (
         "ratio threads %d n %d doubleMLUPS %.1f singleMLUPS %.1f"
-        " singleOverDouble %.3f min %.3f max %.3f pairs %d\n",
-        nt, n, median(md), median(mf), median(ratio),
-        *std::min_element(ratio.begin(), ratio.end()),
-        *std::max_element(ratio.begin(), ratio.end()), pairs
+        " singleOverDouble %.3f min %.3f max %.3f"
+        " singleArithMLUPS %.1f singleArithOverDouble %.3f minArith %.3f maxArith %.3f"
+        " pairs %d\n",
+        nt, n, median(m[0]), median(m[1]), median(rf), range(rf).first, range(rf).second,
+        median(m[2]), median(ra), range(ra).first, range(ra).second, rounds
     );
     std::fflush(stdout);
 }
@@ -246,10 +259,11 @@ void storageRatio(int n, int pairs, int nt)
 // between halfway bounce-back walls, H = 32, TRT with the magic 3/16
 // (exact in double), u_max 0.01, 40000 steps (40 diffusion times
 // H^2/(pi^2 nu)): relative L2 error against the parabola
-double poiseuilleL2(Storage storage, Scheme scheme)
+double poiseuilleL2(Storage storage, Scheme scheme, Arithmetic arithmetic)
 {
     const int H = 32;
     Lattice lat({1, H, 1}, {true, false, true}, storage, scheme);
+    lat.setArithmetic(arithmetic);
     const double tau = 0.8, nu = (tau - 0.5)/3.0;
     LbmSolver s(lat, CollisionModel::New("TRT", {{"tau", tau}, {"magic", 3.0/16.0}}));
     const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "walls"));
@@ -289,10 +303,15 @@ int main(int argc, char* argv[])
     if (sizes.empty()) sizes = {64, 128, 256};
     const int reps = repetitions();
     const std::vector<int> threads = threadCounts();
-    const Storage storages[2] = {Storage::Double, Storage::Single};
-    const char* storageName[2] = {"double", "single"};
+    // the variants: storage double, single, single with single arithmetic
+    // (AA only)
+    const Storage storages[3] = {Storage::Double, Storage::Single, Storage::Single};
+    const Arithmetic arithmetics[3] = {Arithmetic::Double, Arithmetic::Double, Arithmetic::Single};
+    const char* storageName[3] = {"double", "single", "single"};
+    const char* arithmeticName[3] = {"double", "double", "single"};
     // read + write per update
-    const double bytesOf[2] = {2.0*19*sizeof(double), 2.0*19*sizeof(float)};
+    const double bytesOf[3] =
+        {2.0*19*sizeof(double), 2.0*19*sizeof(float), 2.0*19*sizeof(float)};
 
     std::printf("# rbcBenchLbm: reps %d, bytes per update %.0f (double), %.0f (single)\n",
                 reps, bytesOf[0], bytesOf[1]);
@@ -300,11 +319,12 @@ int main(int argc, char* argv[])
     const Scheme schemes[2] = {Scheme::AB, Scheme::AA};
     const char* schemeName[2] = {"AB", "AA"};
     for (int c = 0; c < 2; ++c)
-    for (int p = 0; p < 2; ++p)
+    for (int p = 0; p < 3; ++p)
     {
-        std::printf("validation scheme %s precision %s poiseuilleL2 %.3e\n",
-                    schemeName[c], storageName[p],
-                    poiseuilleL2(storages[p], schemes[c]));
+        if (c == 0 && p == 2) continue;
+        std::printf("validation scheme %s precision %s arithmetic %s poiseuilleL2 %.3e\n",
+                    schemeName[c], storageName[p], arithmeticName[p],
+                    poiseuilleL2(storages[p], schemes[c], arithmetics[p]));
     }
     std::fflush(stdout);
     for (const int nt : threads)
@@ -321,13 +341,15 @@ int main(int argc, char* argv[])
             inPlace*1e3/bytesOf[0]
         );
         std::fflush(stdout);
-        // A-B in both storages with both models; AA (TRT) in both
+        // A-B in both storages with both models; AA (TRT) in both, and
+        // in single with single arithmetic
         for (int c = 0; c < 2; ++c)
-        for (int p = 0; p < 2; ++p)
+        for (int p = 0; p < 3; ++p)
         for (const int n : sizes)
         for (const char* model : {"BGK", "TRT"})
         {
             if (c == 1 && std::string(model) == "BGK") continue;
+            if (c == 0 && p == 2) continue;
             // the bandwidths right before and right after each kernel,
             // averaged: the machine is shared, and its slow phases last
             // minutes (a bandwidth from the start of the run, averaged in
@@ -336,18 +358,18 @@ int main(int argc, char* argv[])
             const int r2 = std::max(1, reps/2);
             const double before = triad(r2, true);
             const double beforeIn = inPlaceScale(r2);
-            const Result r = lbm(n, model, reps, storages[p], schemes[c]);
+            const Result r = lbm(n, model, reps, storages[p], schemes[c], arithmetics[p]);
             const double roof =
                 0.5*(before + triad(r2, true))*1e3/bytesOf[p];
             const double roofIn =
                 0.5*(beforeIn + inPlaceScale(r2))*1e3/bytesOf[p];
             std::printf
             (
-                "lbm threads %d n %d model %s scheme %s precision %s"
+                "lbm threads %d n %d model %s scheme %s precision %s arithmetic %s"
                 " kernelMLUPS %.1f solverMLUPS %.1f rooflineMLUPS %.1f"
                 " kernelFraction %.3f solverFraction %.3f"
                 " inPlaceRooflineMLUPS %.1f kernelFractionInPlace %.3f\n",
-                nt, n, model, schemeName[c], storageName[p], r.kernel,
+                nt, n, model, schemeName[c], storageName[p], arithmeticName[p], r.kernel,
                 r.solver, roof, r.kernel/roof, r.solver/roof, roofIn,
                 r.kernel/roofIn
             );

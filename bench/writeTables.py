@@ -58,9 +58,9 @@ t = ["<!-- tables -->",
 val = [r for r in lbm if r["kind"] == "validation"]
 if val:
     t += ["### Validation error of each variant (plane Poiseuille, H = 32, TRT magic 3/16)", "",
-          "| scheme | storage | relative L2 error |", "|---|---|---|"]
+          "| scheme | storage | arithmetic | relative L2 error |", "|---|---|---|---|"]
     for r in val:
-        t.append(f"| {r.get('scheme', 'AB')} | {r['precision']} | {float(r['poiseuilleL2']):.2e} |")
+        t.append(f"| {r.get('scheme', 'AB')} | {r['precision']} | {r.get('arithmetic', 'double')} | {float(r['poiseuilleL2']):.2e} |")
     t.append("")
 t += ["### Lattice (`rbcBenchLbm`)", "",
       "| threads | GB/s: triad plain / triad streaming / in-place scale | n³ | model | scheme | storage | kernel MLUPS | solver MLUPS | roofline MLUPS | kernel / roofline | solver / roofline | kernel / in-place bound | kernel / STREAM triad |",
@@ -74,11 +74,14 @@ def plainFraction(mlups, threads, single):
     if threads not in plain:
         return "n/a"
     return f"{float(mlups)/(plain[threads]*1e3/(152.0 if single else 304.0)):.0%}"
+def storageLabel(r):
+    label = r.get('precision', r.get('storage', 'double'))
+    return label + (", single arithmetic" if r.get('arithmetic') == 'single' else "")
 for r in lbm:
     if r["kind"] != "lbm":
         continue
     t.append(f"| {r['threads']} | {tri.get(r['threads'], '')} | {r['n']} | {r['model']} | "
-             f"{r.get('scheme', 'AB')} | {r.get('precision', 'double')} | "
+             f"{r.get('scheme', 'AB')} | {storageLabel(r)} | "
              f"{r['kernelMLUPS']} | {r['solverMLUPS']} | {r['rooflineMLUPS']} | "
              f"{float(r['kernelFraction']):.0%} | {float(r['solverFraction']):.0%} | "
              f"{float(r.get('kernelFractionInPlace', 'nan')):.0%} | "
@@ -86,14 +89,17 @@ for r in lbm:
 ratio = [r for r in lbm if r["kind"] == "ratio"]
 if ratio:
     t += ["", "### Single against double storage (AA, TRT, kernel alone)", "",
-          "The two kernels timed in turn, double then single, then single then double,",
-          "so that each pair sees the same phase of the shared machine; the ratio is",
-          "the median of the pairs' ratios, its range in brackets.", "",
-          "| threads | n³ | double MLUPS | single MLUPS | single / double (range) | pairs |",
-          "|---|---|---|---|---|---|"]
+          "The kernels timed in turn (double, single storage with double arithmetic,",
+          "single storage with single arithmetic; the order rotated each round), so",
+          "that each round sees the same phase of the shared machine; a ratio is the",
+          "median of the rounds' ratios, its range in brackets.", "",
+          "| threads | n³ | double MLUPS | single MLUPS | single / double (range) | single arithmetic MLUPS | single arithmetic / double (range) | rounds |",
+          "|---|---|---|---|---|---|---|---|"]
     for r in ratio:
+        arith = (f"{r['singleArithMLUPS']} | {float(r['singleArithOverDouble']):.2f} "
+                 f"({float(r['minArith']):.2f}–{float(r['maxArith']):.2f})") if 'singleArithMLUPS' in r else "— | —"
         t.append(f"| {r['threads']} | {r['n']} | {r['doubleMLUPS']} | {r['singleMLUPS']} | "
-                 f"{float(r['singleOverDouble']):.2f} ({float(r['min']):.2f}–{float(r['max']):.2f}) | {r['pairs']} |")
+                 f"{float(r['singleOverDouble']):.2f} ({float(r['min']):.2f}–{float(r['max']):.2f}) | {arith} | {r['pairs']} |")
 mem = rows("membrane.txt")
 t += ["", "### Membranes (`rbcBenchMembrane`, ns per point and step)", "",
       "| threads | cells | points | forces | interpolation | spreading | coupled update | update + spreading (goal: 100 on 1 thread) | fluid step of the same lattice, per point | clock (GHz, dependent adds, after the timings) |",
@@ -108,7 +114,7 @@ t += ["", "### Cases (`rbcLbmFoam`)", "",
 for r in case:
     name = r.get("case", "")
     if "L2vsAAdouble" in r:
-        t.append(f"| channel, {r['scheme']} {r['storage']} against AA double | 2 | "
+        t.append(f"| channel, {r['scheme']} {storageLabel(r)} against AA double | 2 | "
                  f"velocity L2 difference {float(r['L2vsAAdouble']):.1e}, pressure drop {float(r['dpVsAAdouble']):.1e} |")
     elif "MLUPS" in r:
         roof = [float(x["rooflineMLUPS"]) for x in lbm
@@ -116,7 +122,7 @@ for r in case:
         scale = 2.0 if r.get("storage") == "single" else 1.0   # 152 bytes, not 304
         frac = f", {float(r['MLUPS'])/(scale*statistics.median(roof)):.0%} of the roofline" if roof else ""
         frac += f" ({plainFraction(r['MLUPS'], r['threads'], r.get('storage') == 'single')} of STREAM's triad)"
-        t.append(f"| walled duct 96³, {r.get('scheme', 'AA')} {r.get('storage', 'double')}, {r.get('write', 'ascii')} write | {r['threads']} | "
+        t.append(f"| walled duct 96³, {r.get('scheme', 'AA')} {storageLabel(r)}, {r.get('write', 'ascii')} write | {r['threads']} | "
                  f"{float(r['MLUPS']):.1f} MLUPS (solver log){frac} |")
     else:
         t.append(f"| rbcConstriction (4 µm gap, {r.get('steps')} steps) | {r['threads']} | "
