@@ -5,6 +5,13 @@
 #                                 fresh copies of a tutorial and of the
 #                                 tutorials it takes files from, side by
 #                                 side; the first entered and cleaned
+#   variant_copy <case> <work dir> <name> <endTime> [writeInterval]
+#                                 a copy <work dir>/<name> of the case
+#                                 without results, run to endTime (and
+#                                 written every writeInterval), entered
+#   run_case                      blockMesh and rbcLbmFoam in the case
+#                                 entered, logged; the log's tail and
+#                                 status 1 where either fails
 [ -n "${RBC_PROJECT_DIR:-}" ] \
     || source "$(dirname "${BASH_SOURCE[0]}")/../../etc/bashrc" || exit 1
 case_copy()
@@ -19,4 +26,19 @@ tutorials_copy()
     for c in "$@"; do cp -r "$tut/$c" "$work/" || exit 1; done
     cd "$work/$first" || exit 1
     ./Allclean > /dev/null
+}
+variant_copy()
+{
+    cp -r "$1" "$2/$3" && cd "$2/$3" || exit 1
+    rm -rf [0-9]*.[0-9]* pimpleFoam log.*
+    foamDictionary -entry endTime -set "$4" system/controlDict > /dev/null || exit 1
+    if [ -n "${5:-}" ]
+    then
+        foamDictionary -entry writeInterval -set "$5" system/controlDict > /dev/null || exit 1
+    fi
+}
+run_case()
+{
+    blockMesh > log.blockMesh 2>&1 && rbcLbmFoam > log.rbcLbmFoam 2>&1 \
+        || { tail -20 log.blockMesh log.rbcLbmFoam; return 1; }
 }

@@ -11,15 +11,11 @@ src=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
 for v in slow fast
 do
-    cp -r "$src" "$work/$v"
-    ( cd "$work/$v" || exit 1
-      rm -rf [0-9]*.[0-9]* pimpleFoam log.*
-      foamDictionary -entry endTime -set 2e-5 system/controlDict > /dev/null
-      foamDictionary -entry writeInterval -set 2e-5 system/controlDict > /dev/null
+    ( variant_copy "$src" "$work" $v 2e-5 2e-5
       [ $v = fast ] && foamDictionary -entry boundaryField/inlet/value \
           -set "uniform (0.012 0 0)" 0/U > /dev/null
-      blockMesh > log.blockMesh 2>&1 && rbcLbmFoam > log.rbcLbmFoam 2>&1
-    ) || { tail -20 "$work/$v/log.rbcLbmFoam"; exit 1; }
+      run_case
+    ) || exit 1
 done
 cd "$work/slow" || exit 1
 rbcCompareCases -reference ../slow -tolU 0.02 -tolDp 0.03 > log.self 2>&1

@@ -14,11 +14,7 @@ rm -rf "$work"; mkdir -p "$work"
 p0=0.05     # m2/s2, kinematic, as the case's p
 for v in reference inletOutlet pressureInletOutletVelocity
 do
-    cp -r "$src" "$work/$v"
-    ( cd "$work/$v" || exit 1
-      rm -rf [0-9]*.[0-9]* pimpleFoam log.*
-      foamDictionary -entry endTime -set 2e-4 system/controlDict > /dev/null
-      foamDictionary -entry writeInterval -set 1e-4 system/controlDict > /dev/null
+    ( variant_copy "$src" "$work" $v 2e-4 1e-4
       if [ $v = reference ]
       then
           foamDictionary -entry boundaryField/outlet -set \
@@ -36,8 +32,8 @@ do
                   "{ type pressureInletOutletVelocity; value uniform (0 0 0); }" 0/U > /dev/null
           fi
       fi
-      blockMesh > log.blockMesh 2>&1 && rbcLbmFoam > log.rbcLbmFoam 2>&1
-    ) || { tail -20 "$work/$v/log.rbcLbmFoam"; exit 1; }
+      run_case
+    ) || exit 1
 done
 set -e
 interior() { sed -n '/^internalField/,/^)/p' "$work/$1/0.0002/$2"; }

@@ -13,18 +13,14 @@ src=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
 for v in double single
 do
-    cp -r "$src" "$work/$v"
-    ( cd "$work/$v" || exit 1
-      rm -rf [0-9]*.[0-9]* pimpleFoam log.*
-      foamDictionary -entry endTime -set 2e-4 system/controlDict > /dev/null
-      foamDictionary -entry writeInterval -set 2e-4 system/controlDict > /dev/null
+    ( variant_copy "$src" "$work" $v 2e-4 2e-4
       if [ $v = single ]
       then
           foamDictionary -entry storage -add single constant/lbmProperties > /dev/null
           foamDictionary -entry arithmetic -add single constant/lbmProperties > /dev/null
       fi
-      blockMesh > log.blockMesh 2>&1 && rbcLbmFoam > log.rbcLbmFoam 2>&1
-    ) || { tail -20 "$work/$v/log.rbcLbmFoam"; exit 1; }
+      run_case
+    ) || exit 1
 done
 grep -q "double storage, double arithmetic, AA propagation" "$work/double/log.rbcLbmFoam" \
     || { echo "the double run's log does not say double storage and arithmetic"; exit 1; }

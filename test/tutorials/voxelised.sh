@@ -9,17 +9,14 @@ src=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
 for v in uniform graded
 do
-    cp -r "$src" "$work/$v"
-    ( cd "$work/$v" || exit 1
-      rm -rf [0-9]*.[0-9]* pimpleFoam log.*
-      foamDictionary -entry endTime -set 4e-4 system/controlDict > /dev/null
+    ( variant_copy "$src" "$work" $v 4e-4
       if [ $v = graded ]
       then
           sed -i 's/(48 16 16) simpleGrading (1 1 1)/(30 10 10) simpleGrading (2 1 1)/' system/blockMeshDict
           foamDictionary -entry latticeSpacing -set "[0 1 0 0 0 0 0] 1e-6" constant/lbmProperties > /dev/null
       fi
-      blockMesh > log.blockMesh 2>&1 && rbcLbmFoam > log.rbcLbmFoam 2>&1
-    ) || { tail -20 "$work/$v/log.rbcLbmFoam"; exit 1; }
+      run_case
+    ) || exit 1
 done
 lat() { grep -E "^Lattice:|boundary links" "$work/$1/log.rbcLbmFoam" | tr -s ' '; }
 if [ "$(lat uniform)" != "$(lat graded)" ]

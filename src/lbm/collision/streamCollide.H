@@ -319,12 +319,16 @@ template<class T>
     for (int q = 0; q < D3Q19::Q; ++q) __builtin_prefetch(s[q] + i + ahead, 0, 3);
 }
 
-inline simdDouble loadU(const double* p)
+//- The lanes of V from p as they are, unaligned
+template<class V, class T>
+inline V loadRaw(const T* p)
 {
-    simdDouble v;
+    V v;
     std::memcpy(&v, p, sizeof v);
     return v;
 }
+
+inline simdDouble loadU(const double* p) { return loadRaw<simdDouble>(p); }
 
 //- Float lanes widened to double (and back, toFloat) by one instruction
 //  each: GCC's __builtin_convertvector splits an 8-lane conversion into
@@ -406,12 +410,7 @@ struct LaneOps<simdFloats>
 {
     typedef simdInt Mask;
     static constexpr int width = 2*simdWidth;
-    static simdFloats load(const float* p)
-    {
-        simdFloats v;
-        std::memcpy(&v, p, sizeof v);
-        return v;
-    }
+    static simdFloats load(const float* p) { return loadRaw<simdFloats>(p); }
     //- The node force, rounded to float
     static simdFloats load(const double* p)
     {
