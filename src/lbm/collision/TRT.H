@@ -168,9 +168,9 @@ public:
     //  each new deviation handed to out(q, value) as soon as it is final
     //  (the kernel stores it at once, which keeps fewer values live); T:
     //  double or a vector of doubles, or of floats (Arithmetic::Single:
-    //  the rates rounded to float, the operations the same). For the pair (q, q') of opposite
-    //  directions, with s = g_q + g_q', d = g_q - g_q' (sums the moments
-    //  use too) and w, eu = e_q.u, eF = e_q.F:
+    //  the rates rounded to float, the operations the same). For the pair
+    //  (q, q') of opposite directions, with s = g_q + g_q', d = g_q - g_q'
+    //  (sums the moments use too) and w, eu = e_q.u, eF = e_q.F:
     //      f+ - eq+ = s/2 + w - w rho (1 + 4.5 eu^2 - 1.5 u.u)
     //      f- - eq- = d/2 - 3 w rho eu
     //      S+ = w (9 eu eF - 3 u.F),   S- = 3 w eF

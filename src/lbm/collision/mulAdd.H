@@ -3,10 +3,11 @@
 
 Description
     mulAdd(a, b, c) = a b + c in one rounding where the machine has FMA,
-    for a double or a float, or a GCC vector of them (32 or 64 bytes). Written
-    out so that it never depends on how GCC contracts a b + c: the force
-    free and the forced TRT kernel must round alike (ForceFreeRows test),
-    and the single-storage moments rely on a 1 + b being a + b to the bit.
+    for a double or a float, or a GCC vector of them (32 or 64 bytes).
+    Written out so that it never depends on how GCC contracts a b + c:
+    the force free and the forced TRT kernel must round alike
+    (ForceFreeRows test), and the single-storage moments rely on a 1 + b
+    being a + b to the bit.
 
 \*---------------------------------------------------------------------------*/
 #ifndef rbcLbm_mulAdd_H

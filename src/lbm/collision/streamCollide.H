@@ -419,7 +419,10 @@ struct LaneOps<simdFloats>
         const __m256 hi = _mm512_cvtpd_ps(_mm512_loadu_pd(p + 8));
         const __m512 v = _mm512_castpd_ps
         (
-            _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_castps_pd(lo)), _mm256_castps_pd(hi), 1)
+            _mm512_insertf64x4
+            (
+                _mm512_castpd256_pd512(_mm256_castps_pd(lo)), _mm256_castps_pd(hi), 1
+            )
         );
 #else
         const __m256 v = _mm256_set_m128
@@ -432,9 +435,11 @@ struct LaneOps<simdFloats>
     static Mask fluid(const std::uint8_t* fl)
     {
 #if defined(__AVX512F__)
-        const __m512i w = _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(fl)));
+        const __m512i w =
+            _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(fl)));
 #else
-        const __m256i w = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(fl)));
+        const __m256i w =
+            _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(fl)));
 #endif
         simdInt b;
         std::memcpy(&b, &w, sizeof b);
@@ -513,7 +518,7 @@ template<class T, class V>
     for (int q = 0; q < D3Q19::Q; ++q) f[q] = LaneOps<V>::load(s[q] + i);
 }
 
-//- The moments of simdWidth nodes from i on, their deviations f given.
+//- The moments of the lanes of V from node i on, their deviations f given.
 //  pairsOnFma: the sums and differences of the opposite pairs as fused
 //  multiply-adds by 1 and -1, on AVX-512 (elsewhere as additions). Zen 5
 //  converts float to double and back on the adder pipes, so in single

@@ -86,7 +86,7 @@ Storage storageFromName(const std::string& name);
 //- Precision of the stream-collide arithmetic: double (the default, for
 //  either storage), or single, with single storage and the AA scheme only
 //  (the kernel's vectors then hold twice the nodes and convert nothing;
-//  builds without AVX compute in double either way)
+//  builds without AVX run their scalar rows in float)
 enum class Arithmetic { Double, Single };
 
 //- Arithmetic from its name: "double" or "single" (throws on anything else)
@@ -269,6 +269,7 @@ public:
         //- The precision of the kernel's arithmetic (single: throws
         //  std::invalid_argument unless storage single and scheme AA)
         void setArithmetic(Arithmetic a);
+
         //- AA: 0 before an even step, 1 before an odd one; A-B: 0
         int parity() const { return parity_; }
         //- The layout the views have now (0: A-B; AA: 1 + parity), for
