@@ -86,6 +86,11 @@ rbc_case_test(tutorialRbcStretching tutorial 1200 rbcStretching.sh
 rbc_case_test(tutorialRbcConstriction tutorial 900 rbcConstriction.sh
     ${TUT}/rbcConstriction ${W}/rbcConstriction)
 
+# The same case in single storage and single arithmetic: the same passage,
+# elongation and volume change within 1e-4 of double's
+rbc_case_test(tutorialRbcConstrictionSingle tutorial 300 rbcConstrictionSingle.sh
+    ${TUT}/rbcConstriction ${W}/rbcConstrictionSingle)
+
 # A run restarted from a time directory continues with the cells where
 # they were (centroid within 0.01 um after 1 ms), places none that left
 # through the outlet, and refuses a state of another cell type
