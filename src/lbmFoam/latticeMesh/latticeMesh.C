@@ -88,8 +88,8 @@ void Foam::latticeMesh::setArithmetic(const dictionary& dict)
     (
         dict, "arithmetic", {"double", "single"},
         "the collision computes in 'double' (default) or 'single' (with"
-        " storage single and scheme AA: about twice as fast, at four to five"
-        " times the rounding error of single storage)."
+        " storage single and scheme AA: about twice as fast, at a larger"
+        " rounding error than single storage's alone)."
     );
     try
     {
