@@ -138,6 +138,8 @@ public:
     UniformForce uniformForce(const std::array<double, 3>& F) const
     {
         UniformForce U{};
+        // (in float as the kernel forms them, from F rounded: the same bits)
+        const float Ff[3] = {float(F[0]), float(F[1]), float(F[2])};
         forEachDirection
         (
             std::make_integer_sequence<int, D3Q19::Q>{},
@@ -148,8 +150,6 @@ public:
                 const double eF = dotE<q>(F.data());
                 U.eP[q] = r_.eP[k]*eF;
                 U.eM[q] = r_.eM[k]*eF;
-                // (in float as the kernel forms them: the same bits)
-                const float Ff[3] = {float(F[0]), float(F[1]), float(F[2])};
                 const float eFf = dotE<q>(Ff);
                 U.ePf[q] = rf_.eP[k]*eFf;
                 U.eMf[q] = rf_.eM[k]*eFf;

@@ -860,43 +860,19 @@ inline void streamCollideRowAA
 )
 {
 #if defined(__AVX512F__) || defined(__AVX__)
+    // The lanes: doubles, or with single arithmetic the floats as they are
+    // stored, twice as many (Arithmetic::Single)
+    static_assert(!singleArith || std::is_same<T, float>::value, "single arithmetic in single storage");
+    typedef std::conditional_t<singleArith, simdFloats, simdDouble> V;
+    constexpr int W = LaneOps<V>::width;
+    // the fluid lanes of the vector at i that lie in the row
     auto mask = [&](const int i)
     {
         return
-            fluidBits(fl + i)
-          & (i + simdWidth <= nx ? (1u << simdWidth) - 1 : (1u << (nx - i)) - 1);
+            LaneOps<V>::bits(fl + i)
+          & (i + W <= nx ? (1u << W) - 1 : (1u << (nx - i)) - 1);
     };
-    if constexpr (singleArith)
-    {
-        // The floats as they are stored, in vectors of twice the lanes: no
-        // conversions, and half the operations per node (measured, 128^3
-        // TRT: 1 thread 282-290 MLUPS against 208-214 with double
-        // arithmetic and 145-150 in double storage; 2 threads 540-557
-        // against 409-427 and 275-285). One vector at a time: pipelined
-        // as the double-arithmetic rows below it lost (alternating
-        // builds, 128^3 1 thread 269-290 -> 257-262, in cache 246-277 ->
-        // 206-227)
-        static_assert(std::is_same<T, float>::value, "single arithmetic in single storage");
-        typedef simdFloats V;
-        constexpr int W = LaneOps<V>::width;
-        for (int i = 0; i < nx; i += W)
-        {
-            const unsigned m =
-                LaneOps<V>::bits(fl + i)
-              & (i + W <= nx ? (1u << W) - 1 : (1u << (nx - i)) - 1);
-            prefetchAhead(s, i);
-            if (!m) continue;
-            collideLanes<Model, withForce, V>
-            (
-                model, s, fl, Fx, Fy, Fz, body, i,
-                [&](const int q, const V& sv)
-                {
-                    LaneOps<V>::store(d[q] + i, sv, m);
-                }
-            );
-        }
-    }
-    else if constexpr (std::is_same<T, float>::value)
+    if constexpr (std::is_same<T, float>::value && !singleArith)
     {
         // The deviations the moments converted, kept for the relaxation
         // of the step after (two sets, used in turn), instead of loaded
@@ -951,17 +927,25 @@ inline void streamCollideRowAA
     }
     else
     {
-        for (int i = 0; i < nx; i += simdWidth)
+        // One vector at a time: double storage, and single arithmetic,
+        // whose floats need no conversions and half the operations per
+        // node (measured, 128^3 TRT: 1 thread 282-290 MLUPS against
+        // 208-214 with double arithmetic and 145-150 in double storage; 2
+        // threads 540-557 against 409-427 and 275-285). Pipelined as the
+        // double-arithmetic single rows above, single arithmetic lost
+        // (alternating builds, 128^3 1 thread 269-290 -> 257-262, in cache
+        // 246-277 -> 206-227)
+        for (int i = 0; i < nx; i += W)
         {
             const unsigned m = mask(i);
             prefetchAhead(s, i);
             if (!m) continue;
-            collideLanes<Model, withForce>
+            collideLanes<Model, withForce, V>
             (
                 model, s, fl, Fx, Fy, Fz, body, i,
-                [&](const int q, const simdDouble& sv)
+                [&](const int q, const V& sv)
                 {
-                    storeLanes(d[q] + i, sv, m);
+                    LaneOps<V>::store(d[q] + i, sv, m);
                 }
             );
         }
