@@ -221,21 +221,56 @@ void BoundaryCondition::buildCopies(const Block& b, AddFn add) const
     // the population opp(q) the ghost sends back
     const std::ptrdiff_t* base = b.visit([](auto f) { return f.base; });
     const std::size_t n = links_.size();
-    std::vector<std::size_t> order(n), to(n);
-    for (std::size_t m = 0; m < n; ++m)
+    // the copies' targets and sources, from their links
+    const auto toOf = [&](const BoundaryLink& l)
     {
-        const BoundaryLink& l = links_[m];
-        order[m] = m;
-        to[m] = std::size_t
-        (
-            base[D3Q19::opp[l.q]] + std::ptrdiff_t(l.node + b.offset(l.q))
-        );
+        return std::size_t(base[D3Q19::opp[l.q]] + std::ptrdiff_t(l.node + b.offset(l.q)));
+    };
+    const auto fromOf = [&](const BoundaryLink& l)
+    {
+        return std::size_t(base[l.q] + std::ptrdiff_t(l.node));
+    };
+    // The links in target order. The targets of one direction lie in one
+    // array, apart from those of the others: the links placed by
+    // direction (stable, the arrays in the order of their bases), then
+    // each direction's put in order where they do not come so already.
+    // (A sort of all the links through an index had cost 26 ms for the
+    // 183 552 of a walled 96^3 duct, and records of their targets and
+    // sources 15 ms: fresh memory costs 2.7 ms a megabyte on the VM
+    // measured. 32-bit indices placed: about 3 ms)
+    if (n > std::size_t(UINT32_MAX))
+    {
+        throw std::length_error("boundary '" + name_ + "': more than 2^32 links");
     }
+    int byBase[D3Q19::Q];
+    for (int d = 0; d < D3Q19::Q; ++d) byBase[d] = d;
     std::sort
     (
-        order.begin(), order.end(),
-        [&](std::size_t a, std::size_t d) { return to[a] < to[d]; }
+        byBase, byBase + D3Q19::Q,
+        [&](const int x, const int y) { return base[x] < base[y]; }
     );
+    std::size_t count[D3Q19::Q] = {}, start[D3Q19::Q], end[D3Q19::Q];
+    for (const BoundaryLink& l : links_) ++count[D3Q19::opp[l.q]];
+    for (std::size_t at = 0, r = 0; r < std::size_t(D3Q19::Q); ++r)
+    {
+        start[byBase[r]] = end[byBase[r]] = at;
+        at += count[byBase[r]];
+    }
+    std::vector<std::uint32_t> order(n);
+    for (std::size_t m = 0; m < n; ++m)
+    {
+        order[end[D3Q19::opp[links_[m].q]]++] = std::uint32_t(m);
+    }
+    const auto byTarget = [&](const std::uint32_t x, const std::uint32_t y)
+    {
+        return toOf(links_[x]) < toOf(links_[y]);
+    };
+    for (int d = 0; d < D3Q19::Q; ++d)
+    {
+        const auto b0 = order.begin() + std::ptrdiff_t(start[d]);
+        const auto b1 = order.begin() + std::ptrdiff_t(end[d]);
+        if (!std::is_sorted(b0, b1, byTarget)) std::sort(b0, b1, byTarget);
+    }
     // 32-bit indices if every population index of the block fits
     std::ptrdiff_t last = 0;
     for (int q = 0; q < D3Q19::Q; ++q)
@@ -247,29 +282,32 @@ void BoundaryCondition::buildCopies(const Block& b, AddFn add) const
     c.from32.clear(); c.to32.clear(); c.from64.clear(); c.to64.clear();
     c.add.clear();
     c.n = n;
-    std::vector<std::size_t> from(n);
-    for (std::size_t m = 0; m < n; ++m)
-    {
-        from[m] = std::size_t(base[links_[order[m]].q] + std::ptrdiff_t(links_[order[m]].node));
-    }
     // (the copies run in any order and on any thread: no copy may read
-    // the target of another; the targets are sorted)
-    for (std::size_t m = 0; m < n; ++m)
+    // the target of another; the targets marked in a bit per population
+    // index, a binary search per copy had cost a third of the build)
     {
-        const auto t = std::lower_bound
-        (
-            order.begin(), order.end(), from[m],
-            [&](std::size_t o, std::size_t f) { return to[o] < f; }
-        );
-        if (t != order.end() && to[*t] == from[m])
+        std::size_t top = 0;
+        for (const BoundaryLink& l : links_) top = std::max({top, toOf(l), fromOf(l)});
+        std::vector<std::uint64_t> isTarget(top/64 + 1, 0);
+        for (const BoundaryLink& l : links_)
         {
-            throw std::logic_error
-            (
-                "boundary '" + name_ + "': a copy reads the target of another"
-            );
+            const std::size_t t = toOf(l);
+            isTarget[t/64] |= std::uint64_t(1) << (t % 64);
+        }
+        for (const BoundaryLink& l : links_)
+        {
+            const std::size_t f = fromOf(l);
+            if (isTarget[f/64] >> (f % 64) & 1)
+            {
+                throw std::logic_error
+                (
+                    "boundary '" + name_ + "': a copy reads the target of another"
+                );
+            }
         }
     }
     // the runs first (their adds in copy order), then the single copies
+    c.add.reserve(n);
     std::vector<std::size_t> single;
     for (std::size_t m0 = 0; m0 < n;)
     {
@@ -277,15 +315,16 @@ void BoundaryCondition::buildCopies(const Block& b, AddFn add) const
         while
         (
             m1 < n
-         && from[m1] == from[m1 - 1] + 1
-         && to[order[m1]] == to[order[m1 - 1]] + 1
+         && fromOf(links_[order[m1]]) == fromOf(links_[order[m1 - 1]]) + 1
+         && toOf(links_[order[m1]]) == toOf(links_[order[m1 - 1]]) + 1
         )
         {
             ++m1;
         }
         if (m1 - m0 >= minCopyRun)
         {
-            c.runs.push_back({from[m0], to[order[m0]], m1 - m0, c.add.size()});
+            const BoundaryLink& l0 = links_[order[m0]];
+            c.runs.push_back({fromOf(l0), toOf(l0), m1 - m0, c.add.size()});
             for (std::size_t m = m0; m < m1; ++m) c.add.push_back(add(links_[order[m]]));
         }
         else
@@ -296,21 +335,22 @@ void BoundaryCondition::buildCopies(const Block& b, AddFn add) const
     }
     for (const std::size_t m : single)
     {
+        const BoundaryLink& l = links_[order[m]];
         if (narrow)
         {
-            c.from32.push_back(std::uint32_t(from[m]));
-            c.to32.push_back(std::uint32_t(to[order[m]]));
+            c.from32.push_back(std::uint32_t(fromOf(l)));
+            c.to32.push_back(std::uint32_t(toOf(l)));
         }
         else
         {
-            c.from64.push_back(from[m]);
-            c.to64.push_back(to[order[m]]);
+            c.from64.push_back(fromOf(l));
+            c.to64.push_back(toOf(l));
         }
-        c.add.push_back(add(links_[order[m]]));
+        c.add.push_back(add(l));
     }
     if (std::all_of(c.add.begin(), c.add.end(), [](double a) { return a == 0; }))
     {
-        c.add.clear();
+        c.add = {};     // (its memory too)
     }
     c.version = linksVersion_;
     c.nodes = nn;
