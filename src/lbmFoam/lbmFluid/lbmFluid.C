@@ -110,6 +110,18 @@ void Foam::lbmFluid::setBoundaries()
     patchBoundary_.setSize(pbm.size(), -1);
     Lattice& lat = lmesh_.lattice();
 
+    // (of the conditions classifyPatch accepts, these read phi)
+    const wordList UreadPhi{"inletOutlet", "pressureInletOutletVelocity"};
+    const wordList preadPhi{"totalPressure"};
+    phiRead_ = false;
+    forAll(pbm, patchi)
+    {
+        phiRead_ =
+            phiRead_
+         || UreadPhi.found(U_.boundaryField()[patchi].type())
+         || preadPhi.found(p_.boundaryField()[patchi].type());
+    }
+
     forAll(pbm, patchi)
     {
         patchKinds_[patchi] = classifyPatch(U_, p_, patchi);
@@ -669,8 +681,14 @@ void Foam::lbmFluid::updateFields()
         U[celli] = units_.uToSI(u);
         p[celli] = units_.rhoToP(rho);
     }
-    // (the flux first: inletOutlet and its kind decide by its sign)
-    phi_ = fvc::flux(U_);
+    // (the flux first: inletOutlet and its kind decide by its sign. It is
+    // formed only where a patch condition or a function object may read
+    // it: on the walled 96^3 duct it was a third of the update and the
+    // binary write, 75 of 210 ms)
+    if (phiRead_ || runTime_.functionObjects().size())
+    {
+        phi_ = fvc::flux(U_);
+    }
     U_.correctBoundaryConditions();
     p_.correctBoundaryConditions();
     lastWritten_ = runTime_.timeName();

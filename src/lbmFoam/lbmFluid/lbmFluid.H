@@ -107,6 +107,9 @@ class lbmFluid
     //  pressureInletOutletVelocity, totalPressure); not written
     surfaceScalarField phi_;
 
+    //- Whether a patch condition reads phi (setBoundaries)
+    bool phiRead_ = true;
+
     latticeMesh lmesh_;
     lbmUnits units_;
 
