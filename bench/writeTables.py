@@ -122,11 +122,15 @@ for r in case:
         scale = 2.0 if r.get("storage") == "single" else 1.0   # 152 bytes, not 304
         frac = f", {float(r['MLUPS'])/(scale*statistics.median(roof)):.0%} of the roofline" if roof else ""
         frac += f" ({plainFraction(r['MLUPS'], r['threads'], r.get('storage') == 'single')} of STREAM's triad)"
+        spread = (f", median of {r['runs']} runs ({float(r['min']):.1f}–{float(r['max']):.1f})"
+                  if 'runs' in r else "")
         t.append(f"| walled duct 96³, {r.get('scheme', 'AA')} {storageLabel(r)}, {r.get('write', 'ascii')} write | {r['threads']} | "
-                 f"{float(r['MLUPS']):.1f} MLUPS (solver log){frac} |")
+                 f"{float(r['MLUPS']):.1f} MLUPS (solver log{spread}){frac} |")
     else:
+        spread = (f" (medians of {r['runs']} runs: {r['rateMin']}–{r['rateMax']} steps/s, {r['clockMin']}–{r['clockMax']} s)"
+                  if 'runs' in r else "")
         t.append(f"| rbcConstriction (4 µm gap, {r.get('steps')} steps) | {r['threads']} | "
-                 f"{r.get('stepsPerSecond')} steps/s, {r.get('clockTime')} s to solution |")
+                 f"{r.get('stepsPerSecond')} steps/s, {r.get('clockTime')} s to solution{spread} |")
 t.append("<!-- end tables -->")
 
 text = open(md).read() if os.path.exists(md) else ""
