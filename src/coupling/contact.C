@@ -49,6 +49,10 @@ void ContactModel::addForces
             const SoftRepulsion& s = it->second;
             for (std::size_t j = 0; j < cells[c].size(); ++j)
             {
+                // (most points are farther from the walls than the
+                // cutoff: no force there, and no crossing; the look-up
+                // costs less than the interpolation)
+                if (walls_->farther(cells[c].x[j], s.cutoff)) continue;
                 Vec3 g;
                 const double d = walls_->at(cells[c].x[j], g);
                 if (d < 0)

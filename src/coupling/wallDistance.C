@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace rbc
 {
@@ -46,6 +48,22 @@ WallDistance::WallDistance(const lbm::Lattice& lattice, double range)
         d_[B.index(i, j, k)] =
             fluid ? std::min(dist, range_) : -std::min(dist, range_);
     }
+
+    // The least distance of each cube of 8 nodes, rounded down to 1/16 of
+    // a spacing, for farther()
+    cubeMin_.assign(B.nNodes(), std::numeric_limits<std::int8_t>::min());
+    for (int k = -1; k <= n[2]; ++k)
+    for (int j = -1; j <= n[1]; ++j)
+    for (int i = -1; i <= n[0]; ++i)
+    {
+        double m = node(i, j, k);
+        for (int c = 1; c < 8; ++c)
+        {
+            m = std::min(m, node(i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2)));
+        }
+        const double q = std::floor(16*m);
+        cubeMin_[B.index(i, j, k)] = std::int8_t(std::clamp(q, -128.0, 127.0));
+    }
 }
 
 
@@ -58,6 +76,35 @@ double WallDistance::node(int i, int j, int k) const
         if (g[q] < -1 || g[q] > n[q]) return -range_;
     }
     return d_[lattice_.blocks()[0].index(g[0], g[1], g[2])];
+}
+
+
+bool WallDistance::farther(const Vec3& X, const double c) const
+{
+    // The cube of X's 8 nodes as nodePairs finds it: its node 0
+    const auto& n = lattice_.n();
+    int w[3];
+    for (int a = 0; a < 3; ++a)
+    {
+        const double fl = std::floor(X[a]);
+        if (!(std::abs(fl) < 1e9)) return false;
+        w[a] = int(fl);
+        if (lattice_.periodic()[a])
+        {
+            if (w[a] < 0) w[a] += n[a];
+            else if (w[a] >= n[a]) w[a] -= n[a];
+            if (w[a] < 0 || w[a] >= n[a]) w[a] = ((w[a] % n[a]) + n[a]) % n[a];
+        }
+        else if (w[a] < -1 || w[a] > n[a])
+        {
+            return false;
+        }
+    }
+    // (at(X) weighs its 8 values with weights >= 0 that sum to 1 within
+    // a few roundings: at least the least of them less 1e-12, for
+    // distances of a few spacings)
+    const double least = cubeMin_[lattice_.blocks()[0].index(w[0], w[1], w[2])]/16.0;
+    return least - 1e-9 > std::max(c, 0.0);
 }
 
 

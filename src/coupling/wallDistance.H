@@ -23,6 +23,7 @@ SourceFiles
 #include "Lattice.H"
 #include "TriMesh.H"
 
+#include <cstdint>
 #include <vector>
 
 namespace rbc
@@ -40,6 +41,11 @@ class WallDistance
     //- Distance per node of block 0 (halo included), lattice units
     std::vector<double> d_;
 
+    //- Per node (i, j, k) of block 0: the least distance of the cube of
+    //  nodes i..i+1, j..j+1, k..k+1 (wrapped on periodic axes, beyond the
+    //  ghost layer -range), rounded down to 1/16 of a spacing
+    std::vector<std::int8_t> cubeMin_;
+
 public:
 
     //- Compute from the geometry; distances beyond range are capped
@@ -52,6 +58,11 @@ public:
 
     //- Distance at a point and its gradient (unit-ish wall normal)
     double at(const Vec3& X, Vec3& gradient) const;
+
+    //- True only where at(X) is certainly above c and above 0: a look-up
+    //  of X's cube of nodes, without the interpolation (false where it
+    //  cannot tell)
+    bool farther(const Vec3& X, double c) const;
 };
 
 } // End namespace coupling

@@ -53,6 +53,75 @@ TEST(Contact, wallDistanceOfAChannel)
 }
 
 
+// WallDistance::farther, the look-up that lets the wall contact skip the
+// interpolation: where it says a point is farther than c, the distance
+// interpolated there is above c and above 0 (the contact then gives no
+// force and counts no crossing); and it does say so away from the walls
+TEST(Contact, fartherOnlyWhereTheInterpolatedDistanceIsAbove)
+{
+    // a channel in y (periodic x and z) with a post, so that the field
+    // has corners and oblique distances
+    lbm::Lattice lat({10, 12, 8}, {true, false, true});
+    lat.setAllFluid();
+    for (int k = -1; k <= 8; ++k)
+    for (int i = -1; i <= 10; ++i)
+    {
+        lat.setFlag(i, -1, k, lbm::SOLID);
+        lat.setFlag(i, 12, k, lbm::SOLID);
+    }
+    for (int k = 2; k <= 4; ++k)
+    for (int j = 0; j <= 4; ++j)
+    for (int i = 3; i <= 5; ++i)
+    {
+        lat.setFlag(i, j, k, lbm::SOLID);
+    }
+    coupling::WallDistance wd(lat, 3.0);
+
+    // points over the whole box, periodic images and the ghost layer
+    // included, from a fixed sequence
+    std::uint64_t r = 12345;
+    auto uniform = [&](double a, double b)
+    {
+        r = r*6364136223846793005ULL + 1442695040888963407ULL;
+        return a + (b - a)*double(r >> 11)/double(1ULL << 53);
+    };
+    int farthers = 0, clearlyFar = 0, clearlyFarFound = 0;
+    for (int m = 0; m < 20000; ++m)
+    {
+        const Vec3 X(uniform(-12, 22), uniform(-1.5, 12.5), uniform(-9, 17));
+        for (const double c : {0.0, 0.5, 1.0, 1.7})
+        {
+            Vec3 g;
+            const double d = wd.at(X, g);
+            const bool far = wd.farther(X, c);
+            if (far)
+            {
+                ++farthers;
+                ASSERT_GT(d, c) << "X = " << X.transpose() << ", c = " << c;
+                ASSERT_GT(d, 0.0);
+            }
+            // the node distances change by at most a spacing per spacing
+            // (nearest-node distances less 1/2, of opposite sign across a
+            // wall), so within a cube by at most sqrt(3): a point more
+            // than that (and the 1/16 of the rounding) above the cutoff
+            // is found
+            if (d > c + std::sqrt(3.0) + 1.0/16 + 1e-6)
+            {
+                ++clearlyFar;
+                if (far) ++clearlyFarFound;
+            }
+        }
+    }
+    EXPECT_GT(farthers, 10000);
+    EXPECT_GT(clearlyFar, 1000);
+    EXPECT_EQ(clearlyFarFound, clearlyFar);
+    // near a wall, and beyond the lattice: never
+    EXPECT_FALSE(wd.farther(Vec3(8.2, 0.3, 7.1), 0.5));
+    EXPECT_FALSE(wd.farther(Vec3(8.2, 13.5, 7.1), 0.0));
+    EXPECT_FALSE(wd.farther(Vec3(8.2, std::nan(""), 7.1), 0.0));
+}
+
+
 TEST(Contact, cellPushedIntoAWallStopsOutsideIt)
 {
     lbm::Lattice lat({20, 16, 20}, {true, false, true});
