@@ -4,9 +4,9 @@
 # arithmetic single;' in constant/lbmProperties, against the same run in
 # double: the same outcome (passed), the same transit time (at the
 # monitor's 5 us interval), and the cell's largest elongation and volume
-# change within 1e-4 relative of double's. Measured: elongation 1.3941599
-# against 1.3941529 (5e-6 relative), volume change 6.33300e-4 against
-# 6.33282e-4 (3e-5 relative), transit 540 us in both; 1e-4 is 20 times the
+# change within 1e-4 relative of double's. Measured: elongation 1.3941605
+# against 1.3941529 (5e-6 relative), volume change 6.33301e-4 against
+# 6.33282e-4 (3e-5 relative), transit 540 us in both; 1e-4 is 18 times the
 # elongation's difference and 3 times the volume change's.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e

@@ -155,10 +155,11 @@ TEST(Poiseuille, SingleArithmeticCost)
 {
     // The collision in float as well (Arithmetic::Single, AA). Each of
     // its operations rounds at the storage's relative 6e-8, on terms of
-    // the size of f - w, so the steady state carries about five such
-    // roundings a step instead of one: measured 2.1e-5 at H 16 and 6.5e-5
-    // at H 32 (5 and 4 times single storage's). Asserted: L2 below
-    // 5e-5 (H/16)^2, 2.4 and 3.1 times the measured values.
+    // the size of f - w, so the steady state carries a few such roundings
+    // a step instead of one: measured 1.8e-5 at H 16 and 4.5e-5 at H 32
+    // (4.5 and 2.8 times single storage's; 2.1e-5 and 6.5e-5 before the
+    // relaxation took the pairs' sums and differences). Asserted: L2
+    // below 5e-5 (H/16)^2, 2.8 and 4.4 times the measured values.
     for (int H : {16, 32})
     {
         const Result f = poiseuille("TRT", 0.8, 3.0/16.0, H, Storage::Single);

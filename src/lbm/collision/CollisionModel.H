@@ -8,11 +8,13 @@ Description
     Contract of a model (what a new one must provide):
       - a class with
             template<class T, class Out>
-            inline void collide(const T* g, T dRho, const T* u, const T* F,
+            inline void collide(const T* p, T dRho, const T* u, const T* F,
                                 Out&& out) const;
         which relaxes the streamed populations of one node, given as their
         deviations g_i = f_i - w_i from the rest state (as the lattice
-        stores them), to their post-collision values *including* the Guo
+        stores them) in pair form p (toPairs: the sum and the difference of
+        each pair of opposite directions, which the moments form anyway),
+        to their post-collision values *including* the Guo
         forcing term for the total force density F (lattice units), and
         hands each new deviation f*_i - w_i to out(i, value). dRho =
         rho - 1 = sum_i g_i, u the half-force velocity
@@ -116,9 +118,25 @@ public:
         static double option(const Options& opts, const std::string& key);
 };
 
+//- The deviations g of one node (or of the lanes of a vector) in pair
+//  form, in place: g_0 kept and, for each pair (q, q + 1) of opposite
+//  directions (q odd in D3Q19's order), g_q <- g_q + g_q+1 and
+//  g_q+1 <- g_q - g_q+1
+template<class T>
+[[gnu::always_inline]] inline void toPairs(T* g)
+{
+    #pragma GCC unroll 9
+    for (int q = 1; q < D3Q19::Q; q += 2)
+    {
+        const T s = g[q] + g[q + 1], d = g[q] - g[q + 1];
+        g[q] = s;
+        g[q + 1] = d;
+    }
+}
+
 //- In-place form of a model's collision on full populations, for the
-//  models (BGK, TRT) that define collide(g, dRho, u, F, out) on the
-//  deviations g = f - w: collide(f, rho, u, F) overwrites f.
+//  models (BGK, TRT) that define collide(p, dRho, u, F, out) on the
+//  deviations g = f - w in pair form: collide(f, rho, u, F) overwrites f.
 template<class Model>
 struct InPlaceCollision
 {
@@ -127,6 +145,7 @@ struct InPlaceCollision
     {
         T g[D3Q19::Q];
         for (int q = 0; q < D3Q19::Q; ++q) g[q] = f[q] - D3Q19::w[q];
+        toPairs(g);
         static_cast<const Model&>(*this).collide
         (
             static_cast<const T*>(g), rho - 1.0, u, F,

@@ -51,7 +51,7 @@ class TRT
         E base3cP;          // 3 c+
         E bRho;             // 4.5 omega+
         E mRho;             // 3 omega-
-        E keep, cross;      // k = 1 - (omega+ + omega-)/2, x = (omega- - omega+)/2
+        E keepP, keepM;     // (1 - omega+)/2, (1 - omega-)/2
         E eP[2], eM[2];     // 9 w c+, 3 w c- (axes, diagonals)
     };
     RatesOf<double> r_;
@@ -73,9 +73,8 @@ class TRT
         r_.base3cP = 3.0*cP;
         r_.bRho = 4.5*omegaP_;
         r_.mRho = 3.0*omegaM_;
-        const double hP = -0.5*omegaP_, hM = -0.5*omegaM_;
-        r_.keep = 1.0 + hP + hM;
-        r_.cross = hP - hM;
+        r_.keepP = 0.5*(1.0 - omegaP_);
+        r_.keepM = 0.5*(1.0 - omegaM_);
         for (int k = 0; k < 2; ++k)
         {
             const double w = D3Q19::w[k == 0 ? 1 : 7];
@@ -86,7 +85,7 @@ class TRT
         rf_ =
         {
             float(d.omegaP), float(d.restKeep), float(d.base3cP), float(d.bRho),
-            float(d.mRho), float(d.keep), float(d.cross),
+            float(d.mRho), float(d.keepP), float(d.keepM),
             {float(d.eP[0]), float(d.eP[1])}, {float(d.eM[0]), float(d.eM[1])}
         };
     }
@@ -164,50 +163,49 @@ public:
     //- In place: collide(f, rho, u, F) (InPlaceCollision)
     using InPlaceCollision<TRT>::collide;
 
-    //- g the deviations f - w of the streamed populations, dRho = rho - 1;
-    //  each new deviation handed to out(q, value) as soon as it is final
-    //  (the kernel stores it at once, which keeps fewer values live); T:
-    //  double or a vector of doubles, or of floats (Arithmetic::Single:
-    //  the rates rounded to float, the operations the same). For the pair
-    //  (q, q') of opposite directions, with s = g_q + g_q', d = g_q - g_q'
-    //  (sums the moments use too) and w, eu = e_q.u, eF = e_q.F:
+    //- p the deviations f - w of the streamed populations in pair form
+    //  (toPairs: p_0 = g_0 and, for each pair (q, q' = q + 1) of opposite
+    //  directions, p_q = s = g_q + g_q', p_q' = d = g_q - g_q', the sums
+    //  the moments use too), dRho = rho - 1; each new deviation handed to
+    //  out(q, value) as soon as it is final (the kernel stores it at once,
+    //  which keeps fewer values live); T: double or a vector of doubles,
+    //  or of floats (Arithmetic::Single: the rates rounded to float, the
+    //  operations the same). With w, eu = e_q.u and eF = e_q.F of the pair:
     //      f+ - eq+ = s/2 + w - w rho (1 + 4.5 eu^2 - 1.5 u.u)
     //      f- - eq- = d/2 - 3 w rho eu
     //      S+ = w (9 eu eF - 3 u.F),   S- = 3 w eF
     //  so that, with the per-node factors of each weight
     //      a_w = w (omega+ (rho - 1 - 1.5 rho u.u) - 3 c+ u.F)
     //      b_w = 4.5 omega+ w rho,   m_w = 3 omega- w rho
-    //  and c+- = 1 - omega+-/2,
-    //      dP = -omega+ s/2 + a_w + eu (b_w eu + 9 c+ w eF)
-    //      dM = -omega- d/2 + m_w eu + 3 c- w eF
-    //      g*_q = g_q + dP + dM,   g*_q' = g_q' + dP - dM:
-    //  the relaxation of the Description in about half its operations.
-    //  With Y = a_w + eu (b_w eu + 9 c+ w eF), Z = m_w eu + 3 c- w eF,
-    //  k = 1 - (omega+ + omega-)/2 and x = (omega- - omega+)/2 that is
-    //      g*_q = k g_q + (x g_q' + (Y + Z)),
-    //      g*_q' = k g_q' + (x g_q + (Y - Z)),
-    //  two fused multiply-adds per population (9 operations a pair, not
-    //  11-12; measured, AA single 128^3: 199-204 -> 213-214 MLUPS).
+    //  and c+- = 1 - omega+-/2, the symmetric and antisymmetric halves of
+    //  the new pair are
+    //      P = (1 - omega+)/2 s + a_w + eu (b_w eu + 9 c+ w eF)
+    //      M = (1 - omega-)/2 d + m_w eu + 3 c- w eF
+    //      g*_q = P + M,   g*_q' = P - M:
+    //  the relaxation of the Description in three fused multiply-adds for
+    //  P, two for M and two additions, 7 operations a pair (9 from the
+    //  populations themselves, k g_q + (x g_q' + (Y + Z)) and its mirror;
+    //  11-12 as written).
     //  Always inlined: as a call, the 19 vectors of the kernel go through
     //  the stack (measured: 97 -> 148 MLUPS per core in cache with both)
     template<class T, class Out>
     [[gnu::always_inline]] inline void collide
     (
-        const T* g,
+        const T* p,
         const T dRho,
         const T* u,
         const T* F,
         Out&& out
     ) const
     {
-        collide<false>(g, dRho, u, F, nullptr, out);
+        collide<false>(p, dRho, u, F, nullptr, out);
     }
 
     //- The same with F the same on every node and its terms in U
     template<class T, class Out>
     [[gnu::always_inline]] inline void collide
     (
-        const T* g,
+        const T* p,
         const T dRho,
         const T* u,
         const T* F,
@@ -215,7 +213,7 @@ public:
         Out&& out
     ) const
     {
-        collide<true>(g, dRho, u, F, &U, out);
+        collide<true>(p, dRho, u, F, &U, out);
     }
 
 private:
@@ -223,7 +221,7 @@ private:
     template<bool uniform, class T, class Out>
     [[gnu::always_inline]] inline void collide
     (
-        const T* g,
+        const T* p,
         const T dRho,
         const T* u,
         const T* F,
@@ -243,7 +241,7 @@ private:
         // dRho: the mass is kept to the rounding of the deviations)
         const T rho = E(1) + dRho;
         const T base = r.omegaP*(dRho - E(1.5)*(rho*uu)) - r.base3cP*uF;
-        out(0, r.restKeep*g[0] + E(L::w[0])*base);
+        out(0, r.restKeep*p[0] + E(L::w[0])*base);
 
         const T bRho = r.bRho*rho;
         const T mRho = r.mRho*rho;
@@ -251,7 +249,7 @@ private:
         const T a1 = E(L::w[1])*base, a2 = E(L::w[7])*base;
         const T b1 = E(L::w[1])*bRho, b2 = E(L::w[7])*bRho;
         const T m1 = E(L::w[1])*mRho, m2 = E(L::w[7])*mRho;
-        const T keep = r.keep + T{}, cross = r.cross + T{};
+        const T keepP = r.keepP + T{}, keepM = r.keepM + T{};
 
         forEachDirection
         (
@@ -288,10 +286,10 @@ private:
                     fM = r.eM[k]*eF;
                 }
 
-                const T Y = mulAdd(eu, mulAdd(b, eu, fP), a);
-                const T Z = mulAdd(m, eu, fM);
-                out(q, mulAdd(keep, g[q], mulAdd(cross, g[q + 1], Y + Z)));
-                out(q + 1, mulAdd(keep, g[q + 1], mulAdd(cross, g[q], Y - Z)));
+                const T P = mulAdd(eu, mulAdd(b, eu, fP), mulAdd(keepP, p[q], a));
+                const T M = mulAdd(keepM, p[q + 1], mulAdd(m, eu, fM));
+                out(q, P + M);
+                out(q + 1, P - M);
             }
         );
     }

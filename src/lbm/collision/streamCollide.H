@@ -149,6 +149,7 @@ inline void streamCollideRow
             (mz + A(0.5)*F[2])*rinv
         };
 
+        toPairs(f);
         A out[Q];
         auto put = [&out](const int q, const A v) { out[q] = v; };
         // (the uniform force's terms as the vector path takes them: both
@@ -518,11 +519,13 @@ template<class T, class V>
     for (int q = 0; q < D3Q19::Q; ++q) f[q] = LaneOps<V>::load(s[q] + i);
 }
 
-//- The moments of the lanes of V from node i on, their deviations f given.
-//  pairsOnFma: the sums and differences of the opposite pairs as fused
-//  multiply-adds by 1 and -1, on AVX-512 (elsewhere as additions). Zen 5
-//  converts float to double and back on the adder pipes, so in single
-//  storage those are the busier and the multiply-add pipes have room
+//- The moments of the lanes of V from node i on, their deviations f given
+//  and left in pair form (toPairs: the model relaxes the pairs' sums and
+//  differences the moments form). pairsOnFma: those sums and differences
+//  as fused multiply-adds by 1 and -1, on AVX-512 (elsewhere as
+//  additions). Zen 5 converts float to double and back on the adder
+//  pipes, so in single storage those are the busier and the multiply-add
+//  pipes have room
 //  (measured, AA single 128^3, alternating builds: 2 threads 374 -> 416
 //  MLUPS, medians of 4; 1 thread 195 -> 199; a block in the second-level
 //  cache about 4%); in double, without conversions, the multiply-add pipes
@@ -530,7 +533,7 @@ template<class T, class V>
 template<class Model, bool withForce, bool pairsOnFma = false, class V>
 [[gnu::always_inline]] inline LaneMoments<V> laneMoments
 (
-    const V* f,
+    V* f,
     const std::uint8_t* __restrict fl,
     const double* __restrict Fx,
     const double* __restrict Fy,
@@ -589,6 +592,12 @@ template<class Model, bool withForce, bool pairsOnFma = false, class V>
     const V mx = ((dm[1] + dm[7]) + (dm[9] + dm[11])) + dm[13];
     const V my = ((dm[3] + dm[7]) + (dm[15] + dm[17])) - dm[9];
     const V mz = ((dm[5] + dm[11]) + dm[15]) - (dm[13] + dm[17]);
+    #pragma GCC unroll 9
+    for (int q = 1; q < Q; q += 2)
+    {
+        f[q] = sp[q];
+        f[q + 1] = dm[q];
+    }
     m.fluid = LaneOps<V>::fluid(fl + i);
     const V one = V{} + 1.0;
     m.dRho = m.fluid ? dRho : V{};
@@ -599,10 +608,10 @@ template<class Model, bool withForce, bool pairsOnFma = false, class V>
     return m;
 }
 
-//- The relaxation of simdWidth nodes from i on, their deviations f and
-//  moments given: each stored deviation handed to store(q, f_q - w_q),
-//  solid lanes as the rest state 0 (only the boundary fills write, and
-//  read, solid nodes)
+//- The relaxation of simdWidth nodes from i on, their deviations f (in
+//  pair form, as laneMoments leaves them) and moments given: each stored
+//  deviation handed to store(q, f_q - w_q), solid lanes as the rest
+//  state 0 (only the boundary fills write, and read, solid nodes)
 template<class Model, bool withForce, class V, class Store>
 [[gnu::always_inline]] inline void relaxLanes
 (
@@ -707,13 +716,16 @@ inline void streamCollideVector
         loadLanes(s, i + simdWidth, f);
         const LaneMoments<> mom1 =
             laneMoments<Model, withForce>(f, fl, Fx, Fy, Fz, body, i + simdWidth);
+        // (loaded again, and paired as laneMoments pairs them)
         loadLanes(s, i, f);
+        toPairs(f);
         relaxLanes<Model, withForce>
         (
             model, f, Fx, Fy, Fz, body, i, mom0,
             [&](const int q, const simdDouble& sv) { storeLanes(d[q] + i, sv, m0); }
         );
         loadLanes(s, i + simdWidth, f);
+        toPairs(f);
         relaxLanes<Model, withForce>
         (
             model, f, Fx, Fy, Fz, body, i + simdWidth, mom1,
@@ -874,8 +886,9 @@ inline void streamCollideRowAA
     };
     if constexpr (std::is_same<T, float>::value && !singleArith)
     {
-        // The deviations the moments converted, kept for the relaxation
-        // of the step after (two sets, used in turn), instead of loaded
+        // The deviations the moments converted (in pair form, as the
+        // moments leave them), kept for the relaxation of the step after
+        // (two sets, used in turn), instead of loaded
         // and converted again: 19 conversions fewer per vector, for 19
         // stores and loads of the first-level cache (measured with
         // pairsOnFma below, AA single 128^3, alternating builds, 2
