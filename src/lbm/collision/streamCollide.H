@@ -558,7 +558,7 @@ template<class Model, bool withForce, bool pairsOnFma = false, class V>
      && L::cy[15] == 1 && L::cz[15] == 1 && L::cy[17] == 1 && L::cz[17] == -1,
         "D3Q19 ordering assumed by the moment trees"
     );
-    V sp[Q], dm[Q];
+    // f in pair form, in place: f[q] = s, f[q + 1] = d of each pair
 #if defined(__AVX512F__)
     if constexpr (pairsOnFma)
     {
@@ -569,20 +569,19 @@ template<class Model, bool withForce, bool pairsOnFma = false, class V>
         #pragma GCC unroll 9
         for (int q = 1; q < Q; q += 2)
         {
-            sp[q] = mulAdd(f[q], one, f[q + 1]);
-            dm[q] = mulAdd(f[q + 1], minusOne, f[q]);
+            const V s = mulAdd(f[q], one, f[q + 1]);
+            const V d = mulAdd(f[q + 1], minusOne, f[q]);
+            f[q] = s;
+            f[q + 1] = d;
         }
     }
     else
 #endif
     {
-        #pragma GCC unroll 9
-        for (int q = 1; q < Q; q += 2)
-        {
-            sp[q] = f[q] + f[q + 1];
-            dm[q] = f[q] - f[q + 1];
-        }
+        toPairs(f);
     }
+    const V* sp = f;        // sp[q]: the sum of pair q (q odd)
+    const V* dm = f + 1;    // dm[q]: its difference
     LaneMoments<V> m;
     // rho - 1 = the sum of the deviations (the weights sum to 1; the
     // momentum of the weights is zero)
@@ -592,12 +591,6 @@ template<class Model, bool withForce, bool pairsOnFma = false, class V>
     const V mx = ((dm[1] + dm[7]) + (dm[9] + dm[11])) + dm[13];
     const V my = ((dm[3] + dm[7]) + (dm[15] + dm[17])) - dm[9];
     const V mz = ((dm[5] + dm[11]) + dm[15]) - (dm[13] + dm[17]);
-    #pragma GCC unroll 9
-    for (int q = 1; q < Q; q += 2)
-    {
-        f[q] = sp[q];
-        f[q + 1] = dm[q];
-    }
     m.fluid = LaneOps<V>::fluid(fl + i);
     const V one = V{} + 1.0;
     m.dRho = m.fluid ? dRho : V{};
