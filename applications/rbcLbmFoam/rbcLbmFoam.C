@@ -60,6 +60,7 @@ int main(int argc, char *argv[])
     // From here every fatal error ends the run with its message and
     // status 1 (fatalExit.H)
     rbcFatal::throwing();
+    rbcFatal::untrapFloatingPoint();
     try
     {
         lbmFluid::checkControlDict(args.path());

@@ -61,6 +61,15 @@ diverging)        # tau = 0.5015 at lattice velocity 0.09 (Re about 2900 on
     set_entry system/controlDict endTime 1e-6
     expect="diverged at time"
     ;;
+overflowing)      # a body force of 0.1 in lattice units: the populations
+                  # overflow (density 7e136 at step 100) before the first
+                  # check; with OpenFOAM's trapFpe on (FOAM_SIGFPE=true)
+                  # the run died of SIGFPE without a message
+    set_entry constant/lbmProperties bodyForce "[0 1 -2 0 0 0 0] (1e7 0 0)"
+    set_entry system/controlDict endTime 1e-4
+    set_entry system/controlDict writeInterval 1e-5
+    expect="diverged at time 1e-05 s \\(step 100\\): lattice density .* outside \\[0.5, 1.5\\]"
+    ;;
 negativeDensity)  # rho < 0 flipped the sign of the wall force silently
     set_entry constant/lbmProperties rho "[1 -3 0 0 0 0 0] -1025"
     expect="rho = -1025 kg/m3 must be > 0"
@@ -100,10 +109,10 @@ narrowGap)        # micropost case: two posts 0.4 um apart (0.2 um at the
 esac
 
 expect_fatal badInput "$kind" "$expect"
-if [ "$kind" = diverging ]
+if [ "$kind" = diverging ] || [ "$kind" = overflowing ]
 then
     # the last written time is kept and holds finite values
-    last=$(foamListTimes -latestTime 2>/dev/null | tail -1)
+    last=$(foamListTimes -withZero -latestTime 2>/dev/null | tail -1)
     [ -n "$last" ] && [ -f "$last/U" ] || { echo "no written time kept"; exit 1; }
     grep -q "last written time, $last, is kept" log.rbcLbmFoam \
         || { echo "message does not name the last written time $last"; exit 1; }

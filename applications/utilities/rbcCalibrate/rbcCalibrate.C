@@ -87,6 +87,7 @@ int main(int argc, char *argv[])
     // every fatal error ends the run with its message and status 1
     // (fatalExit.H)
     rbcFatal::throwing();
+    rbcFatal::untrapFloatingPoint();
     try
     {
         #include "createTime.H"

@@ -21,6 +21,17 @@ Description
     a status returned from main is lost, the argList's destructor ends the
     process with 0.
 
+    untrapFloatingPoint(), in the applications that run the lattice or
+    membranes, right after setRootCase: those detect a diverging run
+    themselves (non-finite or out-of-range density and velocity, every
+    checkInterval steps and before every write) and end it with a message
+    that names the step, the node and the last written time, which is
+    kept. OpenFOAM's floating-point trapping (trapFpe, on in its
+    etc/controlDict) would end such a run with SIGFPE and no message at
+    the first overflow, before that check. It is turned off on every
+    thread, unless FOAM_SIGFPE is set in the environment (then OpenFOAM's
+    choice stands, for debugging).
+
 \*---------------------------------------------------------------------------*/
 #ifndef rbcFatalExit_H
 #define rbcFatalExit_H
@@ -28,6 +39,9 @@ Description
 #include "error.H"
 #include "IOstreams.H"
 
+#include "sigFpe.H"
+
+#include <cfenv>
 #include <cstdlib>
 
 namespace Foam
@@ -40,6 +54,25 @@ inline void throwing()
 {
     FatalError.throwExceptions();
     FatalIOError.throwExceptions();
+}
+
+//- No floating-point traps (see above), unless FOAM_SIGFPE is set
+inline void untrapFloatingPoint()
+{
+    if (std::getenv("FOAM_SIGFPE")) return;
+    const bool was = sigFpe::active();
+    sigFpe::unset();
+    // every thread: OpenMP's are copies of the thread that made them
+    #pragma omp parallel
+    {
+        fedisableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+    }
+    if (was)
+    {
+        Info<< "trapFpe: Floating point exception trapping off: the run"
+            << " checks itself for divergence (FOAM_SIGFPE set in the"
+            << " environment keeps the trapping)" << endl;
+    }
 }
 
 //- The message as FatalError's exit writes it, then exit with status 1
