@@ -101,7 +101,7 @@ overlap)          # a second sphere 3 um from the first (radius 4 um)
     foamDictionary -entry cells/second -set \
         "{ type ellipsoid; position (23e-6 12.5e-6 12.5e-6); }" \
         constant/cellProperties > /dev/null
-    expect="overlaps cell 0"
+    expect="cells.second.: the cell overlaps cell sphere \\(id 0\\)"
     ;;
 unstableContact)  # wall repulsion 1e-6 N at 0.5 um: far too stiff for m_ib and dt
     foamDictionary -entry contact -set \
@@ -113,7 +113,7 @@ nucleusOutside)   # a "nucleus" as large as its host, 1 um off its centre
     foamDictionary -entry cells/nucleus -set \
         "{ type ellipsoid; position (21e-6 12.5e-6 12.5e-6); rotation (0 90 0); inside sphere; }" \
         constant/cellProperties > /dev/null
-    expect="the nucleus must lie inside cell 0"
+    expect="the nucleus must lie inside cell sphere \\(id 0\\)"
     ;;
 nucleusHostMissing)   # inside a cell that is not there
     foamDictionary -entry cells/nucleus -set \

@@ -237,8 +237,9 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
         if (!contact_.hasPair(a, b))
         {
             FatalIOErrorInFunction(dict)
-                << "cell " << n->id << " (" << a.c_str() << ") lies inside cell "
-                << h->id << " (" << b.c_str() << ") but contact/cells has no"
+                << cellLabel(n->id).c_str() << ", type " << a.c_str()
+                << ", lies inside " << cellLabel(h->id).c_str() << ", type "
+                << b.c_str() << ", but contact/cells has no"
                 << " repulsion between types " << a.c_str() << " and "
                 << b.c_str() << ": the nucleus would pass through the"
                 << " membrane. Add e.g. " << b.c_str() << '_' << a.c_str()
@@ -490,6 +491,15 @@ void Foam::lbmCells::writeState() const
 }
 
 
+Foam::string Foam::lbmCells::cellLabel(const int id) const
+{
+    const auto it = nameOf_.find(id);
+    return it == nameOf_.end()
+        ? "cell " + std::to_string(id)
+        : "cell " + std::string(it->second) + " (id " + std::to_string(id) + ")";
+}
+
+
 void Foam::lbmCells::checkOverlap
 (
     const mb::Points& x,
@@ -516,8 +526,9 @@ void Foam::lbmCells::checkOverlap
             if (outside)
             {
                 FatalErrorInFunction
-                    << where << ": the nucleus must lie inside cell " << c.id
-                    << " (type " << c.type->name().c_str() << " at "
+                    << where << ": the nucleus must lie inside "
+                    << cellLabel(c.id).c_str() << " (type "
+                    << c.type->name().c_str() << " at "
                     << toSI(c.centroid()) << " m), but " << outside << " of its "
                     << label(x.size()) << " points are outside it. Move it"
                     << " (entry position) or make it smaller." << exit(FatalError);
@@ -539,7 +550,8 @@ void Foam::lbmCells::checkOverlap
         if (inside)
         {
             FatalErrorInFunction
-                << where << ": the cell overlaps cell " << c.id << " (type "
+                << where << ": the cell overlaps " << cellLabel(c.id).c_str()
+                << " (type "
                 << c.type->name().c_str() << " at " << toSI(c.centroid())
                 << " m): " << inside << " of its " << label(x.size())
                 << " points lie inside it. Move it (entry position)."

@@ -225,6 +225,10 @@ class lbmCells
     //  full precision), for a restart from this time
     void writeState() const;
 
+    //- A cell in messages: its cellProperties name (cell rbc1, id 0),
+    //  or its id where it has none
+    string cellLabel(const int id) const;
+
     //- Fatal if x (lattice units) overlaps an existing cell other than
     //  host; with host >= 0, also fatal unless x lies inside cell host
     void checkOverlap
