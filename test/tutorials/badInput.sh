@@ -74,6 +74,14 @@ negativeDensity)  # rho < 0 flipped the sign of the wall force silently
     set_entry constant/lbmProperties rho "[1 -3 0 0 0 0 0] -1025"
     expect="rho = -1025 kg/m3 must be > 0"
     ;;
+magicNegative)    # it had been refused with the collision model's own words
+    set_entry constant/lbmProperties magic -1
+    expect="magic -1 must be > 0 \\(TRT's magic parameter"
+    ;;
+reportIntervalNegative)   # it had been taken as a progress line every step
+    set_entry constant/lbmProperties reportInterval -1
+    expect="reportInterval -1 must be >= 0"
+    ;;
 latticeVelocityLimit)
     set_entry constant/lbmProperties maxLatticeVelocity -1
     expect="maxLatticeVelocity -1 must be in \\(0, 0.3\\]"
