@@ -43,6 +43,7 @@ Description
 
 #include <cfenv>
 #include <cstdlib>
+#include <string>
 
 namespace Foam
 {
@@ -54,6 +55,20 @@ inline void throwing()
 {
     FatalError.throwExceptions();
     FatalIOError.throwExceptions();
+}
+
+//- The words of a list for a message: "a, b, c" (an OpenFOAM list
+//  writes its size first and, when long, one word per line)
+template<class List>
+inline std::string joined(const List& words)
+{
+    std::string s;
+    for (const auto& w : words)
+    {
+        if (!s.empty()) s += ", ";
+        s += w;
+    }
+    return s;
 }
 
 //- No floating-point traps (see above), unless FOAM_SIGFPE is set

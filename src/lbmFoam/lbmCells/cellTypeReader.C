@@ -2,6 +2,7 @@
 #include "meshGenerators.H"
 #include "surfaceReaders.H"
 #include "membraneVtk.H"
+#include "fatalExit.H"
 #include "IFstream.H"
 #include "OSspecific.H"
 
@@ -66,7 +67,8 @@ Foam::IOdictionary Foam::readCellTypeDict(const Time& runTime, const word& name)
     FatalErrorInFunction
         << "cell type " << name << " not found: expected the dictionary "
         << io.objectPath() << " or a ready type of the library "
-        << lib << " (there: " << ready << ')' << exit(FatalError);
+        << lib << " (there: " << rbcFatal::joined(ready).c_str() << ')'
+        << exit(FatalError);
     return IOdictionary(io);
 }
 

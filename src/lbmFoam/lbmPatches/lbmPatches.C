@@ -1,4 +1,5 @@
 #include "lbmPatches.H"
+#include "fatalExit.H"
 
 Foam::lbmPatchKind Foam::classifyPatch
 (
@@ -37,10 +38,10 @@ Foam::lbmPatchKind Foam::classifyPatch
         {
             FatalIOErrorInField(p)
                 << "boundaryField/" << name << ": patch '" << name << "': U is '" << Ut << "', so p must"
-                << " be one of " << pFreeTypes << ", not '" << pt << "'."
+                << " be one of " << rbcFatal::joined(pFreeTypes).c_str() << ", not '" << pt << "'."
                 << nl << "    (A wall or a velocity inlet leaves p free; a"
                 << " pressure-driven inlet or outlet fixes p with an open U"
-                << " condition: one of " << UopenTypes << ".)"
+                << " condition: one of " << rbcFatal::joined(UopenTypes).c_str() << ".)"
                 << exit(FatalIOError);
         }
         if (Ut == "noSlip")
@@ -68,7 +69,7 @@ Foam::lbmPatchKind Foam::classifyPatch
         {
             FatalIOErrorInField(p)
                 << "boundaryField/" << name << ": patch '" << name << "': U is '" << Ut << "', so p must"
-                << " fix the pressure (one of " << pFixedTypes << "), not '"
+                << " fix the pressure (one of " << rbcFatal::joined(pFixedTypes).c_str() << "), not '"
                 << pt << "'." << exit(FatalIOError);
         }
         return {"fixedPressure", "pressureNonEquilibrium"};
@@ -77,8 +78,12 @@ Foam::lbmPatchKind Foam::classifyPatch
     FatalIOErrorInField(U)
         << "boundaryField/" << name << ": patch '" << name << "' has U condition '" << Ut
         << "', which rbcLbmFoam does not support." << nl
-        << "    Supported for U: " << UwallTypes << " (walls and inlets), "
-        << UopenTypes << " (outlets, with fixedValue p), cyclic."
+        << "    Supported for U: " << rbcFatal::joined(UwallTypes).c_str()
+        << " (walls and velocity inlets, with p one of "
+        << rbcFatal::joined(pFreeTypes).c_str() << "); "
+        << rbcFatal::joined(UopenTypes).c_str()
+        << " (pressure inlets and outlets, with p one of "
+        << rbcFatal::joined(pFixedTypes).c_str() << "); cyclic."
         << exit(FatalIOError);
 
     return {"", ""};
