@@ -26,7 +26,7 @@ rbc_case_test(tutorialChannel tutorial 900 runTutorial.sh
 foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         missingEntry unknownCollision unknownStorage unknownScheme
         unknownArithmetic arithmeticNeedsSingleStorage diverging
-        overflowing magicNegative reportIntervalNegative
+        overflowing magicNegative reportIntervalNegative misspelledEntry
         negativeDensity latticeVelocityLimit velocityDimensions
         pressureInPascal writeIntervalZero viscosityDimensions)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh

@@ -74,6 +74,10 @@ negativeDensity)  # rho < 0 flipped the sign of the wall force silently
     set_entry constant/lbmProperties rho "[1 -3 0 0 0 0 0] -1025"
     expect="rho = -1025 kg/m3 must be > 0"
     ;;
+misspelledEntry)  # it was ignored, and TRT (the default) ran
+    foamDictionary -entry colisionModel -add BGK constant/lbmProperties > /dev/null || exit 1
+    expect="unknown entry 'colisionModel' \\(did you mean 'collisionModel'\\?\\)"
+    ;;
 magicNegative)    # it had been refused with the collision model's own words
     set_entry constant/lbmProperties magic -1
     expect="magic -1 must be > 0 \\(TRT's magic parameter"
