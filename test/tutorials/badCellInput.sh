@@ -97,6 +97,16 @@ badUnits)
     set_entry $type units cgs
     expect="units cgs unknown"
     ;;
+misspelledCellEntry)   # a cell's velocty was ignored: the cell started at rest
+    foamDictionary -entry cells/sphere/velocty -add "(1e-3 0 0)" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="unknown entry 'velocty' \\(did you mean 'velocity'\\?\\)"
+    ;;
+misspelledTopEntry)    # statisticInterval was ignored: the default 10 taken
+    foamDictionary -entry statisticInterval -add 50 \
+        constant/cellProperties > /dev/null || exit 1
+    expect="unknown entry 'statisticInterval' \\(did you mean 'statisticsInterval'\\?\\)"
+    ;;
 overlap)          # a second sphere 3 um from the first (radius 4 um)
     foamDictionary -entry cells/second -set \
         "{ type ellipsoid; position (23e-6 12.5e-6 12.5e-6); }" \

@@ -40,10 +40,15 @@ Description
 #include "IOstreams.H"
 
 #include "sigFpe.H"
+#include "dictionary.H"
+#include "wordList.H"
 
+#include <algorithm>
+#include <cctype>
 #include <cfenv>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace Foam
 {
@@ -69,6 +74,50 @@ inline std::string joined(const List& words)
         s += w;
     }
     return s;
+}
+
+//- Edit distance of two words, ignoring case (for "did you mean")
+inline std::size_t editDistance(const std::string& a, const std::string& b)
+{
+    std::vector<std::size_t> d(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+    {
+        std::size_t diag = d[0];
+        d[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+        {
+            const std::size_t up = d[j];
+            const bool same =
+                std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+            d[j] = std::min({d[j] + 1, d[j - 1] + 1, diag + (same ? 0 : 1)});
+            diag = up;
+        }
+    }
+    return d[b.size()];
+}
+
+//- A fatal error on the first entry of dict not in known (nor FoamFile),
+//  naming the nearest known key: a misspelled optional key would
+//  otherwise be ignored and its default taken without a word
+inline void onlyEntries(const dictionary& dict, const wordList& known)
+{
+    for (const word& key : dict.toc())
+    {
+        if (key == "FoamFile" || known.found(key)) continue;
+        word nearest;
+        std::size_t best = 3;   // at most 2 edits away
+        for (const word& k : known)
+        {
+            const std::size_t e = editDistance(key, k);
+            if (e < best) { best = e; nearest = k; }
+        }
+        FatalIOErrorInFunction(dict)
+            << "unknown entry '" << key << "'"
+            << (nearest.empty() ? word() : word(" (did you mean '" + nearest + "'?)"))
+            << ". The entries here are: " << joined(known).c_str()
+            << exit(FatalIOError);
+    }
 }
 
 //- No floating-point traps (see above), unless FOAM_SIGFPE is set

@@ -1,4 +1,5 @@
 #include "lbmCells.H"
+#include "fatalExit.H"
 #include "OSspecific.H"
 #include "IFstream.H"
 
@@ -115,6 +116,11 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
             << " name (OpenFOAM would merge the two into one cell)"
             << exit(FatalIOError);
     }
+    rbcFatal::onlyEntries
+    (
+        dict,
+        {"cells", "flowDirection", "statisticsInterval", "passage", "contact", "outlet"}
+    );
     flowDirection_ = dict.getOrDefault<vector>("flowDirection", vector(1, 0, 0));
     if (mag(flowDirection_) < SMALL)
     {
@@ -136,6 +142,14 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
     {
         if (!e.isDict()) continue;
         const dictionary& c = e.dict();
+        rbcFatal::onlyEntries
+        (
+            c,
+            {
+                "type", "position", "rotation", "velocity", "inside",
+                "force", "forceUntil", "pointForces"
+            }
+        );
         int host = -1;
         if (c.found("inside"))
         {

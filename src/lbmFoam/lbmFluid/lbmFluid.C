@@ -7,8 +7,6 @@
 #include "totalPressureFvPatchScalarField.H"
 #include "fatalExit.H"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
@@ -34,55 +32,18 @@ const char* divergenceAdvice(const double tau)
         " drive or inflow.";
 }
 
-//- Edit distance of two words, ignoring case (for "did you mean")
-std::size_t editDistance(const std::string& a, const std::string& b)
-{
-    std::vector<std::size_t> d(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i)
-    {
-        std::size_t diag = d[0];
-        d[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j)
-        {
-            const std::size_t up = d[j];
-            const bool same =
-                std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
-            d[j] = std::min({d[j] + 1, d[j - 1] + 1, diag + (same ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return d[b.size()];
-}
-
-//- dict, after a fatal error on any entry that rbcLbmFoam does not read:
-//  a misspelled key (colisionModel) would otherwise be ignored silently
-//  and its default taken
+//- dict, after a fatal error on any entry the solver does not read
 const Foam::dictionary& knownEntries(const Foam::dictionary& dict)
 {
-    using namespace Foam;
-    static const wordList known
-    {
-        "collisionModel", "magic", "storage", "arithmetic", "scheme",
-        "rho", "bodyForce", "checkInterval", "reportInterval",
-        "maxLatticeVelocity", "minTau", "latticeSpacing", "forces"
-    };
-    for (const word& key : dict.toc())
-    {
-        if (key == "FoamFile" || known.found(key)) continue;
-        word nearest;
-        std::size_t best = 3;   // at most 2 edits away
-        for (const word& k : known)
+    Foam::rbcFatal::onlyEntries
+    (
+        dict,
         {
-            const std::size_t e = editDistance(key, k);
-            if (e < best) { best = e; nearest = k; }
+            "collisionModel", "magic", "storage", "arithmetic", "scheme",
+            "rho", "bodyForce", "checkInterval", "reportInterval",
+            "maxLatticeVelocity", "minTau", "latticeSpacing", "forces"
         }
-        FatalIOErrorInFunction(dict)
-            << "unknown entry '" << key << "'"
-            << (nearest.empty() ? word() : word(" (did you mean '" + nearest + "'?)"))
-            << ". The entries of lbmProperties are: "
-            << rbcFatal::joined(known).c_str() << exit(FatalIOError);
-    }
+    );
     return dict;
 }
 
