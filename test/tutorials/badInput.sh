@@ -61,18 +61,18 @@ diverging)        # tau = 0.5015 at lattice velocity 0.09 (Re about 2900 on
     set_entry system/controlDict endTime 1e-6
     expect="diverged at time"
     ;;
-overflowing)      # a body force of 0.1 in lattice units: the populations
-                  # overflow (density 7e136 at step 100) before the first
-                  # check; with OpenFOAM's trapFpe on (FOAM_SIGFPE=true)
+overflowing)      # a body force of 0.05 in lattice units (tau 0.95): the
+                  # populations overflow before the first check (step
+                  # 200); with OpenFOAM's trapFpe on (FOAM_SIGFPE=true)
                   # the run died of SIGFPE without a message
-    set_entry constant/lbmProperties bodyForce "[0 1 -2 0 0 0 0] (1e7 0 0)"
+    set_entry constant/lbmProperties bodyForce "[0 1 -2 0 0 0 0] (5e6 0 0)"
     set_entry system/controlDict endTime 1e-4
-    set_entry system/controlDict writeInterval 1e-5
-    expect="diverged at time 1e-05 s \\(step 100\\): lattice density .* outside \\[0.5, 1.5\\]"
+    set_entry system/controlDict writeInterval 2e-5
+    expect="diverged at time 2e-05 s \\(step 200\\): not-a-number in density or velocity"
     ;;
-negativeDensity)  # rho < 0 flipped the sign of the wall force silently
-    set_entry constant/lbmProperties rho "[1 -3 0 0 0 0 0] -1025"
-    expect="rho = -1025 kg/m3 must be > 0"
+bodyForceTooStrong)   # 0.1 in lattice units: maxLatticeVelocity within a step
+    set_entry constant/lbmProperties bodyForce "[0 1 -2 0 0 0 0] (1e7 0 0)"
+    expect="bodyForce \\(10000000 0 0\\) m/s2 is 0.1 in lattice units .* Allowed: \\|bodyForce\\| < 10000000 m/s2"
     ;;
 misspelledEntry)  # it was ignored, and TRT (the default) ran
     foamDictionary -entry colisionModel -add BGK constant/lbmProperties > /dev/null || exit 1

@@ -510,6 +510,18 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
     }
 
     const vector g = units_.gToLattice(bodyForce_.value());
+    if (!(mag(g) < maxLatticeVelocity_))
+    {
+        // (from rest the lattice velocity grows by |g| a step)
+        FatalIOErrorInFunction(lbmProperties_)
+            << "bodyForce " << bodyForce_.value() << " m/s2 is " << mag(g)
+            << " in lattice units (|g| deltaT^2/dx): from rest the flow"
+            << " would pass maxLatticeVelocity " << maxLatticeVelocity_
+            << " within one step. Allowed: |bodyForce| < "
+            << maxLatticeVelocity_*units_.dx()/sqr(units_.dt()) << " m/s2"
+            << " at this deltaT and mesh (the lattice value falls with"
+            << " deltaT^2)" << exit(FatalIOError);
+    }
     solver_->setBodyForce({g.x(), g.y(), g.z()});
 
     Info<< "Lattice Boltzmann: D3Q19 " << model;
