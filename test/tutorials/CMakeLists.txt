@@ -73,7 +73,8 @@ foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
         unknownForce unstableModuli badUnits overlap unstableContact
         nucleusOutside nucleusHostMissing nucleusWithoutContact nucleusReinsert
         passageUnknownCell cellTooFast outsidePeriodic emptyCellType
-        emptyCellProperties duplicateName misspelledCellEntry misspelledTopEntry)
+        emptyCellProperties duplicateName misspelledCellEntry misspelledTopEntry
+        misspelledTypeEntry)
     rbc_case_test(badCellInput_${kind} badInput 300 badCellInput.sh
         ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
 endforeach()

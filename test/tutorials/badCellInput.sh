@@ -107,6 +107,10 @@ misspelledTopEntry)    # statisticInterval was ignored: the default 10 taken
         constant/cellProperties > /dev/null || exit 1
     expect="unknown entry 'statisticInterval' \\(did you mean 'statisticsInterval'\\?\\)"
     ;;
+misspelledTypeEntry)   # a cell type's mesh/node (for nodes) was ignored
+    foamDictionary -entry mesh/node -add 200 $type > /dev/null || exit 1
+    expect="unknown entry 'node' \\(did you mean 'nodes'\\?\\)"
+    ;;
 overlap)          # a second sphere 3 um from the first (radius 4 um)
     foamDictionary -entry cells/second -set \
         "{ type ellipsoid; position (23e-6 12.5e-6 12.5e-6); }" \

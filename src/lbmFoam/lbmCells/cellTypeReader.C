@@ -167,8 +167,17 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
 )
 {
     namespace mb = rbc::membrane;
+    rbcFatal::onlyEntries(dict, {"units", "mesh", "mass", "friction", "forces"});
     const cellUnits cu = cellUnits::New(dict);
     const dictionary& md = dict.subDict("mesh");
+    rbcFatal::onlyEntries
+    (
+        md,
+        {
+            "shape", "nodes", "surfacePerNode", "radius", "axialRadius",
+            "transverseRadius", "file", "scale", "scaleToVolume"
+        }
+    );
 
     mb::TriMesh mesh = makeMesh(md, cu, runTime);
     if (md.found("scaleToVolume"))
