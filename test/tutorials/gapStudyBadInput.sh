@@ -26,4 +26,32 @@ cp -r "$tut/rbcConstriction" unparsable
 cp "$tut/ctcFilter/system/gapStudyDict" unparsable/system/
 echo "garbage {{{ ;" >> unparsable/system/gapStudyDict
 check unparsable "cannot read .*unparsable/system/gapStudyDict" rbcGapStudy -case unparsable
+# a type that no run could place: refused before any run (it had counted
+# as blocked, and the study printed a design window)
+cp -r "$tut/rbcConstriction" unknownType
+cp "$tut/ctcFilter/system/gapStudyDict" unknownType/system/
+foamDictionary -entry types -set "(RBC CTCC)" unknownType/system/gapStudyDict > /dev/null
+check unknownType "types in .*gapStudyDict: cell type CTCC not found in .*unknownType/constant/cellTypes nor in the library" \
+    rbcGapStudy -case unknownType
+[ ! -d unknownType/gapStudy/runs/RBC_2 ] || { echo "unknownType: runs were started"; exit 1; }
+cp -r unknownType negativeValues
+foamDictionary -entry types -set "(RBC CTC)" negativeValues/system/gapStudyDict > /dev/null
+foamDictionary -entry endTime -set -1 negativeValues/system/gapStudyDict > /dev/null
+check endTimeNegative "endTime in .*gapStudyDict must be > 0 (s), got -1" \
+    rbcGapStudy -case negativeValues
+foamDictionary -entry endTime -set 0.006 negativeValues/system/gapStudyDict > /dev/null
+foamDictionary -entry gapStep -set -1 negativeValues/system/gapStudyDict > /dev/null
+check gapStepNegative "gapStep in .*gapStudyDict must be >= 0" rbcGapStudy -case negativeValues
+# every run failing (the mesh command): the report says so and the status
+# is 1, with no design window (runs that failed had counted as blocked)
+cp -r negativeValues failingRuns
+foamDictionary -entry gapStep -set 1 failingRuns/system/gapStudyDict > /dev/null
+foamDictionary -entry meshCommand -set '"./noSuchScript $gap"' failingRuns/system/gapStudyDict > /dev/null
+rbcGapStudy -case failingRuns -parallel 1 > log.failingRuns 2>&1
+status=$?
+cat log.failingRuns
+[ $status -eq 1 ] || { echo "failingRuns: exit status $status, expected 1"; exit 1; }
+grep -q "design window: none found" log.failingRuns || { echo "failingRuns: a design window"; exit 1; }
+grep -q "4 run(s) failed" log.failingRuns || { echo "failingRuns: the failed runs not reported"; exit 1; }
+! grep -q Traceback log.failingRuns || { echo "failingRuns: a traceback"; exit 1; }
 echo "gapStudyBadInput: passed"
