@@ -76,6 +76,18 @@ int main(int argc, char *argv[])
 
         cells.write();
 
+        // Function objects that act between writes read U and p every
+        // step: form them from the lattice every step for them
+        const bool fieldsEveryStep = fluid.functionObjectsBetweenWrites();
+        if (fieldsEveryStep)
+        {
+            Info<< "Function objects act between write times: U and p are"
+                << " formed from the lattice every step for them (a pass"
+                << " over the lattice a step; their executeControl and"
+                << " writeControl writeTime, or -noFunctionObjects, spare"
+                << " it)" << nl;
+        }
+
         Info<< "\nStarting time loop\n" << endl;
 
         while (runTime.loop())
@@ -88,6 +100,10 @@ int main(int argc, char *argv[])
             {
                 fluid.updateFields();
                 cells.write();
+            }
+            else if (fieldsEveryStep)
+            {
+                fluid.updateFields();
             }
 
             runTime.write();

@@ -38,6 +38,10 @@ endforeach()
 rbc_case_test(badInput_narrowGap badInput 300 badInput.sh
     narrowGap ${TUT}/micropost ${W}/bad_narrowGap)
 
+# A function object acting between writes reads the fields of its own step
+rbc_case_test(functionObjectsBetweenWrites tutorial 300 functionObjects.sh
+    ${TUT}/channel ${W}/functionObjects)
+
 # A graded mesh voxelised on latticeSpacing gives the uniform mesh's lattice
 rbc_case_test(tutorialChannelVoxelised tutorial 300 voxelised.sh
     ${TUT}/channel ${W}/voxelised)

@@ -739,6 +739,27 @@ void Foam::lbmFluid::updateFields()
 }
 
 
+bool Foam::lbmFluid::functionObjectsBetweenWrites() const
+{
+    // (-noFunctionObjects; the list itself is read at the first step)
+    if (!runTime_.functionObjects().status()) return false;
+    const dictionary& fd = runTime_.controlDict().subOrEmptyDict("functions");
+    for (const entry& e : fd)
+    {
+        if (!e.isDict()) continue;
+        for (const word c : {"executeControl", "writeControl"})
+        {
+            const word v = e.dict().getOrDefault<word>(c, "timeStep");
+            if (v != "writeTime" && v != "outputTime" && v != "onEnd" && v != "none")
+            {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+
 void Foam::lbmFluid::report(bool force)
 {
     const auto now = std::chrono::steady_clock::now();

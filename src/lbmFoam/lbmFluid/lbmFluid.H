@@ -202,6 +202,12 @@ public:
     //- Copy the lattice state into U and p (checks health first)
     void updateFields();
 
+    //- True where a function object of controlDict may execute or write
+    //  between write times (an executeControl or writeControl other than
+    //  writeTime, the default being every step): U and p must then be
+    //  formed every step, or it reads the last write's
+    bool functionObjectsBetweenWrites() const;
+
     //- Progress line every reportInterval seconds (force: now)
     void report(bool force = false);
 

@@ -1,0 +1,41 @@
+#!/bin/bash
+# functionObjects.sh <case> <work dir>: a function object of controlDict
+# that acts between write times (fieldMinMax every 500 steps, the case
+# written every 1000) reads U and p as they are at its own steps: they had
+# been formed at write times only, so it logged the initial fields before
+# the first write and repeated each write's state after it
+source "$(dirname "$0")/caseCopy.sh" || exit 1
+case_copy "$1" "$2"
+rm -rf [0-9]*.[0-9]* [1-9]* postProcessing pimpleFoam log.*
+foamDictionary -entry endTime -set 2e-4 system/controlDict > /dev/null
+foamDictionary -entry writeInterval -set 1e-4 system/controlDict > /dev/null
+cat >> system/controlDict <<'FO'
+functions
+{
+    minMax
+    {
+        type            fieldMinMax;
+        libs            (fieldFunctionObjects);
+        fields          (p);
+        writeControl    timeStep;
+        writeInterval   500;
+    }
+}
+FO
+run_case || exit 1
+grep -q "Function objects act between write times" log.rbcLbmFoam \
+    || { echo "no note on the per-step fields"; exit 1; }
+dat=postProcessing/minMax/0/fieldMinMax.dat
+[ -f "$dat" ] || { echo "no $dat"; exit 1; }
+# the largest p at 5e-5, 1e-4, 1.5e-4, 2e-4 s (the inlet's, as the flow
+# settles from rest: it falls by about 1e-4 relative a half-write)
+awk -F'\t' '$2 ~ /^p/ { print $1, $5 }' "$dat" > pmax.txt
+cat pmax.txt
+awk '{ t[NR] = $1; p[NR] = $2 }
+     END {
+         if (NR != 4) { print "expected 4 samples, got " NR; exit 1 }
+         if (!(p[1] > 0)) { print "p at " t[1] " s is the initial field (" p[1] ")"; exit 1 }
+         for (i = 2; i <= 4; ++i)
+             if (p[i] == p[i - 1]) { print "p at " t[i] " s repeats " t[i - 1] " s"; exit 1 }
+         print "functionObjects: the fields are those of each sample time"
+     }' pmax.txt
