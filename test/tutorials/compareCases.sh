@@ -28,4 +28,29 @@ status=$?
 grep -E "relative|PASSED|FAILED" log.fast
 [ $status -eq 1 ] && grep -q "FAILED: U L2 difference" log.fast \
     || { echo "against the faster inlet: status $status, expected 1 and FAILED"; exit 1; }
+# bad options: fatal errors with status 1, not SIGFPE (the same sections,
+# a reference at rest) nor a silent x (-axis w)
+expect1() {   # name, message, options...
+    local name=$1 msg=$2; shift 2
+    rbcCompareCases -reference ../fast "$@" > log.$name 2>&1
+    local st=$?
+    grep -A2 "FATAL" log.$name | head -3
+    [ $st -eq 1 ] && grep -q -e "$msg" log.$name \
+        || { echo "$name: status $st, expected 1 and '$msg'"; exit 1; }
+}
+expect1 axis "-axis w: the flow axis is x, y or z" -axis w
+expect1 sameSections "both lie in the cell layer" -sections '(3e-5 3e-5)'
+expect1 atRest "the reference velocity is zero everywhere at time 0" -time 0
+# binary fields (writeFormat binary) read as ASCII ones: the slow case
+# written in binary against itself in ASCII (writePrecision 8: the ASCII
+# values are rounded to 5e-9 relative; 1.6e-8 in L2 measured, so 1e-7)
+( variant_copy "$src" "$work" slowBinary 2e-5 2e-5
+  foamDictionary -entry writeFormat -set binary system/controlDict > /dev/null
+  run_case ) || exit 1
+cd "$work/slowBinary" || exit 1
+rbcCompareCases -reference ../slow -tolU 1e-7 -tolDp 1e-7 > log.binary 2>&1
+status=$?
+grep -E "relative|PASSED|FAILED|FATAL" log.binary
+[ $status -eq 0 ] && grep -q "PASSED" log.binary \
+    || { echo "binary against ASCII: status $status, not passed"; exit 1; }
 echo "compareCases: passed"

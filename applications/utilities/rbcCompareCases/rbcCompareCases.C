@@ -29,13 +29,21 @@ Usage
 using namespace Foam;
 
 template<class Type>
-Field<Type> readInternal(const fileName& file, const label n)
+Field<Type> readInternal(const Time& runTime, const fileName& file, const label n)
 {
     IFstream is(file);
     if (!is.good())
     {
         FatalErrorInFunction
             << "Cannot read " << file << exit(FatalError);
+    }
+    // the header first: it sets the stream's format (ascii or binary)
+    IOobject io(file.name(), runTime.timeName(), runTime);
+    if (!io.readHeader(is))
+    {
+        FatalErrorInFunction
+            << file << " is not an OpenFOAM field (no FoamFile header)"
+            << exit(FatalError);
     }
     const dictionary d(is);
     return Field<Type>("internalField", d, n);
@@ -122,19 +130,33 @@ int main(int argc, char *argv[])
         const fileName here = runTime.path()/timeName;
         const fileName there = refCase/timeName;
 
-        const vectorField U(readInternal<vector>(here/"U", n));
-        const vectorField Uref(readInternal<vector>(there/"U", n));
-        const scalarField p(readInternal<scalar>(here/"p", n));
-        const scalarField pref(readInternal<scalar>(there/"p", n));
+        const vectorField U(readInternal<vector>(runTime, here/"U", n));
+        const vectorField Uref(readInternal<vector>(runTime, there/"U", n));
+        const scalarField p(readInternal<scalar>(runTime, here/"p", n));
+        const scalarField pref(readInternal<scalar>(runTime, there/"p", n));
 
         // Volume-weighted, so that a mesh refined near a post compares the
         // same flow as a uniform one (on a uniform mesh: the plain cell sum)
         const scalarField& V = mesh.V().field();
+        if (!(gMax(mag(Uref)) > 0))
+        {
+            FatalErrorInFunction
+                << "the reference velocity is zero everywhere at time "
+                << timeName << " (" << there/"U" << "): the differences are"
+                << " relative to it. Compare a time with flow (-time)"
+                << exit(FatalError);
+        }
         const scalar l2U =
             Foam::sqrt(gSum(V*magSqr(U - Uref))/gSum(V*magSqr(Uref)));
         const scalar maxU = gMax(mag(U - Uref))/gMax(mag(Uref));
 
         const word axisName = args.getOrDefault<word>("axis", "x");
+        if (axisName != "x" && axisName != "y" && axisName != "z")
+        {
+            FatalErrorInFunction
+                << "-axis " << axisName << ": the flow axis is x, y or z"
+                << exit(FatalError);
+        }
         const direction a = (axisName == "y" ? 1 : axisName == "z" ? 2 : 0);
         const boundBox& bb = mesh.bounds();
         scalarList sections
@@ -145,6 +167,13 @@ int main(int argc, char *argv[])
         if (args.found("sections"))
         {
             sections = args.get<scalarList>("sections");
+            if (sections.size() != 2)
+            {
+                FatalErrorInFunction
+                    << "-sections " << sections << ": two positions (m)"
+                    << " along " << axisName << ", e.g. '(1e-5 4e-5)'"
+                    << exit(FatalError);
+            }
         }
         // Snap to the nearest cell centre layer
         const scalar h = Foam::cbrt(gAverage(mesh.V().field()));
@@ -152,12 +181,29 @@ int main(int argc, char *argv[])
         {
             x = bb.min()[a] + h*(std::floor((x - bb.min()[a])/h) + 0.5);
         }
+        if (sections[0] == sections[1])
+        {
+            FatalErrorInFunction
+                << "-sections: both lie in the cell layer at " << axisName
+                << " = " << sections[0] << " m: no pressure drop between"
+                << " them. Give two positions at least a cell ("
+                << h << " m) apart, inside " << bb.min()[a] << " to "
+                << bb.max()[a] << " m" << exit(FatalError);
+        }
 
         const scalar dp =
             sectionMean(mesh, p, a, sections[0]) - sectionMean(mesh, p, a, sections[1]);
         const scalar dpRef =
             sectionMean(mesh, pref, a, sections[0])
           - sectionMean(mesh, pref, a, sections[1]);
+        if (!(mag(dpRef) > 0))
+        {
+            FatalErrorInFunction
+                << "the reference pressure drop between " << axisName << " = "
+                << sections[0] << " and " << sections[1] << " m is zero at"
+                << " time " << timeName << ": the difference is relative to"
+                << " it" << exit(FatalError);
+        }
         const scalar dpErr = mag(dp - dpRef)/mag(dpRef);
 
         Info<< "Comparing " << runTime.path() << " with " << refCase
