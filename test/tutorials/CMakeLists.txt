@@ -62,6 +62,11 @@ rbc_case_test(storageVariants tutorial 300 storageVariants.sh
 rbc_case_test(tutorialChannelOpenPatches tutorial 300 openPatches.sh
     ${TUT}/channel ${W}/openPatches)
 
+# The calibration utilities on bad dictionary values: fatal errors naming
+# the entry and its range
+rbc_case_test(utilitiesBadInput badInput 300 utilitiesBadInput.sh
+    ${TUT} ${W}/utilitiesBadInput)
+
 # rbcGapStudy on bad input: a fatal error, no traceback, no runs
 rbc_case_test(gapStudyBadInput badInput 120 gapStudyBadInput.sh
     ${TUT} ${W}/gapStudyBadInput)

@@ -120,6 +120,35 @@ int main(int argc, char *argv[])
             FatalIOErrorInFunction(cd) << "method " << method
                 << " unknown; valid: nelderMead grid" << exit(FatalIOError);
         }
+        rbcFatal::onlyEntries
+        (
+            cd,
+            {
+                "cellType", "parameters", "method", "maxEvaluations", "grid",
+                "holdSurface", "holdVolume", "output"
+            }
+        );
+        rbcFatal::require
+        (
+            cd, "maxEvaluations", maxEval, maxEval >= 1,
+            ">= 1 (stretching runs the fit may make)"
+        );
+        rbcFatal::require
+        (
+            cd, "holdSurface", holdS, holdS > 0,
+            "> 0 (relative surface change allowed while fitting)"
+        );
+        rbcFatal::require
+        (
+            cd, "holdVolume", holdV, holdV > 0,
+            "> 0 (relative volume change allowed while fitting)"
+        );
+        rbcFatal::require
+        (
+            sd, "residual", residual, residual > 0 && residual < 1,
+            "in (0, 1) (the residual force over a patch point's force at"
+            " which the membrane counts as at rest)"
+        );
 
         lbmFluid fluid(mesh, runTime);
         lbmCells cells(fluid, runTime, false);

@@ -123,6 +123,41 @@ int main(int argc, char *argv[])
                 << "massRange must be 0 < low < high and scanPoints >= 3"
                 << exit(FatalIOError);
         }
+        rbcFatal::onlyEntries
+        (
+            calib,
+            {
+                "cellType", "transverseRadius", "axialRadii", "position",
+                "rotation", "velocity", "samples", "massRange", "scanPoints",
+                "paperMass"
+            }
+        );
+        rbcFatal::require
+        (
+            calib, "samples", samples, samples >= 2,
+            ">= 2 (steps of the velocity decay compared with the Stokes"
+            " drag's exponential)"
+        );
+        rbcFatal::require
+        (
+            calib, "transverseRadius", b, b > 0, "> 0 (in the type's units)"
+        );
+        rbcFatal::require
+        (
+            calib, "axialRadii", radii, !radii.empty() && min(radii) > 0,
+            "a list of radii > 0 (in the type's units)"
+        );
+        rbcFatal::require
+        (
+            calib, "paperMass", paper,
+            paper.empty() || paper.size() == radii.size(),
+            "empty or one mass per axial radius"
+        );
+        rbcFatal::require
+        (
+            calib, "velocity", velocity, mag(velocity) > 0,
+            "nonzero (m/s: the cell's initial velocity, whose decay is fitted)"
+        );
 
         lbmFluid fluid(mesh, runTime);
         lbmCells cells(fluid, runTime, false);

@@ -152,6 +152,27 @@ int main(int argc, char *argv[])
         {
             forces = sd.get<scalarList>("forces");
         }
+        rbcFatal::onlyEntries
+        (
+            sd,
+            {
+                "cellType", "position", "rotation", "axis", "transverse",
+                "forces", "sweep", "fluidForces", "patch", "mode", "rampTime",
+                "checkTime", "tolerance", "maxTime", "residual", "measured"
+            }
+        );
+        rbcFatal::require
+        (
+            sd, "forces", forces, !forces.empty() && min(forces) >= 0,
+            "a list of pulls >= 0 (N, on each patch; 0: the cell at rest)"
+        );
+        const scalar residual = sd.getOrDefault<scalar>("residual", 1e-4);
+        rbcFatal::require
+        (
+            sd, "residual", residual, residual > 0 && residual < 1,
+            "in (0, 1) (the residual force over a patch point's force at"
+            " which the membrane counts as at rest)"
+        );
         lbmFluid fluid(mesh, runTime);
         lbmCells cells(fluid, runTime, false);
         const mb::CellType& type = cells.type(typeName);
@@ -180,8 +201,7 @@ int main(int argc, char *argv[])
             for (const scalar f : forces) fl.push_back(fluid.units().forceToLattice(f, rho));
             const auto states = mb::stretchEquilibria
             (
-                type, x0, patches, ax, tr, fl,
-                sd.getOrDefault<scalar>("residual", 1e-4)
+                type, x0, patches, ax, tr, fl, residual
             );
             for (const auto& s : states)
             {
@@ -210,9 +230,24 @@ int main(int argc, char *argv[])
         {
             const auto start = std::chrono::steady_clock::now();
             const scalar dt = fluid.units().dt();
+            for (const word k : {"rampTime", "checkTime", "maxTime"})
+            {
+                const scalar v = sd.get<scalar>(k);
+                rbcFatal::require
+                (
+                    sd, k, v, k == "rampTime" ? v >= 0 : v > 0,
+                    k == "rampTime" ? ">= 0 (s)" : "> 0 (s)"
+                );
+            }
             const label rampSteps = label(sd.get<scalar>("rampTime")/dt + 0.5);
             const label checkSteps = max(1, label(sd.get<scalar>("checkTime")/dt + 0.5));
             const scalar tol = sd.get<scalar>("tolerance");
+            rbcFatal::require
+            (
+                sd, "tolerance", tol, tol > 0,
+                "> 0 (the relative change of the diameters over checkTime"
+                " at which the cell counts as at rest)"
+            );
             const label maxSteps = label(sd.get<scalar>("maxTime")/dt + 0.5);
 
             fluid.reset();

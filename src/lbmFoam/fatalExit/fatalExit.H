@@ -120,6 +120,26 @@ inline void onlyEntries(const dictionary& dict, const wordList& known)
     }
 }
 
+//- A fatal error naming dict's entry key, its value and the allowed range
+//  (range: "> 0", "in (0, 0.5]" ...) unless ok
+template<class T>
+inline void require
+(
+    const dictionary& dict,
+    const word& key,
+    const T& value,
+    const bool ok,
+    const char* range
+)
+{
+    if (!ok)
+    {
+        FatalIOErrorInFunction(dict)
+            << key << ' ' << value << " must be " << range
+            << exit(FatalIOError);
+    }
+}
+
 //- No floating-point traps (see above), unless FOAM_SIGFPE is set
 inline void untrapFloatingPoint()
 {

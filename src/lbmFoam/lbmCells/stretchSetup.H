@@ -13,6 +13,7 @@ Description
 
 #include "lbmCells.H"
 #include "stretchLoad.H"
+#include "fatalExit.H"
 
 namespace Foam
 {
@@ -43,9 +44,29 @@ struct stretchSetup
         cells.clearCells();
         const dictionary& pd = sd.subDict("patch");
         const scalar dx = (cells.toSI(mb::Vec3(1, 0, 0)) - cells.toSI(mb::Vec3::Zero())).x();
+        rbcFatal::onlyEntries(pd, {"radius", "fraction"});
+        const scalar fraction = pd.getOrDefault<scalar>("fraction", 0.02);
+        const scalar radius = pd.getOrDefault<scalar>("radius", 1e-6);
+        rbcFatal::require
+        (
+            pd, "fraction", fraction, fraction > 0 && fraction <= 0.5,
+            "in (0, 0.5] (the share of the points in each patch)"
+        );
+        rbcFatal::require
+        (
+            pd, "radius", radius, radius > 0, "> 0 (m, of each contact patch)"
+        );
         patches = pd.found("fraction")
-            ? mb::patchesByFraction(x0, axis, pd.get<scalar>("fraction"))
-            : mb::patchesByRadius(x0, axis, pd.getOrDefault<scalar>("radius", 1e-6)/dx);
+            ? mb::patchesByFraction(x0, axis, fraction)
+            : mb::patchesByRadius(x0, axis, radius/dx);
+        if (patches.minus.size() < 2 || patches.plus.size() < 2)
+        {
+            FatalIOErrorInFunction(pd)
+                << "the contact patches hold " << label(patches.minus.size())
+                << " and " << label(patches.plus.size()) << " points: at least"
+                << " 2 each are needed (a larger radius or fraction)"
+                << exit(FatalIOError);
+        }
     }
 };
 
