@@ -34,6 +34,11 @@ foamDictionary -entry types -set "(RBC CTCC)" unknownType/system/gapStudyDict > 
 check unknownType "types in .*gapStudyDict: cell type CTCC not found in .*unknownType/constant/cellTypes nor in the library" \
     rbcGapStudy -case unknownType
 [ ! -d unknownType/gapStudy/runs/RBC_2 ] || { echo "unknownType: runs were started"; exit 1; }
+cp -r unknownType misspelt
+foamDictionary -entry types -set "(RBC CTC)" misspelt/system/gapStudyDict > /dev/null
+foamDictionary -entry resoluton -add 0.5 misspelt/system/gapStudyDict > /dev/null
+check misspelt "unknown entry 'resoluton' in .*gapStudyDict (did you mean 'resolution'?)" \
+    rbcGapStudy -case misspelt
 cp -r unknownType negativeValues
 foamDictionary -entry types -set "(RBC CTC)" negativeValues/system/gapStudyDict > /dev/null
 foamDictionary -entry endTime -set -1 negativeValues/system/gapStudyDict > /dev/null
