@@ -4,7 +4,9 @@
 # On the rbcConstriction case (1 um lattice, the cell moving at about
 # 16 um/ms):
 #   1. run 0 - 2 ms, writing every 0.5 ms: the reference;
-#   2. a copy restarted from 1 ms (startFrom latestTime) to 2 ms.
+#   2. a copy restarted from 1 ms (startFrom latestTime) to 2 ms; its
+#      passage monitor continues the reference's (outcome, times,
+#      largest elongation);
 # The restarted run starts from the cell as written (centroid at 1 ms
 # equal to 1e-12 m: 17 digits are written), and ends within 0.01 um (1%
 # of the lattice spacing) of the reference centroid and within 0.5% of its
@@ -58,6 +60,24 @@ line() { awk -v t="$2" '$1 == t' "$1"; }
         printf "restart: start offset %.3g m, end offset %.3g m, extents %.3g relative, moved %.3g m\n", d0, d1, e, moved
         exit !(d0 <= 1e-12 && d1 <= 1e-8 && e <= 5e-3 && moved > 1e-5)
     }' || { echo "the restarted run does not continue the reference"; exit 1; }
+
+# 2b. the passage monitor goes on from the state written with the cells:
+# the same outcome, decision time and transit time as the reference, and
+# its largest elongation within 1e-4 relative (the restart's 1e-4; it had
+# measured the elongation against the shape at the restart, 1.108 against
+# 1.398, and the transit from the restart)
+out() { foamDictionary -entry "$2" -value "$1" | awk '{ print $1 }'; }
+refOut=$work/reference/postProcessing/passage/0/outcome
+resOut=postProcessing/passage/0.001/outcome
+for k in outcome time transitTime maxElongation; do
+    echo "passage $k: reference $(out "$refOut" $k), restarted $(out "$resOut" $k)"
+done
+[ "$(out "$refOut" outcome)" = passed ] && [ "$(out "$resOut" outcome)" = passed ] \
+    && [ "$(out "$refOut" time)" = "$(out "$resOut" time)" ] \
+    && [ "$(out "$refOut" transitTime)" = "$(out "$resOut" transitTime)" ] \
+    && awk -v a="$(out "$refOut" maxElongation)" -v b="$(out "$resOut" maxElongation)" \
+        'BEGIN { d = (a - b)/a; if (d < 0) d = -d; exit !(d <= 1e-4) }' \
+    || { echo "the restarted passage monitor does not continue the reference's"; exit 1; }
 
 # 3. the cell has left: nothing placed, nothing followed
 case_copy "$src" "$work/left"

@@ -502,6 +502,14 @@ void Foam::lbmCells::writeState() const
         os.endBlock();
     }
     os.endBlock();
+    // the passage monitors, so that a restart goes on measuring from the
+    // first start (rest extent, entry time, largest elongation, outcome)
+    if (!passage_.empty())
+    {
+        os.beginBlock("passage");
+        for (const auto& m : passage_) m->writeState(os);
+        os.endBlock();
+    }
 }
 
 
@@ -1002,6 +1010,18 @@ void Foam::lbmCells::readPassage
             new passageMonitor(pd, runTime_, flowDirection_, n, several)
         );
         passage_.back()->setCell(it->second.first, it->second.second);
+        if
+        (
+            restartState_.valid()
+         && restartState_().isDict("passage")
+         && restartState_().subDict("passage").isDict(n)
+        )
+        {
+            passage_.back()->readState
+            (
+                restartState_().subDict("passage").subDict(n)
+            );
+        }
     }
 }
 

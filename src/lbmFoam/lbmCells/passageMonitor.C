@@ -156,6 +156,37 @@ void Foam::passageMonitor::sample
 }
 
 
+void Foam::passageMonitor::writeState(Ostream& os) const
+{
+    os.beginBlock(cellName_);
+    os.writeEntry("restExtent", restExtent_);
+    os.writeEntry("enterTime", tEnter_);
+    os.writeEntry("slowSince", tSlow_);
+    os.writeEntry("maxElongation", maxElongation_);
+    os.writeEntry("outcome", word(name(outcome_)));
+    os.writeEntry("outcomeTime", tOutcome_);
+    os.writeEntry("reason", reason_);
+    os.endBlock();
+}
+
+
+void Foam::passageMonitor::readState(const dictionary& d)
+{
+    restExtent_ = d.get<scalar>("restExtent");
+    tEnter_ = d.get<scalar>("enterTime");
+    tSlow_ = d.get<scalar>("slowSince");
+    maxElongation_ = d.get<scalar>("maxElongation");
+    const word o = d.get<word>("outcome");
+    outcome_ =
+        o == "passed" ? Outcome::passed
+      : o == "blocked" ? Outcome::blocked
+      : o == "inconclusive" ? Outcome::inconclusive
+      : Outcome::none;
+    tOutcome_ = d.get<scalar>("outcomeTime");
+    reason_ = d.get<string>("reason");
+}
+
+
 void Foam::passageMonitor::cellRemoved()
 {
     decide

@@ -120,6 +120,14 @@ public:
 
     int cellId() const { return cellId_; }
 
+    //- The monitor's state (rest extent, entry and slow times, largest
+    //  elongation, outcome) as a dictionary entry named for the cell, for
+    //  uniform/cellState: a restart goes on from it
+    void writeState(Ostream& os) const;
+
+    //- Take up the state writeState wrote
+    void readState(const dictionary& d);
+
     //- Sample the cell: points and centroid in SI (m), mean velocity (m/s)
     void sample
     (
