@@ -33,6 +33,9 @@ Description
 #include "lbmCells.H"
 #include "fatalExit.H"
 
+#include <iostream>
+#include <string>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -54,6 +57,20 @@ int main(int argc, char *argv[])
         " (default: one per core); no decomposePar or -parallel."
     );
     argList::noParallel();
+
+    // (OpenFOAM's own answer to -parallel here is "Invalid option")
+    for (int i = 1; i < argc; ++i)
+    {
+        if (std::string(argv[i]) == "-parallel")
+        {
+            std::cerr
+                << "\n--> FOAM FATAL ERROR: rbcLbmFoam runs on the threads of"
+                << " one machine (OpenMP: OMP_NUM_THREADS, default one per"
+                << " core), not on MPI ranks: run it without -parallel and"
+                << " without decomposePar\n\nFOAM exiting\n" << std::endl;
+            return 1;
+        }
+    }
 
     #include "setRootCase.H"
 

@@ -27,7 +27,7 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         missingEntry unknownCollision unknownStorage unknownScheme
         unknownArithmetic arithmeticNeedsSingleStorage diverging
         overflowing magicNegative reportIntervalNegative misspelledEntry
-        bodyForceTooStrong
+        bodyForceTooStrong parallelOption
         negativeDensity latticeVelocityLimit velocityDimensions
         pressureInPascal writeIntervalZero viscosityDimensions)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh

@@ -74,6 +74,10 @@ bodyForceTooStrong)   # 0.1 in lattice units: maxLatticeVelocity within a step
     set_entry constant/lbmProperties bodyForce "[0 1 -2 0 0 0 0] (1e7 0 0)"
     expect="bodyForce \\(10000000 0 0\\) m/s2 is 0.1 in lattice units .* Allowed: \\|bodyForce\\| < 10000000 m/s2"
     ;;
+parallelOption)   # OpenFOAM's own answer was "Invalid option '-parallel'"
+    solverArgs=-parallel
+    expect="rbcLbmFoam runs on the threads of one machine \\(OpenMP"
+    ;;
 misspelledEntry)  # it was ignored, and TRT (the default) ran
     foamDictionary -entry colisionModel -add BGK constant/lbmProperties > /dev/null || exit 1
     expect="unknown entry 'colisionModel' \\(did you mean 'collisionModel'\\?\\)"
