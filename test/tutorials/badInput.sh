@@ -78,6 +78,10 @@ parallelOption)   # OpenFOAM's own answer was "Invalid option '-parallel'"
     solverArgs=-parallel
     expect="rbcLbmFoam runs on the threads of one machine \\(OpenMP"
     ;;
+negativeDensity)  # rho < 0 flipped the sign of the wall force silently
+    set_entry constant/lbmProperties rho "[1 -3 0 0 0 0 0] -1025"
+    expect="rho = -1025 kg/m3 must be > 0"
+    ;;
 misspelledEntry)  # it was ignored, and TRT (the default) ran
     foamDictionary -entry colisionModel -add BGK constant/lbmProperties > /dev/null || exit 1
     expect="unknown entry 'colisionModel' \\(did you mean 'collisionModel'\\?\\)"
