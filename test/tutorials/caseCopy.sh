@@ -12,6 +12,9 @@
 #   run_case                      blockMesh and rbcLbmFoam in the case
 #                                 entered, logged; the log's tail and
 #                                 status 1 where either fails
+#   compare_passes <ref> <tolU> <tolDp> <log> <what>
+#                                 rbcCompareCases against ref within the
+#                                 tolerances, logged; status 1 otherwise
 [ -n "${RBC_PROJECT_DIR:-}" ] \
     || source "$(dirname "${BASH_SOURCE[0]}")/../../etc/bashrc" || exit 1
 case_copy()
@@ -36,6 +39,14 @@ variant_copy()
     then
         foamDictionary -entry writeInterval -set "$5" system/controlDict > /dev/null || exit 1
     fi
+}
+compare_passes()   # reference case, tolU, tolDp, log, what is compared
+{
+    rbcCompareCases -reference "$1" -tolU "$2" -tolDp "$3" > "$4" 2>&1
+    local st=$?
+    grep -E "relative|PASSED|FAILED|FATAL" "$4"
+    [ $st -eq 0 ] && grep -q "PASSED: within tolerances" "$4" \
+        || { echo "$5: status $st, not passed"; return 1; }
 }
 run_case()
 {

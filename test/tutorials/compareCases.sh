@@ -18,11 +18,7 @@ do
     ) || exit 1
 done
 cd "$work/slow" || exit 1
-rbcCompareCases -reference ../slow -tolU 0.02 -tolDp 0.03 > log.self 2>&1
-status=$?
-grep -E "relative|PASSED|FAILED" log.self
-[ $status -eq 0 ] && grep -q "PASSED: within tolerances" log.self \
-    || { echo "a case against itself: status $status, not passed"; exit 1; }
+compare_passes ../slow 0.02 0.03 log.self "a case against itself" || exit 1
 rbcCompareCases -reference ../fast -tolU 0.02 -tolDp 0.03 > log.fast 2>&1
 status=$?
 grep -E "relative|PASSED|FAILED" log.fast
@@ -48,9 +44,5 @@ expect1 atRest "the reference velocity is zero everywhere at time 0" -time 0
   foamDictionary -entry writeFormat -set binary system/controlDict > /dev/null
   run_case ) || exit 1
 cd "$work/slowBinary" || exit 1
-rbcCompareCases -reference ../slow -tolU 1e-7 -tolDp 1e-7 > log.binary 2>&1
-status=$?
-grep -E "relative|PASSED|FAILED|FATAL" log.binary
-[ $status -eq 0 ] && grep -q "PASSED" log.binary \
-    || { echo "binary against ASCII: status $status, not passed"; exit 1; }
+compare_passes ../slow 1e-7 1e-7 log.binary "binary against ASCII" || exit 1
 echo "compareCases: passed"

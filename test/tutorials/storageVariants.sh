@@ -27,9 +27,6 @@ grep -q "double storage, double arithmetic, AA propagation" "$work/double/log.rb
 grep -q "single storage, single arithmetic, AA propagation" "$work/single/log.rbcLbmFoam" \
     || { echo "the single run's log does not say single storage and arithmetic"; exit 1; }
 cd "$work/single" || exit 1
-rbcCompareCases -reference ../double -tolU 1e-4 -tolDp 1e-4 > log.compare 2>&1
-status=$?
-grep -E "relative|PASSED|FAILED" log.compare
-[ $status -eq 0 ] && grep -q "PASSED: within tolerances" log.compare \
-    || { echo "single storage and arithmetic against double: status $status"; exit 1; }
+compare_passes ../double 1e-4 1e-4 log.compare \
+    "single storage and arithmetic against double" || exit 1
 echo "storageVariants: passed"
