@@ -466,13 +466,11 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
             << exit(FatalIOError);
     }
 
-    if (!(reportInterval_ >= 0))
-    {
-        FatalIOErrorInFunction(lbmProperties_)
-            << "reportInterval " << reportInterval_ << " must be >= 0"
-            << " (wall-clock seconds between progress lines; 0: every step)"
-            << exit(FatalIOError);
-    }
+    rbcFatal::require
+    (
+        lbmProperties_, "reportInterval", reportInterval_, reportInterval_ >= 0,
+        ">= 0 (wall-clock seconds between progress lines; 0: every step)"
+    );
 
     checkRelaxation();
 
@@ -480,14 +478,12 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
         lbmProperties_.getOrDefault<word>("collisionModel", "TRT");
     const scalar magic =
         lbmProperties_.getOrDefault<scalar>("magic", 3.0/16.0);
-    if (!(magic > 0 && std::isfinite(magic)))
-    {
-        FatalIOErrorInFunction(lbmProperties_)
-            << "magic " << magic << " must be > 0 (TRT's magic parameter"
-            << " Lambda = (tau+ - 1/2)(tau- - 1/2); the default 3/16 puts"
-            << " the bounce-back walls exactly on the mesh faces)"
-            << exit(FatalIOError);
-    }
+    rbcFatal::require
+    (
+        lbmProperties_, "magic", magic, magic > 0 && std::isfinite(magic),
+        "> 0 (TRT's magic parameter Lambda = (tau+ - 1/2)(tau- - 1/2); the"
+        " default 3/16 puts the bounce-back walls exactly on the mesh faces)"
+    );
     const scalar tau = units_.tau(nu_.value());
     try
     {
