@@ -83,7 +83,7 @@ foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
         nucleusOutside nucleusHostMissing nucleusWithoutContact nucleusReinsert
         passageUnknownCell cellTooFast outsidePeriodic emptyCellType
         emptyCellProperties duplicateName misspelledCellEntry misspelledTopEntry
-        misspelledTypeEntry)
+        misspelledTypeEntry tooFewNodes)
     rbc_case_test(badCellInput_${kind} badInput 300 badCellInput.sh
         ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
 endforeach()

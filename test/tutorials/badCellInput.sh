@@ -111,6 +111,10 @@ misspelledTypeEntry)   # a cell type's mesh/node (for nodes) was ignored
     foamDictionary -entry mesh/node -add 200 $type > /dev/null || exit 1
     expect="unknown entry 'node' \\(did you mean 'nodes'\\?\\)"
     ;;
+tooFewNodes)      # 3 nodes: the message had named the radii too
+    foamDictionary -entry mesh/nodes -add 3 $type > /dev/null || exit 1
+    expect="nodes 3 out of range: a generated membrane needs at least 12 nodes"
+    ;;
 overlap)          # a second sphere 3 um from the first (radius 4 um)
     foamDictionary -entry cells/second -set \
         "{ type ellipsoid; position (23e-6 12.5e-6 12.5e-6); }" \

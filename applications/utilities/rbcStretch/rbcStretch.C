@@ -37,7 +37,7 @@ Description
     checkTime   1e-5;                    // s (fluid)
     tolerance   2e-4;                    // relative diameter change (fluid)
     maxTime     1e-3;                    // s per force (fluid)
-    residual    1e-4;                    // residual force / patch point force (membrane)
+    residual    3e-4;                    // residual force / patch point force (membrane; default as rbcCalibrate)
     measured    ((67e-12 12.34e-6 5.05e-6) (130e-12 14.17e-6 4.53e-6)
                  (193e-12 15.3e-6 4.29e-6));   // force, axial, transverse
     \endverbatim
@@ -166,7 +166,7 @@ int main(int argc, char *argv[])
             sd, "forces", forces, !forces.empty() && min(forces) >= 0,
             "a list of pulls >= 0 (N, on each patch; 0: the cell at rest)"
         );
-        const scalar residual = sd.getOrDefault<scalar>("residual", 1e-4);
+        const scalar residual = sd.getOrDefault<scalar>("residual", 3e-4);
         rbcFatal::require
         (
             sd, "residual", residual, residual > 0 && residual < 1,

@@ -92,7 +92,18 @@ rbc::membrane::TriMesh makeMesh
 
     auto nodes = [&](const scalar surface)
     {
-        if (md.found("nodes")) return md.get<label>("nodes");
+        if (md.found("nodes"))
+        {
+            const label n = md.get<label>("nodes");
+            if (n < 12)
+            {
+                FatalIOErrorInFunction(md)
+                    << "nodes " << n << " out of range: a generated membrane"
+                    << " needs at least 12 nodes (about 400 for a red cell)"
+                    << exit(FatalIOError);
+            }
+            return n;
+        }
         if (ratio <= 0)
         {
             FatalIOErrorInFunction(md)

@@ -418,11 +418,18 @@ double smooth(const Profile& p, const Density& rho, Points& x,
 
 TriMesh generate(const Profile& p, int nPoints)
 {
-    if (nPoints < 12 || !(p.b > 0) || !(p.evansFung || p.a > 0))
+    if (nPoints < 12)
     {
         std::ostringstream os;
-        os  << "mesh generation: " << nPoints << " nodes (at least 12),"
-            << " radii " << p.a << ' ' << p.b << " (positive)";
+        os  << "mesh generation: " << nPoints
+            << " nodes, at least 12 needed";
+        throw MeshError(os.str());
+    }
+    if (!(p.b > 0) || !(p.evansFung || p.a > 0))
+    {
+        std::ostringstream os;
+        os  << "mesh generation: radii " << p.a << ' ' << p.b
+            << " must be positive";
         throw MeshError(os.str());
     }
     // Tuning (b = 4, a = 2..8 at the paper's node counts, Evans-Fung at
