@@ -18,4 +18,43 @@ awk '!/^#/ { if (n++ && ($2 <= a || $3 >= t)) bad = 1; a = $2; t = $3 }
      END { exit bad }' postProcessing/stretching/membrane.dat \
     || { echo "diameters not monotonic in force"; exit 1; }
 grep -q DataSet membranes.pvd || { echo "no membranes written"; exit 1; }
+
+# The library's RBCfitted is this calibration: its ks and kb within 1% of
+# the fresh fit (a change of the membrane code that moves the fit fails
+# here until etc/cellTypes/RBCfitted is refreshed), and, read from the
+# library (the case has no copy), it reproduces Mills et al. (Table 2) to
+# the calibration's bound of 0.3 um rms, better than the paper's Table 3
+# moduli of RBC do in this code (0.65 um, the library's comment)
+lib=${RBC_PROJECT_DIR:?}/etc/cellTypes/RBCfitted
+[ ! -e constant/cellTypes/RBCfitted ] || { echo "case holds RBCfitted"; exit 1; }
+for k in ks kb; do
+    fit=$(foamDictionary -entry forces/$([ $k = ks ] && echo stretching || echo bending)/$k \
+          -value constant/cellTypes/RBCcalibrated)
+    shipped=$(foamDictionary -entry forces/$([ $k = ks ] && echo stretching || echo bending)/$k \
+          -value "$lib")
+    awk -v a="$fit" -v b="$shipped" -v k=$k 'BEGIN {
+        d = (b - a)/a; if (d < 0) d = -d
+        printf "%s: fitted %s, etc/cellTypes/RBCfitted %s (%.2g%%)\n", k, a, b, 100*d
+        exit !(d <= 0.01) }' || { echo "RBCfitted is not the calibration"; exit 1; }
+done
+rms() {   # rms of the six diameters of "membrane: F = ..." lines against Table 2
+    awk 'BEGIN { ax[67] = 12.34; tr[67] = 5.05; ax[130] = 14.17; tr[130] = 4.53
+                 ax[193] = 15.3; tr[193] = 4.29 }
+         /^membrane: F = / { f = $4 + 0; a = $7 + 0; t = $10 + 0
+             if (!(f in ax)) { print "unexpected force " f; exit 1 }
+             s += (a - ax[f])^2 + (t - tr[f])^2; n += 2 }
+         END { if (n != 6) { print "found " n " diameters"; exit 1 }
+               printf "%.4f\n", sqrt(s/n) }' "$1"
+}
+rbc=$(rms log.rbcStretch) || { echo "$rbc"; exit 1; }
+foamDictionary -entry cellType -set RBCfitted system/stretchingDict > /dev/null
+rbcStretch -mode membrane > log.rbcStretch.fitted 2>&1 \
+    || { tail log.rbcStretch.fitted; exit 1; }
+fitted=$(rms log.rbcStretch.fitted) || { echo "$fitted"; exit 1; }
+grep -q "^Stretching RBCfitted: 400 points" log.rbcStretch.fitted \
+    || { echo "RBCfitted not read"; exit 1; }
+echo "rms diameter error against Mills et al.: RBC (Table 3) $rbc um," \
+     "RBCfitted (library) $fitted um"
+awk -v r="$rbc" -v f="$fitted" 'BEGIN { exit !(f <= 0.3 && f < r) }' \
+    || { echo "RBCfitted does not reproduce Table 2"; exit 1; }
 echo "rbcStretching: Table 3 run, fluid = membrane-only within 1%, calibration within bounds"
