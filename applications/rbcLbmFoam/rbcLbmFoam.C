@@ -32,6 +32,7 @@ Description
 #include "lbmFluid.H"
 #include "lbmCells.H"
 #include "fatalExit.H"
+#include "waitPolicy.H"
 
 #include <iostream>
 #include <string>
@@ -44,6 +45,10 @@ Description
 
 int main(int argc, char *argv[])
 {
+    // threads that sleep while they wait, unless the user chose a policy
+    // (waitPolicy.H: executes the program again with OMP_WAIT_POLICY set)
+    rbcThreads::passiveUnlessSet(argv);
+
     argList::addNote
     (
         "Lattice-Boltzmann solver for cell flows in microfluidic devices."
@@ -54,7 +59,9 @@ int main(int argc, char *argv[])
     argList::addNote
     (
         "Shared-memory parallel (OpenMP): the threads are OMP_NUM_THREADS"
-        " (default: one per core); no decomposePar or -parallel."
+        " (default: one per core); no decomposePar or -parallel. They sleep"
+        " while they wait (OMP_WAIT_POLICY=passive) unless OMP_WAIT_POLICY"
+        " or GOMP_SPINCOUNT is set."
     );
     argList::noParallel();
 
@@ -83,7 +90,8 @@ int main(int argc, char *argv[])
         lbmFluid::checkControlDict(args.path());
         #ifdef _OPENMP
         Info<< "Threads : " << omp_get_max_threads()
-            << " (OpenMP, OMP_NUM_THREADS)" << nl;
+            << " (OpenMP, OMP_NUM_THREADS); "
+            << rbcThreads::waitPolicyDescription().c_str() << nl;
         #endif
         #include "createTime.H"
         #include "createMesh.H"

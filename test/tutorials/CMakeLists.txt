@@ -42,6 +42,12 @@ rbc_case_test(badInput_narrowGap badInput 300 badInput.sh
 rbc_case_test(functionObjectsBetweenWrites tutorial 300 functionObjects.sh
     ${TUT}/channel ${W}/functionObjects)
 
+# The threads' wait policy: passive unless the user sets one (the log says
+# which), the arguments kept through the program's second execution, the
+# fields the same under each policy
+rbc_case_test(threadsWaitPolicy tutorial 300 waitPolicy.sh
+    ${TUT}/channel ${W}/waitPolicy)
+
 # A graded mesh voxelised on latticeSpacing gives the uniform mesh's lattice
 rbc_case_test(tutorialChannelVoxelised tutorial 300 voxelised.sh
     ${TUT}/channel ${W}/voxelised)

@@ -48,6 +48,7 @@ Description
 
 #include "fvCFD.H"
 #include "fatalExit.H"
+#include "waitPolicy.H"
 #include "lbmFluid.H"
 #include "lbmCells.H"
 #include "equilibrium.H"
@@ -73,6 +74,10 @@ struct evaluation
 
 int main(int argc, char *argv[])
 {
+    // threads that sleep while they wait, unless the user chose a policy
+    // (waitPolicy.H: executes the program again with OMP_WAIT_POLICY set)
+    rbcThreads::passiveUnlessSet(argv);
+
     argList::addNote
     (
         "Fit the elastic moduli of a cell type to stretching measurements"

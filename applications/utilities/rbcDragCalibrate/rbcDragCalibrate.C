@@ -49,6 +49,7 @@ Description
 
 #include "fvCFD.H"
 #include "fatalExit.H"
+#include "waitPolicy.H"
 #include "lbmFluid.H"
 #include "lbmCells.H"
 #include "meshGenerators.H"
@@ -78,6 +79,10 @@ struct shapeResult
 
 int main(int argc, char *argv[])
 {
+    // threads that sleep while they wait, unless the user chose a policy
+    // (waitPolicy.H: executes the program again with OMP_WAIT_POLICY set)
+    rbcThreads::passiveUnlessSet(argv);
+
     argList::addNote
     (
         "Fit the immersed-boundary point mass m_ib to the exact drag decay"

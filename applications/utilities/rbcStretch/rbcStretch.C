@@ -51,6 +51,7 @@ Description
 
 #include "fvCFD.H"
 #include "fatalExit.H"
+#include "waitPolicy.H"
 #include "lbmFluid.H"
 #include "lbmCells.H"
 #include "equilibrium.H"
@@ -94,6 +95,10 @@ void writeTable
 
 int main(int argc, char *argv[])
 {
+    // threads that sleep while they wait, unless the user chose a policy
+    // (waitPolicy.H: executes the program again with OMP_WAIT_POLICY set)
+    rbcThreads::passiveUnlessSet(argv);
+
     argList::addNote
     (
         "Optical-tweezers stretching test (Cimrak et al. 2012, Sect. 4.2):"

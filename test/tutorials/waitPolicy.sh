@@ -1,0 +1,36 @@
+#!/bin/bash
+# waitPolicy.sh <case> <work dir>: the threads of rbcLbmFoam sleep while
+# they wait unless the user chose a policy (waitPolicy.H executes the
+# program again with OMP_WAIT_POLICY=passive: libgomp reads it before
+# main). With libgomp's spinning, one busy process beside a 2-thread run
+# on 2 cores had made it 18 times slower. Checked: the log names the policy
+# in force for each way of setting it; the program executed again keeps
+# its arguments (-case from another directory) and writes the same fields
+# as a run under the policy the user gave
+source "$(dirname "$0")/caseCopy.sh" || exit 1
+case_copy "$1" "$2"
+rm -rf [0-9]*.[0-9]* [1-9]* postProcessing pimpleFoam log.*
+foamDictionary -entry endTime -set 2e-5 system/controlDict > /dev/null
+foamDictionary -entry writeInterval -set 2e-5 system/controlDict > /dev/null
+blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
+here=$PWD
+run() {   # run <log> <env...>: rbcLbmFoam -case from /, on 2 threads
+    local log=$1; shift
+    rm -rf "$here"/[0-9]*.[0-9]* "$here"/[1-9]*
+    (cd / && env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_NUM_THREADS=2 "$@" \
+        rbcLbmFoam -case "$here") > "$log" 2>&1 \
+        || { tail -20 "$log"; exit 1; }
+    grep "^Threads" "$log"
+}
+expect() { grep -q "$2" "$1" || { echo "$1: expected '$2'"; exit 1; }; }
+
+run log.default
+expect log.default "^Threads : 2 (OpenMP, OMP_NUM_THREADS); threads sleep while they wait (OMP_WAIT_POLICY=passive"
+cp 2e-05/U U.passive
+run log.active OMP_WAIT_POLICY=active
+expect log.active "threads wait active (OMP_WAIT_POLICY)"
+cmp -s U.passive 2e-05/U || { echo "U differs between the wait policies"; exit 1; }
+run log.spin GOMP_SPINCOUNT=1000
+expect log.spin "threads spin 1000 rounds before they sleep (GOMP_SPINCOUNT)"
+cmp -s U.passive 2e-05/U || { echo "U differs between the wait policies"; exit 1; }
+echo "waitPolicy: passive by default, the user's policy kept, the same fields"
