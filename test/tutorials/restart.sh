@@ -99,4 +99,41 @@ rm -rf 0.0015 0.002 processor*
 foamDictionary -entry cells/rbc0/type -set CTC constant/cellProperties > /dev/null
 set +e
 expect_fatal restart typeChanged "rbc0 is of type RBC in .*cellState.* but of type CTC"
-echo "restart: continues the run, skips cells that left, refuses another type"
+
+# 5. a state with points in a wall beside a fluid node (one of the 8 nodes
+# around them fluid), as a run leaves them where its wall monitor (the
+# interpolated distance) and the nearest node's flag disagree (at a post's
+# corner): the restart warns and runs. Deeper (no fluid node around), the
+# state is not of this geometry. The cell of the 1 ms state is moved in z
+# so that its lowest point lies 0.3 um, then 1.6 um, beyond the wall at
+# z = 0 (1 um lattice, the first fluid node at 0.5 um; the restart had
+# refused the first as "written for another geometry")
+shifted()   # shifted <depth (m)>: a copy of the reference from 1 ms, entered
+{
+    rm -rf "$work/wall"; cp -r "$work/reference" "$work/wall"; cd "$work/wall"
+    rm -rf 0.0015 0.002 postProcessing
+    foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
+    foamDictionary -entry endTime -set 0.00102 system/controlDict > /dev/null
+    python3 - 0.001/uniform/cellState "$1" <<'PY'
+import re, sys
+path, depth = sys.argv[1], float(sys.argv[2])
+s = open(path).read()
+i = s.index("points"); j = s.index("velocities")
+num = r"([-+0-9.eE]+)"
+pts = re.findall(r"\(" + num + " " + num + " " + num + r"\)", s[i:j])
+dz = -depth - min(float(p[2]) for p in pts)
+body = re.sub(r"\(" + num + " " + num + " " + num + r"\)",
+              lambda m: "(%s %s %.17g)" % (m.group(1), m.group(2), float(m.group(3)) + dz),
+              s[i:j])
+open(path, "w").write(s[:i] + body + s[j:])
+PY
+}
+shifted 0.3e-6
+rbcLbmFoam > log.rbcLbmFoam 2>&1 || { tail -20 log.rbcLbmFoam; echo "restart with points 0.3 um in a wall failed"; exit 1; }
+grep -q "points restart in a wall, beside a fluid node" log.rbcLbmFoam \
+    || { echo "no warning of the points in the wall"; exit 1; }
+grep -m1 "points restart in a wall" log.rbcLbmFoam
+shifted 1.6e-6
+set +e
+expect_fatal restart deepInWall "in a wall with no fluid node among the 8 around them.*written for another geometry"
+echo "restart: continues the run, skips cells that left, refuses another type, takes points a run left in a wall"

@@ -316,29 +316,51 @@ rbc::membrane::CellType& Foam::lbmCells::addType
 Foam::label Foam::lbmCells::pointsOutsideFluid
 (
     const mb::Points& x,
-    mb::Vec3& first
+    mb::Vec3& first,
+    const bool deepOnly
 ) const
 {
     const rbc::lbm::Lattice& L = fluid_.lattice().lattice();
+    // is node g (unwrapped) in the domain and fluid
+    auto fluidNode = [&L](std::array<int, 3> g)
+    {
+        g = L.wrap(g);
+        for (int a = 0; a < 3; ++a)
+        {
+            if (g[a] < 0 || g[a] >= L.n()[a]) return false;
+        }
+        return L.flag(g[0], g[1], g[2]) == rbc::lbm::FLUID;
+    };
     label n = 0;
     for (const mb::Vec3& p : x)
     {
-        std::array<int, 3> g;
-        bool inside = true;
-        for (int a = 0; a < 3; ++a)
+        bool ok = p.allFinite() && p.cwiseAbs().maxCoeff() < 1e9;
+        if (ok && !deepOnly)
         {
-            if (!std::isfinite(p[a])) { inside = false; break; }
-            g[a] = int(std::lround(p[a]));
+            ok = fluidNode
+            ({
+                int(std::lround(p[0])), int(std::lround(p[1])),
+                int(std::lround(p[2]))
+            });
         }
-        if (inside)
+        else if (ok)
         {
-            g = L.wrap(g);
-            for (int a = 0; a < 3; ++a)
+            const std::array<int, 3> g0
             {
-                inside = inside && g[a] >= 0 && g[a] < L.n()[a];
+                int(std::floor(p[0])), int(std::floor(p[1])),
+                int(std::floor(p[2]))
+            };
+            ok = false;
+            for (int c = 0; c < 8 && !ok; ++c)
+            {
+                ok = fluidNode
+                ({
+                    g0[0] + (c & 1), g0[1] + ((c >> 1) & 1),
+                    g0[2] + ((c >> 2) & 1)
+                });
             }
         }
-        if (!inside || L.flag(g[0], g[1], g[2]) != rbc::lbm::FLUID)
+        if (!ok)
         {
             if (n == 0) first = p;
             ++n;
@@ -452,15 +474,31 @@ rbc::membrane::Cell& Foam::lbmCells::restoreCell
     }
     mb::Points x(P.size());
     forAll(P, i) x[i] = toLattice(P[i]);
+    // The run that wrote the state may have left points in a wall beside
+    // the fluid (the wall contact's monitor takes the interpolated
+    // distance, which at a post's corner can stay positive where the
+    // nearest node is solid): only points deeper than that, or outside the
+    // domain, say the state is not of this geometry
     mb::Vec3 first;
-    const label out = pointsOutsideFluid(x, first);
+    const label out = pointsOutsideFluid(x, first, true);
     if (out)
     {
         FatalIOErrorInFunction(d)
             << "cell " << name << " has " << out << " of its " << np
-            << " points outside the fluid of this mesh, the first at "
-            << toSI(first) << " m: the state was written for another"
-            << " geometry" << exit(FatalIOError);
+            << " points outside the domain or in a wall with no fluid node"
+            << " among the 8 around them, the first at " << toSI(first)
+            << " m:"
+            << " the state was written for another geometry"
+            << exit(FatalIOError);
+    }
+    const label shallow = pointsOutsideFluid(x, first);
+    if (shallow)
+    {
+        WarningInFunction
+            << "cell " << name << ": " << shallow << " of its " << np
+            << " points restart in a wall, beside a fluid node (the first"
+            << " at " << toSI(first) << " m), as the run left them; the"
+            << " wall contact, if set, pushes them out" << endl;
     }
     mb::Cell& cell = system_->addCell(t, x, mb::Vec3::Zero());
     forAll(V, i)

@@ -238,11 +238,14 @@ class lbmCells
         const int host
     ) const;
 
-    //- Number of points of x (lattice units) not in a fluid node's cell
+    //- Number of points of x (lattice units) not in a fluid node's cell;
+    //  with deepOnly, of those with no fluid node among the 8 around them
+    //  (deeper in a wall than the nodes next to it, or outside the domain)
     label pointsOutsideFluid
     (
         const rbc::membrane::Points& x,
-        rbc::membrane::Vec3& first
+        rbc::membrane::Vec3& first,
+        const bool deepOnly = false
     ) const;
 
 public:
