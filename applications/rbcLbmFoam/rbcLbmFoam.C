@@ -150,6 +150,12 @@ int main(int argc, char *argv[])
         cells.finish();
         fluid.report(true);
 
+        if (fluid.maxLatticeVelocitySeen() > 0)
+        {
+            Info<< "Largest lattice velocity " << fluid.maxLatticeVelocitySeen()
+                << " at the divergence checks (maxLatticeVelocity "
+                << fluid.maxLatticeVelocity() << ")" << nl;
+        }
         Info<< "Mean speed " << fluid.MLUPS() << " MLUPS over "
             << fluid.lattice().lattice().nFluid() << " fluid nodes" << nl
             << "ExecutionTime = " << runTime.elapsedCpuTime() << " s"

@@ -42,6 +42,11 @@ rbc_case_test(badInput_narrowGap badInput 300 badInput.sh
 rbc_case_test(functionObjectsBetweenWrites tutorial 300 functionObjects.sh
     ${TUT}/channel ${W}/functionObjects)
 
+# The lattice-velocity guard on the developing flow (a warning with the
+# deltaT that keeps it), silent below it
+rbc_case_test(flowAboveVelocityGuard badInput 300 velocityGuard.sh
+    ${TUT}/channel ${W}/velocityGuard)
+
 # The threads' wait policy: passive unless the user sets one (the log says
 # which), the arguments kept through the program's second execution, the
 # fields the same under each policy

@@ -608,6 +608,25 @@ void Foam::lbmFluid::checkHealth() const
             << units_.tau(nu_.value()) << ": "
             << divergenceAdvice(units_.tau(nu_.value())) << exit(FatalError);
     }
+    uMaxSeen_ = max(uMaxSeen_, h.uMax);
+    // The flow can outgrow the guard the inputs passed (a pressure drive,
+    // a flow that develops): said when it first does, and again each time
+    // it grows by another 10%
+    if (h.uMax > maxLatticeVelocity_ && h.uMax > 1.1*uWarned_)
+    {
+        const scalar uSI = h.uMax*units_.dx()/units_.dt();
+        WarningInFunction
+            << "time " << runTime_.timeName() << " s (step " << steps_
+            << "): the flow reaches lattice velocity " << h.uMax << " (|U| "
+            << uSI << " m/s, lattice Mach number "
+            << h.uMax/std::sqrt(1.0/3.0) << "), above maxLatticeVelocity "
+            << maxLatticeVelocity_ << " (constant/lbmProperties): the"
+            << " compressibility error grows with its square. deltaT < "
+            << units_.dt()*maxLatticeVelocity_/h.uMax << " s in"
+            << " system/controlDict, a weaker drive or a finer mesh keep"
+            << " it below (the run stops at 0.4)" << endl;
+        uWarned_ = h.uMax;
+    }
 }
 
 

@@ -143,6 +143,11 @@ class lbmFluid
     scalar reportInterval_;
     scalar maxLatticeVelocity_;
 
+    //- The largest lattice velocity of the checks so far, and the largest
+    //  one warned about (above maxLatticeVelocity)
+    mutable scalar uMaxSeen_ = 0;
+    mutable scalar uWarned_ = 0;
+
     // Progress
     std::chrono::steady_clock::time_point start_;
     std::chrono::steady_clock::time_point lastReport_;
@@ -177,6 +182,9 @@ public:
 
     //- The largest lattice velocity |u| deltaT/dx allowed
     scalar maxLatticeVelocity() const { return maxLatticeVelocity_; }
+
+    //- The largest lattice velocity the divergence checks saw
+    scalar maxLatticeVelocitySeen() const { return uMaxSeen_; }
 
     //- Fluid density (kg/m3)
     scalar rho() const { return rho_.value(); }
