@@ -47,6 +47,11 @@ rbc_case_test(functionObjectsBetweenWrites tutorial 300 functionObjects.sh
 rbc_case_test(flowAboveVelocityGuard badInput 300 velocityGuard.sh
     ${TUT}/channel ${W}/velocityGuard)
 
+# A point kicked off through a wall: the fatal error names the wall
+# contact and its floor, and the floor it advises lets the cell pass
+rbc_case_test(wallContactShotOff badInput 300 wallShotOff.sh
+    ${TUT}/rbcConstriction ${W}/wallShotOff)
+
 # The threads' wait policy: passive unless the user sets one (the log says
 # which), the arguments kept through the program's second execution, the
 # fields the same under each policy

@@ -236,6 +236,23 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
     }
     if (dict.found("passage")) readPassage(dict.subDict("passage"), placed);
     if (dict.found("contact")) readContact(dict.subDict("contact"));
+    if (!walls_ && system_ && !system_->cells().empty())
+    {
+        // a domain with walls (an axis that is not periodic, or solid
+        // nodes) and cells that nothing keeps off them
+        const rbc::lbm::Lattice& L = fluid_.lattice().lattice();
+        const auto& per = L.periodic();
+        const bool walled =
+            !(per[0] && per[1] && per[2])
+         || L.nFluid() < std::size_t(L.n()[0])*L.n()[1]*L.n()[2];
+        if (walled)
+        {
+            Info<< "Contact: no contact/walls in " << dict.name() << ": the"
+                << " cells get no wall repulsion, and points that reach a"
+                << " wall are neither held off nor reported (contact { walls"
+                << " { <type> { strength ...; cutoff ...; } } })" << nl;
+        }
+    }
     // A nucleus is kept inside its cell by the repulsion between the two
     // membranes only
     for (const auto& hn : hostOf_)
@@ -918,6 +935,24 @@ void Foam::lbmCells::advance()
         {
             names << ' ' << kv.first << " = " << kv.second.c_str();
         }
+        // Points that had entered walls before: the likeliest cause is the
+        // wall contact, not the moduli
+        OStringStream walls;
+        if (maxCrossings_ > 0)
+        {
+            walls
+                << nl << "    Points of the cells had entered walls in "
+                << crossingSteps_ << " step(s) of this run (up to "
+                << maxCrossings_ << " at once): the wall contact is likely"
+                << " too abrupt or too weak for this flow, and the flow"
+                << " through the wall carried a point off. Raise the floor"
+                << " of contact/walls in constant/cellProperties (the"
+                << " fraction of the cutoff below which the force is capped:"
+                << " the default 0.01 caps it at 10^4 times the strength, a"
+                << " kick the explicit update cannot take; 0.1 in the pore"
+                << " study), then its strength or cutoff; see the README on"
+                << " the pore study.";
+        }
         FatalErrorInFunction
             << "at time " << runTime_.timeName() << ": " << e.what() << nl
             << "    (cells by id:" << names.str().c_str() << ")" << nl
@@ -928,6 +963,7 @@ void Foam::lbmCells::advance()
             << " deltaT), or a force or the flow carried it out of the"
             << " domain (a cell leaving through the outlet needs the"
             << " outlet entry of constant/cellProperties)."
+            << walls.str().c_str()
             << exit(FatalError);
     }
     ++steps_;

@@ -275,8 +275,9 @@ void Foam::lbmFluid::setForces()
     mkDir(dir);
     forceFile_.reset(new OFstream(dir/"force.dat"));
     forceFile_()
-        << "# Force (N) of the fluid on" << ids.sortedToc().size()
-        << " patch(es) " << patches << " by momentum exchange" << nl
+        << "# Force (N) of the fluid on " << forcePatches_.size()
+        << " patch(es) (" << rbcFatal::joined(forcePatches_).c_str()
+        << ") by momentum exchange" << nl
         << "# Time total_x total_y total_z" << nl;
     forceFile_().precision(9);
     if (forcePatches_.size() > 1)
@@ -789,9 +790,25 @@ void Foam::lbmFluid::report(bool force)
     scalar left =
         std::round((runTime_.endTime().value() - runTime_.value())/units_.dt());
     if (!(left > 0)) left = 0;
+    // ETA in whole seconds, with minutes and hours where it is long
+    const long eta = std::lround(rate > 0 ? left/rate : 0);
+    OStringStream etaStr;
+    if (eta >= 3600)
+    {
+        etaStr << eta/3600 << " h " << (eta % 3600)/60 << " min";
+    }
+    else if (eta >= 60)
+    {
+        etaStr << eta/60 << " min " << eta % 60 << " s";
+    }
+    else
+    {
+        etaStr << eta << " s";
+    }
     Info<< "Time = " << runTime_.timeName() << "  step " << steps_
-        << "  " << label(rate) << " steps/s  " << mlups << " MLUPS  ETA "
-        << (rate > 0 ? left/rate : 0) << " s" << endl;
+        << "  " << label(rate) << " steps/s  "
+        << std::round(mlups*100)/100 << " MLUPS  ETA "
+        << etaStr.str().c_str() << endl;
     lastReport_ = now;
     stepsAtLastReport_ = steps_;
 }
