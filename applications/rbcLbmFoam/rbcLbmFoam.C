@@ -45,9 +45,10 @@ Description
 
 int main(int argc, char *argv[])
 {
-    // threads that sleep while they wait, unless the user chose a policy
-    // (waitPolicy.H: executes the program again with OMP_WAIT_POLICY set)
-    rbcThreads::passiveUnlessSet(argv);
+    // threads that spin briefly, then sleep, while they wait, unless the
+    // user chose a policy (waitPolicy.H: executes the program again with
+    // GOMP_SPINCOUNT set)
+    rbcThreads::setDefaultWaitPolicy(argv);
 
     argList::addNote
     (
@@ -59,9 +60,9 @@ int main(int argc, char *argv[])
     argList::addNote
     (
         "Shared-memory parallel (OpenMP): the threads are OMP_NUM_THREADS"
-        " (default: one per core); no decomposePar or -parallel. They sleep"
-        " while they wait (OMP_WAIT_POLICY=passive) unless OMP_WAIT_POLICY"
-        " or GOMP_SPINCOUNT is set."
+        " (default: one per core); no decomposePar or -parallel. Waiting"
+        " threads spin 300 rounds, then sleep (GOMP_SPINCOUNT=300), unless"
+        " OMP_WAIT_POLICY or GOMP_SPINCOUNT is set."
     );
     argList::noParallel();
 

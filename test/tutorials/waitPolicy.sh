@@ -1,9 +1,9 @@
 #!/bin/bash
-# waitPolicy.sh <case> <work dir>: the threads of rbcLbmFoam sleep while
-# they wait unless the user chose a policy (waitPolicy.H executes the
-# program again with OMP_WAIT_POLICY=passive: libgomp reads it before
-# main). With libgomp's spinning, one busy process beside a 2-thread run
-# on 2 cores had made it 18 times slower. Checked: the log names the policy
+# waitPolicy.sh <case> <work dir>: the waiting threads of rbcLbmFoam spin
+# 300 rounds, then sleep, unless the user chose a policy (waitPolicy.H
+# executes the program again with GOMP_SPINCOUNT=300: libgomp reads it
+# before main). With libgomp's long spin, one busy process beside a
+# 2-thread run on 2 cores had made it 2-18 times slower. Checked: the log names the policy
 # in force for each way of setting it; the program executed again keeps
 # its arguments (-case from another directory) and writes the same fields
 # as a run under the policy the user gave
@@ -25,12 +25,15 @@ run() {   # run <log> <env...>: rbcLbmFoam -case from /, on 2 threads
 expect() { grep -q "$2" "$1" || { echo "$1: expected '$2'"; exit 1; }; }
 
 run log.default
-expect log.default "^Threads : 2 (OpenMP, OMP_NUM_THREADS); threads sleep while they wait (OMP_WAIT_POLICY=passive"
-cp 2e-05/U U.passive
+expect log.default "^Threads : 2 (OpenMP, OMP_NUM_THREADS); waiting threads spin 300 rounds, then sleep (GOMP_SPINCOUNT"
+cp 2e-05/U U.default
 run log.active OMP_WAIT_POLICY=active
-expect log.active "threads wait active (OMP_WAIT_POLICY)"
-cmp -s U.passive 2e-05/U || { echo "U differs between the wait policies"; exit 1; }
+expect log.active "waiting threads spin (OMP_WAIT_POLICY=active)"
+cmp -s U.default 2e-05/U || { echo "U differs between the wait policies"; exit 1; }
+run log.passive OMP_WAIT_POLICY=passive
+expect log.passive "waiting threads sleep (OMP_WAIT_POLICY=passive)"
+cmp -s U.default 2e-05/U || { echo "U differs between the wait policies"; exit 1; }
 run log.spin GOMP_SPINCOUNT=1000
-expect log.spin "threads spin 1000 rounds before they sleep (GOMP_SPINCOUNT)"
-cmp -s U.passive 2e-05/U || { echo "U differs between the wait policies"; exit 1; }
-echo "waitPolicy: passive by default, the user's policy kept, the same fields"
+expect log.spin "waiting threads spin 1000 rounds, then sleep (GOMP_SPINCOUNT"
+cmp -s U.default 2e-05/U || { echo "U differs between the wait policies"; exit 1; }
+echo "waitPolicy: a short spin by default, the user's policy kept, the same fields"

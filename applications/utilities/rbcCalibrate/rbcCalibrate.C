@@ -74,9 +74,10 @@ struct evaluation
 
 int main(int argc, char *argv[])
 {
-    // threads that sleep while they wait, unless the user chose a policy
-    // (waitPolicy.H: executes the program again with OMP_WAIT_POLICY set)
-    rbcThreads::passiveUnlessSet(argv);
+    // threads that spin briefly, then sleep, while they wait, unless the
+    // user chose a policy (waitPolicy.H: executes the program again with
+    // GOMP_SPINCOUNT set)
+    rbcThreads::setDefaultWaitPolicy(argv);
 
     argList::addNote
     (

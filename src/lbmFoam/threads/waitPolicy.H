@@ -6,23 +6,31 @@ Namespace
 
 Description
     How the OpenMP threads of rbcLbmFoam and its utilities wait for each
-    other: passively (sleeping) unless the user chose otherwise.
+    other: a short spin, then sleep, unless the user chose otherwise.
 
     libgomp's default spins for some 300 000 rounds at every barrier before
     it sleeps. On cores shared with anything else (another run, a build, a
     desktop) a spinning thread holds its core while the thread it waits for
     is not scheduled, and every barrier then costs a time slice of the
-    operating system: a 21 600-node case on 2 threads ran at 1.1 MLUPS
-    beside one busy process, against 14 passively and 20 alone. Passive
-    waiting costs nothing measurable on idle cores (the solver's steps are
-    longer than a wake-up).
+    operating system. Sleeping at once (OMP_WAIT_POLICY=passive) costs a
+    wake-up at every barrier instead, which small lattices feel. Measured
+    on the 2-core VM of BENCHMARKS.md, walled ducts on 2 threads (MLUPS):
+
+      duct  cores   libgomp default  passive  300 rounds (default here)
+      32^3  idle    130-137          92-94    129
+      32^3  shared   39-44           87-89     73-78
+      48^3  idle    170-171         146-147   160-161
+      48^3  shared   56-59           95-96     92-93
+
+    ("shared": one busy process beside the run; with more load the default
+    fell to 1.1 MLUPS on a 21 600-node case where passive kept 14.)
 
     libgomp reads the policy from the environment when it is loaded, before
-    main(), so passiveUnlessSet() sets OMP_WAIT_POLICY=passive and executes
+    main(), so setDefaultWaitPolicy() sets GOMP_SPINCOUNT=300 and executes
     the program again (/proc/self/exe, the same arguments) when neither
     OMP_WAIT_POLICY nor GOMP_SPINCOUNT is set and more than one thread may
-    run. OMP_WAIT_POLICY=active keeps libgomp's spinning (dedicated cores,
-    benchmarks: bench/run sets it).
+    run. OMP_WAIT_POLICY=active keeps libgomp's long spin (dedicated cores,
+    benchmarks: bench/run sets it), passive sleeps at once.
 
 \*---------------------------------------------------------------------------*/
 
@@ -37,11 +45,11 @@ Description
 namespace rbcThreads
 {
 
-//- Set OMP_WAIT_POLICY=passive and execute the program again, unless the
-//  user set a policy (OMP_WAIT_POLICY, GOMP_SPINCOUNT) or one thread runs
+//- Set GOMP_SPINCOUNT=300 and execute the program again, unless the user
+//  set a policy (OMP_WAIT_POLICY, GOMP_SPINCOUNT) or one thread runs
 //  (OMP_NUM_THREADS=1). Returns (without executing again) if the program
 //  cannot be executed again; the run then keeps libgomp's default.
-inline void passiveUnlessSet(char* argv[])
+inline void setDefaultWaitPolicy(char* argv[])
 {
     if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT"))
     {
@@ -52,14 +60,14 @@ inline void passiveUnlessSet(char* argv[])
     {
         return;
     }
-    if (::setenv("OMP_WAIT_POLICY", "passive", 1) != 0)
+    if (::setenv("GOMP_SPINCOUNT", "300", 1) != 0)
     {
         return;
     }
     ::execv("/proc/self/exe", argv);
     // not executed again (no /proc): libgomp's default stays; the variable
     // is taken back so that the log does not claim it
-    ::unsetenv("OMP_WAIT_POLICY");
+    ::unsetenv("GOMP_SPINCOUNT");
 }
 
 //- The policy in force, for the log
@@ -69,19 +77,17 @@ inline std::string waitPolicyDescription()
     const char* s = std::getenv("GOMP_SPINCOUNT");
     if (s)
     {
-        return std::string("threads spin ") + s
-            + " rounds before they sleep (GOMP_SPINCOUNT)";
-    }
-    if (p && std::strcmp(p, "passive") == 0)
-    {
-        return "threads sleep while they wait (OMP_WAIT_POLICY=passive,"
-            " the default here; active spins, for dedicated cores)";
+        return std::string("waiting threads spin ") + s + " rounds, then"
+            " sleep (GOMP_SPINCOUNT; 300 unless set; OMP_WAIT_POLICY=active"
+            " spins long, for dedicated cores)";
     }
     if (p)
     {
-        return std::string("threads wait ") + p + " (OMP_WAIT_POLICY)";
+        return std::string("waiting threads ")
+            + (std::strcmp(p, "passive") == 0 ? "sleep" : "spin")
+            + " (OMP_WAIT_POLICY=" + p + ")";
     }
-    return "threads spin before they sleep (libgomp's default)";
+    return "waiting threads spin long, then sleep (libgomp's default)";
 }
 
 } // namespace rbcThreads
