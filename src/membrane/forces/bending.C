@@ -8,8 +8,9 @@ Description
         F_c = -kb (theta - theta0)/theta0 n1
     on the vertex c off the common edge (n1 the outward unit normal of its
     triangle), the same on the other off-edge vertex d with n2, and half
-    the opposite on each edge vertex. Here the same magnitude is kept but
-    the direction is the exact gradient of theta:
+    the opposite on each edge vertex. Here the scale is kept and the
+    direction is the exact gradient of theta (the magnitude on c is the
+    seed's times hbar/h1):
         F_i = -kb (theta - theta0)/theta0 hbar grad_i theta
     with grad_c theta = n1/h1 (h1 the distance of c from the edge line),
     grad_d theta = n2/h2 and hbar = (h1 + h2)/2. Where c and d project to
