@@ -9,11 +9,15 @@ Description
     node is the volume of the cuboid between the point and the opposite
     node, so the weights sum to one and a linear velocity field is
     interpolated exactly. Spreading uses the same weights, so the force
-    taken from the points is given to the fluid in full.
+    taken from the points is given to the fluid in full where the 8 nodes
+    are fluid.
 
     Positions are in lattice units: node (i, j, k) sits at (i, j, k).
     Periodic directions wrap; solid nodes carry zero velocity and receive
-    no force (a point there is a contact failure, reported elsewhere).
+    no force: within a spacing of a wall their share of a point's force
+    goes to the wall, and the interpolation is first-order accurate there
+    (the weights are not renormalised; the wall contact keeps points
+    about a cutoff away, and a point inside a wall is reported elsewhere).
 
 SourceFiles
     ibStencil.C
