@@ -103,21 +103,35 @@ int main(int argc, char *argv[])
         cells.write();
 
         // Function objects that act between writes read U and p every
-        // step: form them from the lattice every step for them
-        const bool fieldsEveryStep = fluid.functionObjectsBetweenWrites();
-        if (fieldsEveryStep)
+        // step: form them from the lattice every step for them. Asked
+        // again every step: controlDict may be edited while the run goes
+        // (runTimeModifiable), and the function objects with it
+        bool fieldsEveryStep = false;
+        auto checkFunctionObjects = [&]()
         {
-            Info<< "Function objects act between write times: U and p are"
-                << " formed from the lattice every step for them (a pass"
-                << " over the lattice a step; their executeControl and"
-                << " writeControl writeTime, or -noFunctionObjects, spare"
-                << " it)" << nl;
-        }
+            const bool every = fluid.functionObjectsBetweenWrites();
+            if (every && !fieldsEveryStep)
+            {
+                Info<< "Function objects act between write times: U and p"
+                    << " are formed from the lattice every step for them (a"
+                    << " pass over the lattice a step; their executeControl"
+                    << " and writeControl writeTime, or -noFunctionObjects,"
+                    << " spare it)" << nl;
+            }
+            else if (!every && fieldsEveryStep)
+            {
+                Info<< "Function objects no longer act between write times:"
+                    << " U and p are formed at write times only" << nl;
+            }
+            fieldsEveryStep = every;
+        };
+        checkFunctionObjects();
 
         Info<< "\nStarting time loop\n" << endl;
 
         while (runTime.loop())
         {
+            checkFunctionObjects();
             cells.spreadForces();
             fluid.evolve();
             cells.advance();

@@ -52,6 +52,11 @@ rbc_case_test(flowAboveVelocityGuard badInput 300 velocityGuard.sh
 rbc_case_test(wallContactShotOff badInput 300 wallShotOff.sh
     ${TUT}/rbcConstriction ${W}/wallShotOff)
 
+# controlDict edited while the solver runs: a new deltaT refused, a new
+# function object served with the fields of its steps
+rbc_case_test(runTimeEdits tutorial 400 runTimeEdits.sh
+    ${TUT}/channel ${W}/runTimeEdits)
+
 # The threads' wait policy: passive unless the user sets one (the log says
 # which), the arguments kept through the program's second execution, the
 # fields the same under each policy

@@ -556,6 +556,22 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
 
 void Foam::lbmFluid::evolve()
 {
+    // deltaT is the lattice time step, fixed when the run starts (tau, the
+    // lattice velocities, the cells' stability): a deltaT changed in
+    // controlDict while the run goes (runTimeModifiable) would put the
+    // lattice's steps at wrong times
+    if (mag(runTime_.deltaTValue() - units_.dt()) > 1e-9*units_.dt())
+    {
+        FatalIOErrorInFunction(runTime_.controlDict())
+            << "deltaT changed during the run, from " << units_.dt()
+            << " to " << runTime_.deltaTValue() << " s: deltaT is the"
+            << " lattice time step, set when the run starts (tau, the"
+            << " lattice velocities and the cells' stability follow from"
+            << " it)." << nl
+            << "    The last written time, " << lastWritten_ << ", is kept:"
+            << " restart from it (startFrom latestTime) with the new deltaT."
+            << exit(FatalIOError);
+    }
     if (forceInterval_ > 0 && (steps_ + 1) % forceInterval_ == 0)
     {
         // Momentum exchange over the links of this step (t -> t + dt)
@@ -759,8 +775,9 @@ bool Foam::lbmFluid::functionObjectsBetweenWrites() const
 {
     // (-noFunctionObjects; the list itself is read at the first step)
     if (!runTime_.functionObjects().status()) return false;
-    const dictionary& fd = runTime_.controlDict().subOrEmptyDict("functions");
-    for (const entry& e : fd)
+    const dictionary* fd = runTime_.controlDict().findDict("functions");
+    if (!fd) return false;
+    for (const entry& e : *fd)
     {
         if (!e.isDict()) continue;
         for (const word c : {"executeControl", "writeControl"})
