@@ -29,7 +29,8 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         overflowing magicNegative reportIntervalNegative misspelledEntry
         bodyForceTooStrong parallelOption
         negativeDensity latticeVelocityLimit velocityDimensions
-        pressureInPascal writeIntervalZero viscosityDimensions)
+        pressureInPascal writeIntervalZero viscosityDimensions tauTooLarge
+        latticeSpacingTooFine)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
         ${kind} ${TUT}/channel ${W}/bad_${kind})
 endforeach()

@@ -11,6 +11,17 @@ rm -rf [0-9]*.[0-9]* pimpleFoam log.*
 set_entry() { foamDictionary -entry "$2" -set "$3" "$1" > /dev/null || exit 1; }
 
 case "$kind" in
+tauTooLarge)      # nu 1.2e-3 (plasma's dynamic viscosity in Pa s): tau 360;
+                  # it had run on with density errors of 50% to divergence
+    set_entry constant/transportProperties nu "[0 2 -1 0 0 0 0] 1.2e-3"
+    expect="tau = 3 nu deltaT/dx\\^2 \\+ 1/2 = 360.5 is above maxTau = 10 .*"
+    ;;
+latticeSpacingTooFine)   # 1e-9 m for 1e-6: an allocation of 12 TB had
+                  # ended in a bare "new cannot satisfy memory request"
+    foamDictionary -entry latticeSpacing -add "[0 1 0 0 0 0 0] 1e-9" \
+        constant/lbmProperties > /dev/null || exit 1
+    expect="latticeSpacing 1e-09 m makes about .* lattice nodes .* GB of memory"
+    ;;
 tauTooSmall)      # tau = 3 nu dt/dx^2 + 1/2 = 0.50045
     set_entry system/controlDict deltaT 1e-10
     expect="tau .* is too close to 0.5"

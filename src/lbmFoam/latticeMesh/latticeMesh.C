@@ -4,6 +4,7 @@
 #include "meshSearch.H"
 
 #include <stdexcept>
+#include <unistd.h>
 
 // * * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * //
 
@@ -285,6 +286,35 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
 {
     using namespace rbc::lbm;
     const boundBox bb(mesh_.points(), false);
+    // The lattice must fit the memory (a spacing typed a thousand times
+    // too fine had ended in a bare "new cannot satisfy memory request"):
+    // populations, flags and the cells' force density, against the
+    // machine's physical memory
+    {
+        double nodes = 1;
+        for (direction a = 0; a < 3; ++a)
+        {
+            nodes *= std::max(1.0, std::round(bb.span()[a]/dx_) + 2);
+        }
+        const double bytesPerNode =
+            19*(storage(dict) == Storage::Single ? 4 : 8)
+           *(scheme(dict) == Scheme::AB ? 2 : 1) + 3 + 24;
+        const double need = nodes*bytesPerNode;
+        const double have =
+            double(::sysconf(_SC_PHYS_PAGES))*double(::sysconf(_SC_PAGESIZE));
+        if (have > 0 && need > 0.9*have)
+        {
+            FatalIOErrorInFunction(dict)
+                << "latticeSpacing " << dx_ << " m makes about " << nodes
+                << " lattice nodes over the mesh's " << bb.span() << " m,"
+                << " some " << need/1e9 << " GB (" << bytesPerNode
+                << " bytes a node with this scheme and storage), more than"
+                << " this machine's " << have/1e9 << " GB of memory." << nl
+                << "    Allowed: latticeSpacing >= "
+                << dx_*std::cbrt(need/(0.9*have)) << " m, for 90% of the"
+                << " memory." << exit(FatalIOError);
+        }
+    }
     for (direction a = 0; a < 3; ++a)
     {
         n_[a] = max(label(1), label(std::round(bb.span()[a]/dx_)));

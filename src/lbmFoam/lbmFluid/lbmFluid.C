@@ -41,7 +41,8 @@ const Foam::dictionary& knownEntries(const Foam::dictionary& dict)
         {
             "collisionModel", "magic", "storage", "arithmetic", "scheme",
             "rho", "bodyForce", "checkInterval", "reportInterval",
-            "maxLatticeVelocity", "minTau", "latticeSpacing", "forces"
+            "maxLatticeVelocity", "minTau", "maxTau", "latticeSpacing",
+            "forces"
         }
     );
     return dict;
@@ -107,6 +108,31 @@ void Foam::lbmFluid::checkRelaxation() const
             << "tau = " << tau << " is close to 0.5: the run may be unstable."
             << " deltaT >= " << units_.dtForTau(0.55, nu_.value())
             << " s gives tau >= 0.55." << endl;
+    }
+    // A tau of hundreds is a unit slip more often than a choice (a dynamic
+    // viscosity typed for nu, or nu in mm2/s): it had run on with density
+    // errors of 50% until the divergence check
+    const scalar maxTau = lbmProperties_.getOrDefault<scalar>("maxTau", 10);
+    rbcFatal::require
+    (
+        lbmProperties_, "maxTau", maxTau, maxTau > minTau,
+        "above minTau (the largest tau accepted; default 10)"
+    );
+    if (!(tau <= maxTau))
+    {
+        FatalIOErrorInFunction(controlDict)
+            << "Relaxation time tau = 3 nu deltaT/dx^2 + 1/2 = " << tau
+            << " is above maxTau = " << maxTau << " (lbmProperties): the"
+            << " lattice is far from its accurate range (tau about 1)." << nl
+            << "    (deltaT = " << dt << " s in system/controlDict, nu = "
+            << nu_.value() << " m2/s in constant/transportProperties,"
+            << " dx = " << dx << " m from the mesh.) nu is the kinematic"
+            << " viscosity, mu/rho in m2/s (plasma: 1.2e-3 Pa s / 1025 kg/m3"
+            << " = 1.2e-6 m2/s); a dynamic viscosity or another unit typed"
+            << " for it gives such a tau." << nl
+            << "    Allowed: deltaT <= " << units_.dtForTau(maxTau, nu_.value())
+            << " s; tau = 1 needs deltaT = " << units_.dtForTau(1.0, nu_.value())
+            << " s." << exit(FatalIOError);
     }
     if (tau > 2)
     {
