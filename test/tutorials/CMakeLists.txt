@@ -58,6 +58,10 @@ rbc_case_test(wallContactShotOff badInput 300 wallShotOff.sh
 rbc_case_test(runTimeEdits tutorial 400 runTimeEdits.sh
     ${TUT}/channel ${W}/runTimeEdits)
 
+# purgeWrite removes the membranes of purged times with them
+rbc_case_test(purgeWriteMembranes tutorial 300 purgeWrite.sh
+    ${TUT}/rbcConstriction ${W}/purgeWrite)
+
 # The threads' wait policy: passive unless the user sets one (the log says
 # which), the arguments kept through the program's second execution, the
 # fields the same under each policy

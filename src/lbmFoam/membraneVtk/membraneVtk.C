@@ -94,6 +94,7 @@ Foam::membraneVtkWriter::membraneVtkWriter
             }
         }
     }
+    startTime_ = startTime;
 }
 
 
@@ -113,6 +114,7 @@ void Foam::membraneVtkWriter::writeSeries() const
 
 Foam::fileName Foam::membraneVtkWriter::write
 (
+    const label keep,
     const scalar time,
     const std::deque<rbc::membrane::Cell>& cells,
     const std::vector<std::string>& typeNames,
@@ -186,6 +188,25 @@ Foam::fileName Foam::membraneVtkWriter::write
     writer->Write();
 
     entries_.push_back({time, fileName("membranes")/name.str()});
+    if (keep > 0)
+    {
+        const scalar after = startTime_ + 1e-12*std::abs(startTime_);
+        std::vector<std::size_t> purgeable;
+        for (std::size_t i = 0; i < entries_.size(); ++i)
+        {
+            if (entries_[i].first > after) purgeable.push_back(i);
+        }
+        if (purgeable.size() > std::size_t(keep))
+        {
+            const std::size_t n = purgeable.size() - keep;
+            for (std::size_t j = n; j-- > 0; )
+            {
+                const std::size_t i = purgeable[j];
+                Foam::rm(pvd_.path()/entries_[i].second);
+                entries_.erase(entries_.begin() + i);
+            }
+        }
+    }
     writeSeries();
     return file;
 }

@@ -45,6 +45,11 @@ class membraneVtkWriter
     //- (time, file relative to the .pvd) written so far
     std::vector<std::pair<scalar, fileName>> entries_;
 
+    //- The start time of this run: its entries after it are the ones
+    //  purgeWrite may remove (as OpenFOAM keeps the start time's directory
+    //  and an earlier run's)
+    scalar startTime_;
+
     void writeSeries() const;
 
 public:
@@ -54,9 +59,13 @@ public:
     membraneVtkWriter(const fileName& casePath, const scalar startTime);
 
     //- Write all cells at a time. toSI: position of lattice point x is
-    //  origin + dx x; velocity and force factors to m/s and N.
+    //  origin + dx x; velocity and force factors to m/s and N. With keep
+    //  > 0 (controlDict's purgeWrite) only the last keep files after the
+    //  start time stay, as OpenFOAM keeps only the last keep time
+    //  directories
     fileName write
     (
+        const label keep,
         const scalar time,
         const std::deque<rbc::membrane::Cell>& cells,
         const std::vector<std::string>& typeNames,
