@@ -36,6 +36,8 @@ Description
 
 #include <iostream>
 #include <string>
+#include <vector>
+#include <unistd.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -65,6 +67,39 @@ int main(int argc, char *argv[])
         " OMP_WAIT_POLICY or GOMP_SPINCOUNT is set."
     );
     argList::noParallel();
+    argList::addBoolOption
+    (
+        "postProcess",
+        "Run the function objects on the written times (as pimpleFoam"
+        " -postProcess does, which runs them: the fields are the same"
+        " incompressible U and p; wallShearStress, for one, needs its"
+        " laminar model)"
+    );
+
+    // -postProcess: pimpleFoam's, with the same arguments. Its fields are
+    // those rbcLbmFoam writes (U, p kinematic), with the laminar model
+    // and the transport of constant/ that function objects such as
+    // wallShearStress look up; the lattice has nothing to add there
+    for (int i = 1; i < argc; ++i)
+    {
+        if (std::string(argv[i]) == "-postProcess")
+        {
+            std::cout
+                << "rbcLbmFoam -postProcess: the function objects run by"
+                << " pimpleFoam -postProcess on the written U and p"
+                << std::endl;
+            std::vector<char*> args(argv, argv + argc + 1);
+            static char name[] = "pimpleFoam";
+            args[0] = name;
+            ::execvp(name, args.data());
+            std::cerr
+                << "\n--> FOAM FATAL ERROR: rbcLbmFoam -postProcess runs"
+                << " pimpleFoam -postProcess, and pimpleFoam was not found"
+                << " (OpenFOAM's applications on the PATH: source etc/bashrc)"
+                << "\n\nFOAM exiting\n" << std::endl;
+            return 1;
+        }
+    }
 
     // (OpenFOAM's own answer to -parallel here is "Invalid option")
     for (int i = 1; i < argc; ++i)

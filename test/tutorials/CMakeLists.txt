@@ -62,6 +62,11 @@ rbc_case_test(runTimeEdits tutorial 400 runTimeEdits.sh
 rbc_case_test(purgeWriteMembranes tutorial 300 purgeWrite.sh
     ${TUT}/rbcConstriction ${W}/purgeWrite)
 
+# rbcLbmFoam -postProcess (pimpleFoam's): wallShearStress on the channel
+# against the square duct's friction factor
+rbc_case_test(postProcessWallShear tutorial 300 postProcess.sh
+    ${TUT}/channel ${W}/postProcess)
+
 # The threads' wait policy: passive unless the user sets one (the log says
 # which), the arguments kept through the program's second execution, the
 # fields the same under each policy
