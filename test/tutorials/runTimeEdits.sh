@@ -44,6 +44,27 @@ grep -q "restart from it (startFrom latestTime) with the new deltaT" log.deltaT 
     || { echo "deltaT edit: no advice"; exit 1; }
 echo "deltaT edit: $(grep -m1 'deltaT changed' log.deltaT)"
 
+# 1b. nu and lbmProperties edited: OpenFOAM re-reads them, but the lattice
+# took them at the start (it had said nothing): a warning for each, once,
+# and the run goes on with its values
+rm -rf [0-9]*.[0-9]* [1-9]* postProcessing
+cp controlDict.orig system/controlDict
+cp constant/transportProperties transportProperties.orig
+cp constant/lbmProperties lbmProperties.orig
+start 2e-3 log.constant
+sleep 0.2
+foamDictionary -entry nu -set "[0 2 -1 0 0 0 0] 3e-6" constant/transportProperties > /dev/null
+foamDictionary -entry collisionModel -set BGK constant/lbmProperties > /dev/null
+wait $pid || { tail -20 log.constant; echo "the run with edited constants failed"; exit 1; }
+cp transportProperties.orig constant/transportProperties
+cp lbmProperties.orig constant/lbmProperties
+for f in transportProperties lbmProperties; do
+    [ "$(grep -c "constant/$f\" changed during the run" log.constant)" = 1 ] \
+        || { grep -A3 "changed during" log.constant; echo "$f: not warned once"; exit 1; }
+done
+grep -q "the lattice keeps nu = 1.5e-06 m2/s" log.constant || { echo "nu kept not said"; exit 1; }
+echo "constant edits: $(grep -c 'changed during the run' log.constant) warnings"
+
 # 2. a probe at the channel's centre, every step, added while it runs
 rm -rf [0-9]*.[0-9]* [1-9]* postProcessing
 cp controlDict.orig system/controlDict

@@ -384,7 +384,7 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
             "lbmProperties",
             runTime.constant(),
             mesh,
-            IOobject::MUST_READ,
+            IOobject::MUST_READ_IF_MODIFIED,
             IOobject::NO_WRITE
         )
     ),
@@ -395,7 +395,7 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
             "transportProperties",
             runTime.constant(),
             mesh,
-            IOobject::MUST_READ,
+            IOobject::MUST_READ_IF_MODIFIED,
             IOobject::NO_WRITE
         )
     ),
@@ -575,6 +575,7 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
         << " bytes per node" << nl << endl;
 
     start_ = lastReport_ = std::chrono::steady_clock::now();
+    checkEdits();   // (the first call keeps the two files as read)
 }
 
 
@@ -629,6 +630,49 @@ void Foam::lbmFluid::evolve()
     if (steps_ % checkInterval_ == 0)
     {
         checkHealth();
+        checkEdits();
+    }
+}
+
+
+void Foam::lbmFluid::checkEdits()
+{
+    // With runTimeModifiable OpenFOAM re-reads a modified file, but the
+    // lattice took nu and lbmProperties when the run started (tau, the
+    // collision, the storage): said once for each file, the run goes on
+    // with its values
+    auto text = [](const dictionary& d)
+    {
+        OStringStream os;
+        d.write(os, false);
+        return std::string(os.str());
+    };
+    if (lbmPropertiesText_.empty())
+    {
+        lbmPropertiesText_ = text(lbmProperties_);
+        transportText_ = text(transportProperties_);
+        return;
+    }
+    if (!editsWarned_[0] && text(transportProperties_) != transportText_)
+    {
+        WarningInFunction
+            << "time " << runTime_.timeName() << ": "
+            << transportProperties_.objectPath() << " changed during the run;"
+            << " the lattice keeps nu = " << nu_.value() << " m2/s (its tau "
+            << units_.tau(nu_.value()) << " is set when the run starts)."
+            << " Restart from a written time (startFrom latestTime) to take"
+            << " the change." << endl;
+        editsWarned_[0] = true;
+    }
+    if (!editsWarned_[1] && text(lbmProperties_) != lbmPropertiesText_)
+    {
+        WarningInFunction
+            << "time " << runTime_.timeName() << ": "
+            << lbmProperties_.objectPath() << " changed during the run; its"
+            << " entries are taken when the run starts, and this run goes on"
+            << " with those. Restart from a written time (startFrom"
+            << " latestTime) to take the change." << endl;
+        editsWarned_[1] = true;
     }
 }
 

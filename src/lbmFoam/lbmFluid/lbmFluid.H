@@ -148,6 +148,14 @@ class lbmFluid
     mutable scalar uMaxSeen_ = 0;
     mutable scalar uWarned_ = 0;
 
+    //- transportProperties and lbmProperties as the run started, and
+    //  whether their change during the run was warned about
+    std::string transportText_, lbmPropertiesText_;
+    bool editsWarned_[2] = {false, false};
+
+    //- Warn once for each of the two files edited during the run
+    void checkEdits();
+
     // Progress
     std::chrono::steady_clock::time_point start_;
     std::chrono::steady_clock::time_point lastReport_;
