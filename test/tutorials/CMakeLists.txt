@@ -30,7 +30,7 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         bodyForceTooStrong parallelOption
         negativeDensity latticeVelocityLimit velocityDimensions
         pressureInPascal writeIntervalZero viscosityDimensions tauTooLarge
-        latticeSpacingTooFine)
+        latticeSpacingTooFine emptyPatch)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
         ${kind} ${TUT}/channel ${W}/bad_${kind})
 endforeach()

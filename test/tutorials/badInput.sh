@@ -11,6 +11,13 @@ rm -rf [0-9]*.[0-9]* pimpleFoam log.*
 set_entry() { foamDictionary -entry "$2" -set "$3" "$1" > /dev/null || exit 1; }
 
 case "$kind" in
+emptyPatch)       # a 2-D case's empty patch: the message had named lbmProperties
+    sed -i 's/type wall;/type empty;/' system/blockMeshDict
+    grep -q "type empty;" system/blockMeshDict || exit 1
+    foamDictionary -entry boundaryField/walls -set "{ type empty; }" 0/U > /dev/null || exit 1
+    foamDictionary -entry boundaryField/walls -set "{ type empty; }" 0/p > /dev/null || exit 1
+    expect="Patch 'walls' of .*constant/polyMesh/boundary\" is of type empty"
+    ;;
 tauTooLarge)      # nu 1.2e-3 (plasma's dynamic viscosity in Pa s): tau 360;
                   # it had run on with density errors of 50% to divergence
     set_entry constant/transportProperties nu "[0 2 -1 0 0 0 0] 1.2e-3"

@@ -135,11 +135,13 @@ std::array<bool, 3> Foam::latticeMesh::periodicDirections
         const polyPatch& pp = pbm[patchi];
         if (isA<emptyPolyPatch>(pp))
         {
-            FatalIOErrorInFunction(dict)
-                << "Patch '" << pp.name() << "' is of type empty: 2-D cases"
-                << " are not supported by the D3Q19 lattice." << nl
+            FatalErrorInFunction
+                << "Patch '" << pp.name() << "' of " << pbm.objectPath()
+                << " is of type empty: 2-D cases are not supported by the"
+                << " D3Q19 lattice." << nl
                 << "    Make the case 3-D (a few cells deep, cyclic in that"
-                << " direction)." << exit(FatalIOError);
+                << " direction; the patch type in system/blockMeshDict)."
+                << exit(FatalError);
         }
         if (isA<cyclicPolyPatch>(pp) && pp.size())
         {
