@@ -76,13 +76,16 @@ int main(int argc, char *argv[])
         " laminar model)"
     );
 
-    // -postProcess: pimpleFoam's, with the same arguments. Its fields are
-    // those rbcLbmFoam writes (U, p kinematic), with the laminar model
-    // and the transport of constant/ that function objects such as
-    // wallShearStress look up; the lattice has nothing to add there
+    // Two options OpenFOAM's argList would answer with "Invalid option":
+    //  -postProcess: pimpleFoam's, with the same arguments. Its fields are
+    //   those rbcLbmFoam writes (U, p kinematic), with the laminar model and
+    //   the transport of constant/ that function objects such as
+    //   wallShearStress look up; the lattice has nothing to add there
+    //  -parallel: refused with the reason
     for (int i = 1; i < argc; ++i)
     {
-        if (std::string(argv[i]) == "-postProcess")
+        const std::string arg(argv[i]);
+        if (arg == "-postProcess")
         {
             std::cout
                 << "rbcLbmFoam -postProcess: the function objects run by"
@@ -99,12 +102,7 @@ int main(int argc, char *argv[])
                 << "\n\nFOAM exiting\n" << std::endl;
             return 1;
         }
-    }
-
-    // (OpenFOAM's own answer to -parallel here is "Invalid option")
-    for (int i = 1; i < argc; ++i)
-    {
-        if (std::string(argv[i]) == "-parallel")
+        if (arg == "-parallel")
         {
             std::cerr
                 << "\n--> FOAM FATAL ERROR: rbcLbmFoam runs on the threads of"

@@ -9,6 +9,10 @@
 #                                 a copy <work dir>/<name> of the case
 #                                 without results, run to endTime (and
 #                                 written every writeInterval), entered
+#   short_case <endTime> [writeInterval]
+#                                 the case entered without results, to
+#                                 run to endTime (written at endTime, or
+#                                 every writeInterval), meshed
 #   run_case                      blockMesh and rbcLbmFoam in the case
 #                                 entered, logged; the log's tail and
 #                                 status 1 where either fails
@@ -20,6 +24,13 @@
 case_copy()
 {
     rm -rf "$2"; mkdir -p "$(dirname "$2")"; cp -r "$1" "$2"; cd "$2" || exit 1
+}
+short_case()
+{
+    rm -rf [0-9]*.[0-9]* [1-9]* postProcessing pimpleFoam log.*
+    foamDictionary -entry endTime -set "$1" system/controlDict > /dev/null
+    foamDictionary -entry writeInterval -set "${2:-$1}" system/controlDict > /dev/null
+    blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
 }
 tutorials_copy()
 {

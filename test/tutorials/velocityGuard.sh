@@ -9,10 +9,7 @@
 # tutorial's 1 cm/s run stays below the guard and says nothing.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 case_copy "$1" "$2"
-rm -rf [0-9]*.[0-9]* [1-9]* postProcessing pimpleFoam log.*
-foamDictionary -entry endTime -set 3e-5 system/controlDict > /dev/null
-foamDictionary -entry writeInterval -set 3e-5 system/controlDict > /dev/null
-blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
+short_case 3e-5
 rbcLbmFoam > log.slow 2>&1 || { tail -20 log.slow; exit 1; }
 if grep -q "above maxLatticeVelocity" log.slow; then
     grep -m1 "above maxLatticeVelocity" log.slow; echo "warned at 1 cm/s"; exit 1

@@ -9,10 +9,7 @@
 # as a run under the policy the user gave
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 case_copy "$1" "$2"
-rm -rf [0-9]*.[0-9]* [1-9]* postProcessing pimpleFoam log.*
-foamDictionary -entry endTime -set 2e-5 system/controlDict > /dev/null
-foamDictionary -entry writeInterval -set 2e-5 system/controlDict > /dev/null
-blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
+short_case 2e-5
 here=$PWD
 run() {   # run <log> <env...>: rbcLbmFoam -case from /, on 2 threads
     local log=$1; shift
