@@ -69,6 +69,12 @@ int main(int argc, char *argv[])
     argList::noParallel();
     argList::addBoolOption
     (
+        "dry-run",
+        "Read and check the case (mesh, lattice, boundary conditions, cells,"
+        " contact), then stop without a time step"
+    );
+    argList::addBoolOption
+    (
         "postProcess",
         "Run the function objects on the written times (as pimpleFoam"
         " -postProcess does, which runs them: the fields are the same"
@@ -128,10 +134,23 @@ int main(int argc, char *argv[])
             << rbcThreads::waitPolicyDescription().c_str() << nl;
         #endif
         #include "createTime.H"
+        // -dry-run here reads the case's own mesh: OpenFOAM's createMesh.H
+        // would put a one-column mesh in its place, which is no lattice
+        const bool dryRun = args.found("dry-run");
+        if (dryRun) args.unsetOption("dry-run");
         #include "createMesh.H"
 
         lbmFluid fluid(mesh, runTime);
         lbmCells cells(fluid, runTime);
+
+        if (dryRun)
+        {
+            Info<< "\nDry run: the case is read and checked; no time step"
+                << " made and no time written (the statistics files of"
+                << " postProcessing are opened, empty)\n" << nl << "End\n"
+                << endl;
+            return 0;
+        }
 
         cells.write();
 

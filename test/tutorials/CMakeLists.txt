@@ -67,6 +67,10 @@ rbc_case_test(purgeWriteMembranes tutorial 300 purgeWrite.sh
 rbc_case_test(postProcessWallShear tutorial 300 postProcess.sh
     ${TUT}/channel ${W}/postProcess)
 
+# rbcLbmFoam -dry-run: the case's own mesh checked, no step
+rbc_case_test(dryRun tutorial 300 dryRun.sh
+    ${TUT}/rbcConstriction ${W}/dryRun)
+
 # The threads' wait policy: passive unless the user sets one (the log says
 # which), the arguments kept through the program's second execution, the
 # fields the same under each policy

@@ -1,0 +1,23 @@
+#!/bin/bash
+# dryRun.sh <rbcConstriction dir> <work dir>: rbcLbmFoam -dry-run reads
+# and checks the case (mesh, lattice, conditions, cells, contact) and stops
+# before the first step, writing no time. OpenFOAM's own -dry-run swaps the
+# mesh for a one-column mesh, which no lattice can be: it had failed on
+# every case with "not a uniform hex mesh". A broken case fails the dry
+# run with its fatal error, as the run would.
+source "$(dirname "$0")/caseCopy.sh" || exit 1
+source "$(dirname "$0")/expectFatal.sh" || exit 1
+case_copy "$1" "$2"
+./Allclean > /dev/null
+./makeMesh 4 > log.makeMesh || exit 1
+blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
+rbcLbmFoam -dry-run > log.dry 2>&1 || { tail -20 log.dry; echo "dry run failed"; exit 1; }
+grep -q "^Dry run: the case is read and checked; no time step made" log.dry \
+    || { tail log.dry; echo "no dry-run note"; exit 1; }
+grep -q "^Starting time loop" log.dry && { echo "the dry run stepped"; exit 1; }
+[ "$(foamListTimes -withZero 2>/dev/null | tr '\n' ' ')" = "0 " ] \
+    || { echo "the dry run wrote a time"; exit 1; }
+foamDictionary -entry cells/rbc0/position -set "(10e-6 1e-6 5e-6)" \
+    constant/cellProperties > /dev/null || exit 1
+meshed=1 solverArgs=-dry-run expect_fatal dryRun cellOutside "points outside the fluid"
+echo "dryRun: the case checked without a step; a broken one refused"
