@@ -37,6 +37,8 @@ Description
 #include <iostream>
 #include <string>
 #include <vector>
+#include <cerrno>
+#include <cstring>
 #include <unistd.h>
 
 #ifdef _OPENMP
@@ -103,9 +105,9 @@ int main(int argc, char *argv[])
             ::execvp(name, args.data());
             std::cerr
                 << "\n--> FOAM FATAL ERROR: rbcLbmFoam -postProcess runs"
-                << " pimpleFoam -postProcess, and pimpleFoam was not found"
-                << " (OpenFOAM's applications on the PATH: source etc/bashrc)"
-                << "\n\nFOAM exiting\n" << std::endl;
+                << " pimpleFoam -postProcess, which could not be started: "
+                << std::strerror(errno) << " (OpenFOAM's applications on the"
+                << " PATH: source etc/bashrc)\n\nFOAM exiting\n" << std::endl;
             return 1;
         }
         if (arg == "-parallel")

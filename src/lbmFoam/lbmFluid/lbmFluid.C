@@ -384,7 +384,7 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
             "lbmProperties",
             runTime.constant(),
             mesh,
-            IOobject::MUST_READ_IF_MODIFIED,
+            IOobject::MUST_READ,
             IOobject::NO_WRITE
         )
     ),
@@ -395,7 +395,7 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
             "transportProperties",
             runTime.constant(),
             mesh,
-            IOobject::MUST_READ_IF_MODIFIED,
+            IOobject::MUST_READ,
             IOobject::NO_WRITE
         )
     ),
@@ -637,42 +637,37 @@ void Foam::lbmFluid::evolve()
 
 void Foam::lbmFluid::checkEdits()
 {
-    // With runTimeModifiable OpenFOAM re-reads a modified file, but the
-    // lattice took nu and lbmProperties when the run started (tau, the
-    // collision, the storage): said once for each file, the run goes on
-    // with its values
-    auto text = [](const dictionary& d)
+    // The lattice took nu and lbmProperties when the run started (tau, the
+    // collision, the storage); an edit of either file during the run is
+    // said once for each, and the run goes on with its values. The files
+    // are not read again (a half-saved or broken file must not stop a run
+    // that would not use it): their modification times tell
+    const fileName files[2] =
+        {transportProperties_.objectPath(), lbmProperties_.objectPath()};
+    if (!editTimesKept_)
     {
-        OStringStream os;
-        d.write(os, false);
-        return std::string(os.str());
-    };
-    if (lbmPropertiesText_.empty())
-    {
-        lbmPropertiesText_ = text(lbmProperties_);
-        transportText_ = text(transportProperties_);
+        for (int i = 0; i < 2; ++i) editTimes_[i] = highResLastModified(files[i]);
+        editTimesKept_ = true;
         return;
     }
-    if (!editsWarned_[0] && text(transportProperties_) != transportText_)
+    for (int i = 0; i < 2; ++i)
     {
+        if (editsWarned_[i] || highResLastModified(files[i]) == editTimes_[i])
+        {
+            continue;
+        }
         WarningInFunction
-            << "time " << runTime_.timeName() << ": "
-            << transportProperties_.objectPath() << " changed during the run;"
-            << " the lattice keeps nu = " << nu_.value() << " m2/s (its tau "
-            << units_.tau(nu_.value()) << " is set when the run starts)."
+            << "time " << runTime_.timeName() << ": " << files[i]
+            << " changed during the run; "
+            << (i == 0
+                ? "the lattice keeps nu = " + Foam::name(nu_.value())
+                  + " m2/s (its tau " + Foam::name(units_.tau(nu_.value()))
+                  + " is set when the run starts)."
+                : string("its entries are taken when the run starts, and this"
+                  " run goes on with those."))
             << " Restart from a written time (startFrom latestTime) to take"
             << " the change." << endl;
-        editsWarned_[0] = true;
-    }
-    if (!editsWarned_[1] && text(lbmProperties_) != lbmPropertiesText_)
-    {
-        WarningInFunction
-            << "time " << runTime_.timeName() << ": "
-            << lbmProperties_.objectPath() << " changed during the run; its"
-            << " entries are taken when the run starts, and this run goes on"
-            << " with those. Restart from a written time (startFrom"
-            << " latestTime) to take the change." << endl;
-        editsWarned_[1] = true;
+        editsWarned_[i] = true;
     }
 }
 
@@ -837,7 +832,9 @@ void Foam::lbmFluid::updateFields()
     }
     U_.correctBoundaryConditions();
     p_.correctBoundaryConditions();
-    lastWritten_ = runTime_.timeName();
+    // (formed every step for function objects too: only a write time is
+    // a written one)
+    if (runTime_.writeTime()) lastWritten_ = runTime_.timeName();
 }
 
 

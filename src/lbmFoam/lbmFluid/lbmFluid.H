@@ -148,9 +148,10 @@ class lbmFluid
     mutable scalar uMaxSeen_ = 0;
     mutable scalar uWarned_ = 0;
 
-    //- transportProperties and lbmProperties as the run started, and
-    //  whether their change during the run was warned about
-    std::string transportText_, lbmPropertiesText_;
+    //- The modification times of transportProperties and lbmProperties
+    //  as the run started, and whether their change was warned about
+    double editTimes_[2] = {0, 0};
+    bool editTimesKept_ = false;
     bool editsWarned_[2] = {false, false};
 
     //- Warn once for each of the two files edited during the run

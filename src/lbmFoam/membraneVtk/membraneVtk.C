@@ -187,7 +187,17 @@ Foam::fileName Foam::membraneVtkWriter::write
     writer->SetDataModeToBinary();
     writer->Write();
 
-    entries_.push_back({time, fileName("membranes")/name.str()});
+    // the same time written again (a run that ends on a write time):
+    // one entry, or a purge would count it twice
+    const fileName entry = fileName("membranes")/name.str();
+    if (!entries_.empty() && entries_.back().second == entry)
+    {
+        entries_.back().first = time;
+    }
+    else
+    {
+        entries_.push_back({time, entry});
+    }
     if (keep > 0)
     {
         const scalar after = startTime_ + 1e-12*std::abs(startTime_);

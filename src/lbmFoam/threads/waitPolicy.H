@@ -40,6 +40,7 @@ Description
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <strings.h>
 #include <unistd.h>
 
 namespace rbcThreads
@@ -84,7 +85,7 @@ inline std::string waitPolicyDescription()
     if (p)
     {
         return std::string("waiting threads ")
-            + (std::strcmp(p, "passive") == 0 ? "sleep" : "spin")
+            + (::strcasecmp(p, "passive") == 0 ? "sleep" : "spin")
             + " (OMP_WAIT_POLICY=" + p + ")";
     }
     return "waiting threads spin long, then sleep (libgomp's default)";
