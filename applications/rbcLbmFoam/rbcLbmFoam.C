@@ -78,10 +78,9 @@ int main(int argc, char *argv[])
     argList::addBoolOption
     (
         "postProcess",
-        "Run the function objects on the written times (as pimpleFoam"
-        " -postProcess does, which runs them: the fields are the same"
-        " incompressible U and p; wallShearStress, for one, needs its"
-        " laminar model)"
+        "Run function objects on the written times: pimpleFoam -postProcess"
+        " runs them on the same U and p, with the laminar model that"
+        " wallShearStress, for one, needs"
     );
 
     // Two options OpenFOAM's argList would answer with "Invalid option":
@@ -90,6 +89,14 @@ int main(int argc, char *argv[])
     //   the transport of constant/ that function objects such as
     //   wallShearStress look up; the lattice has nothing to add there
     //  -parallel: refused with the reason
+    // (both before OpenFOAM's set-up: the message in its form, status 1)
+    auto early = [](const std::string& message)
+    {
+        std::cerr
+            << "\n--> FOAM FATAL ERROR: " << message << "\n\nFOAM exiting\n"
+            << std::endl;
+        return 1;
+    };
     for (int i = 1; i < argc; ++i)
     {
         const std::string arg(argv[i]);
@@ -103,21 +110,21 @@ int main(int argc, char *argv[])
             static char name[] = "pimpleFoam";
             args[0] = name;
             ::execvp(name, args.data());
-            std::cerr
-                << "\n--> FOAM FATAL ERROR: rbcLbmFoam -postProcess runs"
-                << " pimpleFoam -postProcess, which could not be started: "
-                << std::strerror(errno) << " (OpenFOAM's applications on the"
-                << " PATH: source etc/bashrc)\n\nFOAM exiting\n" << std::endl;
-            return 1;
+            return early
+            (
+                "rbcLbmFoam -postProcess runs pimpleFoam -postProcess, which"
+                " could not be started: " + std::string(std::strerror(errno))
+              + " (OpenFOAM's applications on the PATH: source etc/bashrc)"
+            );
         }
         if (arg == "-parallel")
         {
-            std::cerr
-                << "\n--> FOAM FATAL ERROR: rbcLbmFoam runs on the threads of"
-                << " one machine (OpenMP: OMP_NUM_THREADS, default one per"
-                << " core), not on MPI ranks: run it without -parallel and"
-                << " without decomposePar\n\nFOAM exiting\n" << std::endl;
-            return 1;
+            return early
+            (
+                "rbcLbmFoam runs on the threads of one machine (OpenMP:"
+                " OMP_NUM_THREADS, default one per core), not on MPI ranks:"
+                " run it without -parallel and without decomposePar"
+            );
         }
     }
 
