@@ -79,8 +79,7 @@ int main(int argc, char *argv[])
     (
         "postProcess",
         "Run function objects on the written times: pimpleFoam -postProcess"
-        " runs them on the same U and p, with the laminar model that"
-        " wallShearStress, for one, needs"
+        " runs them on the same U and p, with the case's laminar model"
     );
 
     // Two options OpenFOAM's argList would answer with "Invalid option":

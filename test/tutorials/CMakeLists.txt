@@ -30,7 +30,7 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         bodyForceTooStrong parallelOption
         negativeDensity latticeVelocityLimit velocityDimensions
         pressureInPascal writeIntervalZero viscosityDimensions tauTooLarge
-        latticeSpacingTooFine emptyPatch)
+        latticeSpacingTooFine emptyPatch turbulenceModel laminarModel)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
         ${kind} ${TUT}/channel ${W}/bad_${kind})
 endforeach()
@@ -62,8 +62,9 @@ rbc_case_test(runTimeEdits tutorial 400 runTimeEdits.sh
 rbc_case_test(purgeWriteMembranes tutorial 300 purgeWrite.sh
     ${TUT}/rbcConstriction ${W}/purgeWrite)
 
-# rbcLbmFoam -postProcess (pimpleFoam's): wallShearStress on the channel
-# against the square duct's friction factor
+# wallShearStress on the channel against the square duct's friction factor,
+# as a function object of the run and by rbcLbmFoam -postProcess
+# (pimpleFoam's), the two the same
 rbc_case_test(postProcessWallShear tutorial 300 postProcess.sh
     ${TUT}/channel ${W}/postProcess)
 

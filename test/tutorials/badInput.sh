@@ -18,6 +18,15 @@ emptyPatch)       # a 2-D case's empty patch: the message had named lbmPropertie
     foamDictionary -entry boundaryField/walls -set "{ type empty; }" 0/p > /dev/null || exit 1
     expect="Patch 'walls' of .*constant/polyMesh/boundary\" is of type empty"
     ;;
+turbulenceModel)  # a RAS model for the lattice, which resolves the flow
+    set_entry constant/turbulenceProperties simulationType RAS
+    expect="simulationType RAS is not allowed: laminar"
+    ;;
+laminarModel)     # a viscoelastic laminar model: not the lattice's fluid
+    foamDictionary -entry laminar -add "{ laminarModel Maxwell; }" \
+        constant/turbulenceProperties > /dev/null || exit 1
+    expect="laminarModel Maxwell is not allowed: Stokes"
+    ;;
 tauTooLarge)      # nu 1.2e-3 (plasma's dynamic viscosity in Pa s): tau 360;
                   # it had run on with density errors of 50% to divergence
     set_entry constant/transportProperties nu "[0 2 -1 0 0 0 0] 1.2e-3"

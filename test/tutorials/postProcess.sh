@@ -1,20 +1,42 @@
 #!/bin/bash
-# postProcess.sh <channel case> <work dir>: rbcLbmFoam -postProcess runs
-# function objects on the written times as pimpleFoam -postProcess does
-# (it had answered "Invalid option"); wallShearStress, which needs a
-# laminar model that the lattice run does not register, among them. In the
-# developed channel (mean 1 cm/s, 16 x 16 um square, nu 1.5e-6 m2/s) the
-# mean wall shear over the middle half (12-36 um) is that of a square duct,
+# postProcess.sh <channel case> <work dir>: wallShearStress, which needs
+# the laminar model of constant/turbulenceProperties, as a function object
+# of the run (the solver registers the model, lbmLaminar: it had stopped
+# with "Unable to find turbulence model") and by rbcLbmFoam -postProcess,
+# which runs function objects on the written times as pimpleFoam
+# -postProcess does (it had answered "Invalid option"). In the developed
+# channel (mean 1 cm/s, 16 x 16 um square, nu 1.5e-6 m2/s) the mean wall
+# shear over the middle half (12-36 um) is that of a square duct,
 # f Re = 56.91 (White's series): tau/rho = 56.91 nu U/(8 a) = 6.67e-3
 # m2/s2, within 8%: OpenFOAM's wall gradient takes the first cell centre,
 # half a cell from the wall, which on a parabola reads d/a = 3% low, more
 # near the corners (measured -6.2%); the run's pressure drop is 0.3% from
-# the developed duct's (README)
+# the developed duct's (README). The two agree face by face within 1e-5
+# relative: the run's from the fields in memory, -postProcess's from U as
+# written (writePrecision 8 in the case, whose rounding the gradient
+# magnifies by the cell's U over its difference to the wall's, about 10)
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 case_copy "$1" "$2"
 rm -rf [0-9]*.[0-9]* [1-9]* postProcessing pimpleFoam log.*
 foamDictionary -entry writeInterval -set 6e-4 system/controlDict > /dev/null
+cat >> system/controlDict <<'FO'
+functions
+{
+    wallShear
+    {
+        type            wallShearStress;
+        libs            (fieldFunctionObjects);
+        patches         (walls);
+        writeControl    writeTime;
+    }
+}
+FO
 run_case || exit 1
+grep -q "Selecting laminar stress model Stokes" log.rbcLbmFoam \
+    || { echo "the run registered no laminar model"; exit 1; }
+[ -f 0.0006/wallShearStress ] || { echo "the run's function object wrote no 0.0006/wallShearStress"; exit 1; }
+mv 0.0006/wallShearStress wallShearStress.run
+foamDictionary -remove -entry functions system/controlDict > /dev/null
 rbcLbmFoam -postProcess -func wallShearStress -latestTime > log.postProcess 2>&1 \
     || { tail -20 log.postProcess; echo "rbcLbmFoam -postProcess failed"; exit 1; }
 grep -q "pimpleFoam -postProcess" log.postProcess || { echo "not pimpleFoam's"; exit 1; }
@@ -23,7 +45,7 @@ f=0.0006/wallShearStress
 grep "min/max(walls)" log.postProcess
 postProcess -func writeCellCentres -latestTime > log.cellCentres 2>&1 \
     || { tail log.cellCentres; echo "writeCellCentres failed"; exit 1; }
-python3 - 0.0006/wallShearStress 0.0006/C <<'PY' || exit 1
+python3 - 0.0006/wallShearStress 0.0006/C wallShearStress.run <<'PY' || exit 1
 import re, sys
 def walls(path):
     s = open(path).read()
@@ -41,6 +63,11 @@ ref = 56.91*1.5e-6*0.01/(8*16e-6)
 print("mean wall shear over the middle half: %.4e m2/s2 (%d faces), square duct %.4e: %+.1f%%"
       % (mean, len(mid), ref, 100*(mean/ref - 1)))
 against = all(t[0] < 0 for t, c in zip(tau, C) if 12e-6 < c[0] < 36e-6)
-sys.exit(0 if against and abs(mean/ref - 1) <= 0.08 else 1)
+run = walls(sys.argv[3])
+assert len(run) == len(tau), "the run's wall list differs"
+scale = max(abs(x) for t in tau for x in t)
+diff = max(abs(a - b) for r, t in zip(run, tau) for a, b in zip(r, t))/scale
+print("run-time function object against -postProcess: largest difference %.1e of the largest shear" % diff)
+sys.exit(0 if against and abs(mean/ref - 1) <= 0.08 and diff <= 1e-5 else 1)
 PY
-echo "postProcess: rbcLbmFoam -postProcess runs wallShearStress; the wall shear is the duct's"
+echo "postProcess: wallShearStress during the run and by rbcLbmFoam -postProcess; the wall shear is the duct's"

@@ -570,6 +570,7 @@ Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
     setForces();
     checkVelocity();
     initialise();
+    laminar_ = lbmLaminar::New(U_, phi_, nu_);
 
     Info<< "    memory " << lmesh_.lattice().blocks()[0].bytesPerNode()
         << " bytes per node" << nl << endl;

@@ -59,6 +59,10 @@ Usage
 
     constant/transportProperties: nu [0 2 -1 0 0 0 0] (m2/s).
 
+    constant/turbulenceProperties (optional, as for pimpleFoam):
+    simulationType laminar (the Stokes model, lbmLaminar), registered for
+    function objects such as wallShearStress.
+
 SourceFiles
     lbmFluid.C
 
@@ -75,6 +79,7 @@ SourceFiles
 #include "lbmUnits.H"
 #include "lbmPatches.H"
 #include "LbmSolver.H"
+#include "lbmLaminar.H"
 
 #include <chrono>
 #include <memory>
@@ -163,6 +168,10 @@ class lbmFluid
     label stepsAtLastReport_;
     label steps_;
     word lastWritten_;
+
+    //- The laminar model of constant/turbulenceProperties, for function
+    //  objects (declared after U and phi: it holds them)
+    std::unique_ptr<lbmLaminar> laminar_;
 
     void checkRelaxation() const;
     void setBoundaries();
