@@ -148,14 +148,13 @@ int main(int argc, char *argv[])
         if (dryRun) args.unsetOption("dry-run");
         #include "createMesh.H"
 
-        lbmFluid fluid(mesh, runTime);
+        lbmFluid fluid(mesh, runTime, dryRun);
         lbmCells cells(fluid, runTime);
 
         if (dryRun)
         {
             Info<< "\nDry run: the case is read and checked; no time step"
-                << " made and no time written (the statistics files of"
-                << " postProcessing are opened, empty)\n" << nl << "End\n"
+                << " made, no time and no file written\n" << nl << "End\n"
                 << endl;
             return 0;
         }

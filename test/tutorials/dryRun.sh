@@ -4,7 +4,9 @@
 # before the first step, writing no time. OpenFOAM's own -dry-run swaps the
 # mesh for a one-column mesh, which no lattice can be: it had failed on
 # every case with "not a uniform hex mesh". A broken case fails the dry
-# run with its fatal error, as the run would.
+# run with its fatal error, as the run would. A dry run over a finished
+# run leaves its files as they were: it had emptied the statistics files
+# of postProcessing (cellStatistics.dat, passage.dat), opening them anew.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 source "$(dirname "$0")/expectFatal.sh" || exit 1
 case_copy "$1" "$2"
@@ -17,6 +19,19 @@ grep -q "^Dry run: the case is read and checked; no time step made" log.dry \
 grep -q "^Starting time loop" log.dry && { echo "the dry run stepped"; exit 1; }
 [ "$(foamListTimes -withZero 2>/dev/null | tr '\n' ' ')" = "0 " ] \
     || { echo "the dry run wrote a time"; exit 1; }
+# a short run (with forces on the walls), then a dry run over it
+foamDictionary -entry endTime -set 2e-5 system/controlDict > /dev/null || exit 1
+foamDictionary -entry writeInterval -set 1e-5 system/controlDict > /dev/null || exit 1
+foamDictionary -entry forces -add "{ patches (\".*wall.*\"); writeInterval 10; }" \
+    constant/lbmProperties > /dev/null || exit 1
+rbcLbmFoam > log.rbcLbmFoam 2>&1 || { tail -20 log.rbcLbmFoam; echo "the short run failed"; exit 1; }
+outputs() { find postProcessing membranes membranes.pvd -type f -printf '%p %s %T@\n' | sort; }
+outputs > before.txt
+[ "$(grep -c "\.dat " before.txt)" -ge 3 ] || { cat before.txt; echo "the run wrote no statistics"; exit 1; }
+sleep 1
+rbcLbmFoam -dry-run > log.dry2 2>&1 || { tail -20 log.dry2; echo "dry run failed"; exit 1; }
+outputs > after.txt
+diff before.txt after.txt || { echo "the dry run changed the run's files"; exit 1; }
 foamDictionary -entry cells/rbc0/position -set "(10e-6 1e-6 5e-6)" \
     constant/cellProperties > /dev/null || exit 1
 meshed=1 solverArgs=-dry-run expect_fatal dryRun cellOutside "points outside the fluid"

@@ -284,6 +284,8 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
     Info<< system_->cells().size() << " cell(s), " << system_->nPoints()
         << " immersed-boundary points" << nl << endl;
 
+    // (a dry run opens no file: a finished run's stay as they are)
+    if (fluid_.dryRun()) return;
     writer_.reset(new membraneVtkWriter(runTime_.path(), runTime_.value()));
     if (!empty())
     {
@@ -1081,7 +1083,10 @@ void Foam::lbmCells::readPassage
         }
         passage_.emplace_back
         (
-            new passageMonitor(pd, runTime_, flowDirection_, n, several)
+            new passageMonitor
+            (
+                pd, runTime_, flowDirection_, n, several, !fluid_.dryRun()
+            )
         );
         passage_.back()->setCell(it->second.first, it->second.second);
         if

@@ -9,7 +9,8 @@ Foam::passageMonitor::passageMonitor
     const Time& runTime,
     const vector& flowDirection,
     const word& cellName,
-    const bool ownFolder
+    const bool ownFolder,
+    const bool openFiles
 )
 :
     runTime_(runTime),
@@ -51,6 +52,7 @@ Foam::passageMonitor::passageMonitor
         runTime_.globalPath()/"postProcessing"/"passage"
        /Time::timeName(runTime_.startTime().value());
     if (ownFolder) outDir_ = outDir_/cellName_;
+    if (!openFiles) return;
     mkDir(outDir_);
     series_.reset(new OFstream(outDir_/"passage.dat"));
     series_().precision(8);

@@ -99,14 +99,16 @@ public:
 
     //- From the passage dictionary, for cell cellName; the flow direction
     //  is cellProperties'. Files go to postProcessing/passage/<startTime>
-    //  (and its subfolder cellName when ownFolder)
+    //  (and its subfolder cellName when ownFolder; none opened unless
+    //  openFiles: a dry run)
     passageMonitor
     (
         const dictionary& dict,
         const Time& runTime,
         const vector& flowDirection,
         const word& cellName,
-        const bool ownFolder
+        const bool ownFolder,
+        const bool openFiles = true
     );
 
     const word& cellName() const { return cellName_; }

@@ -296,6 +296,7 @@ void Foam::lbmFluid::setForces()
     }
     Info<< " every " << forceInterval_ << " steps -> postProcessing/forces/"
         << runTime_.timeName() << "/force.dat" << nl;
+    if (dryRun_) return;
     const fileName dir =
         runTime_.path()/"postProcessing"/"forces"/runTime_.timeName();
     mkDir(dir);
@@ -373,10 +374,16 @@ void Foam::lbmFluid::checkVelocity() const
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::lbmFluid::lbmFluid(const fvMesh& mesh, const Time& runTime)
+Foam::lbmFluid::lbmFluid
+(
+    const fvMesh& mesh,
+    const Time& runTime,
+    const bool dryRun
+)
 :
     mesh_(mesh),
     runTime_(runTime),
+    dryRun_(dryRun),
     lbmProperties_
     (
         IOobject

@@ -91,6 +91,7 @@ class lbmFluid
 {
     const fvMesh& mesh_;
     const Time& runTime_;
+    const bool dryRun_;
 
     IOdictionary lbmProperties_;
     IOdictionary transportProperties_;
@@ -187,7 +188,11 @@ class lbmFluid
 
 public:
 
-    lbmFluid(const fvMesh& mesh, const Time& runTime);
+    //- dryRun: the case read and checked, no output file opened (a dry
+    //  run over a finished run leaves its postProcessing as it was)
+    lbmFluid(const fvMesh& mesh, const Time& runTime, bool dryRun = false);
+
+    bool dryRun() const { return dryRun_; }
 
     //- Fatal unless the case's system/controlDict has a writeInterval > 0
     //  (before the Time is made: OpenFOAM's Time divides by it)
