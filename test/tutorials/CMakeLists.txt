@@ -29,7 +29,7 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         overflowing magicNegative reportIntervalNegative misspelledEntry
         bodyForceTooStrong parallelOption
         negativeDensity latticeVelocityLimit velocityDimensions
-        pressureInPascal writeIntervalZero viscosityDimensions tauTooLarge
+        pressureInPascal pressureValueInPascal writeIntervalZero viscosityDimensions tauTooLarge
         latticeSpacingTooFine emptyPatch turbulenceModel laminarModel)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
         ${kind} ${TUT}/channel ${W}/bad_${kind})

@@ -129,6 +129,13 @@ velocityDimensions)
     set_entry 0/U dimensions "[0 1 0 0 0 0 0]"
     expect="dimensions \\[0 1 0 0 0 0 0\\] must be those of a velocity"
     ;;
+pressureValueInPascal)  # 100 Pa typed as p (kinematic, m2/s2): lattice
+                  # density 13; it had run on to "lattice density -5.9e+93"
+                  # with advice about the velocity
+    foamDictionary -entry boundaryField/outlet -set "{ type fixedValue; value uniform 100; }" \
+        0/p > /dev/null || exit 1
+    expect="\\|p\\| = 100 m2/s2 \\(patch outlet\\) is a lattice density .* allowed \\|p\\| < "
+    ;;
 pressureInPascal)  # p is kinematic (m2/s2), as for pimpleFoam
     set_entry 0/p dimensions "[1 -1 -2 0 0 0 0]"
     expect="must be those of the kinematic pressure p/rho"

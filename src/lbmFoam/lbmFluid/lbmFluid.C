@@ -338,7 +338,15 @@ void Foam::lbmFluid::reset()
 }
 
 
-void Foam::lbmFluid::checkVelocity() const
+namespace
+{
+    //- The lattice density's largest deviation from 1 the divergence
+    //  checks accept (checkHealth below)
+    constexpr Foam::scalar maxDensityDeviation = 0.5;
+}
+
+
+void Foam::lbmFluid::checkInitialFields() const
 {
     scalar uMax = gMax(mag(U_.primitiveField()));
     word where = "internalField";
@@ -369,6 +377,41 @@ void Foam::lbmFluid::checkVelocity() const
     }
     Info<< "    max |U| " << uMax << " m/s, lattice velocity " << uLb
         << " (limit " << maxLatticeVelocity_ << ")" << nl;
+
+    // The pressure: p is the lattice's density, rho = 1 + 3 p dt^2/dx^2,
+    // which the divergence checks hold within [0.5, 1.5] (a value typed in
+    // Pa, or as an absolute pressure, had run on to "lattice density
+    // -5.9e+93" or thrown the cells out, with advice about the velocity)
+    scalar pMax = gMax(mag(p_.primitiveField()));
+    where = "internalField";
+    forAll(p_.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& pp = p_.boundaryField()[patchi];
+        if (pp.size() && gMax(mag(pp)) > pMax)
+        {
+            pMax = gMax(mag(pp));
+            where = "patch " + pp.patch().name();
+        }
+    }
+    const scalar dRho = units_.pToRho(pMax) - 1;
+    if (!(dRho < maxDensityDeviation))
+    {
+        FatalIOErrorInField(p_)
+            << "|p| = " << pMax << " m2/s2 (" << where << ") is a lattice"
+            << " density 1 + 3 |p| deltaT^2/dx^2 = " << 1 + dRho
+            << ": allowed |p| < " << maxDensityDeviation/(3*sqr(units_.dt()/units_.dx()))
+            << " m2/s2 at this deltaT and mesh (lattice density within 1 +- "
+            << maxDensityDeviation << ", as the run's divergence checks hold"
+            << " it)." << nl
+            << "    p is the kinematic gauge pressure, Pa divided by rho"
+            << " (as for pimpleFoam), not absolute"
+            << exit(FatalIOError);
+    }
+    if (pMax > 0)
+    {
+        Info<< "    max |p| " << pMax << " m2/s2, lattice density within 1 +- "
+            << dRho << nl;
+    }
 }
 
 
@@ -575,7 +618,7 @@ Foam::lbmFluid::lbmFluid
 
     setBoundaries();
     setForces();
-    checkVelocity();
+    checkInitialFields();
     initialise();
     laminar_ = lbmLaminar::New(U_, phi_, nu_);
 
@@ -682,7 +725,10 @@ void Foam::lbmFluid::checkEdits()
 
 void Foam::lbmFluid::checkHealth() const
 {
-    const auto h = solver_->checkHealth(0.5, 1.5, 0.4);
+    const auto h = solver_->checkHealth
+    (
+        1 - maxDensityDeviation, 1 + maxDensityDeviation, 0.4
+    );
     if (!h.ok)
     {
         const Vector<label> g(h.where[0], h.where[1], h.where[2]);

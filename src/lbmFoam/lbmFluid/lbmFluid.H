@@ -177,7 +177,7 @@ class lbmFluid
     void checkRelaxation() const;
     void setBoundaries();
     void initialise();
-    void checkVelocity() const;
+    void checkInitialFields() const;
 
     //- The smallest tau allowed (lbmProperties minTau, default 0.501)
     scalar minTau() const;
