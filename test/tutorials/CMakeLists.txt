@@ -30,7 +30,8 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         bodyForceTooStrong parallelOption
         negativeDensity latticeVelocityLimit velocityDimensions
         pressureInPascal pressureValueInPascal writeIntervalZero viscosityDimensions tauTooLarge
-        latticeSpacingTooFine emptyPatch turbulenceModel laminarModel)
+        latticeSpacingTooFine emptyPatch turbulenceModel laminarModel
+        misspelledForcesEntry)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
         ${kind} ${TUT}/channel ${W}/bad_${kind})
 endforeach()
@@ -119,7 +120,9 @@ foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
         nucleusOutside nucleusHostMissing nucleusWithoutContact nucleusReinsert
         passageUnknownCell cellTooFast outsidePeriodic emptyCellType
         emptyCellProperties duplicateName misspelledCellEntry misspelledTopEntry
-        misspelledTypeEntry tooFewNodes)
+        misspelledTypeEntry tooFewNodes misspelledContactEntry
+        misspelledPassageEntry misspelledOutletEntry misspelledModulus
+        outletUpstream outletOutside)
     rbc_case_test(badCellInput_${kind} badInput 300 badCellInput.sh
         ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
 endforeach()

@@ -153,9 +153,41 @@ nucleusReinsert)   # cells re-inserted at the outlet, one with a nucleus
         "{ cells { sb { types (ellipsoid bead); strength 1e-12; cutoff 1e-6; exponent 2; } } }" \
         constant/cellProperties > /dev/null
     foamDictionary -entry outlet -set \
-        "{ direction (1 0 0); position 40e-6; reinsert true; }" \
+        "{ direction (1 0 0); position 35e-6; reinsert true; }" \
         constant/cellProperties > /dev/null
     expect="reinsert is not supported with nuclei"
+    ;;
+misspelledContactEntry)   # contact/walls/<type>/flor: the default floor had stayed
+    foamDictionary -entry contact -set \
+        "{ walls { ellipsoid { strength 1e-14; cutoff 1e-6; flor 0.1; } } }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="unknown entry 'flor' \\(did you mean 'floor'\\?\\)"
+    ;;
+misspelledPassageEntry)   # passage/stopAtOutcom: the default yes had stayed
+    foamDictionary -entry passage -set \
+        "{ cell sphere; gap (25e-6 30e-6); blockedSpeed 1e-4; blockedTime 1e-4; stopAtOutcom no; }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="unknown entry 'stopAtOutcom' \\(did you mean 'stopAtOutcome'\\?\\)"
+    ;;
+misspelledOutletEntry)    # outlet/reinsrt: the cell had not come back
+    foamDictionary -entry outlet -set \
+        "{ direction (1 0 0); position 35e-6; reinsrt true; }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="unknown entry 'reinsrt' \\(did you mean 'reinsert'\\?\\)"
+    ;;
+misspelledModulus)    # a second key in forces/localArea had been ignored
+    foamDictionary -entry forces/localArea/kag -add 0.5 $type > /dev/null || exit 1
+    expect="unknown entry 'kag' \\(did you mean 'kal'\\?\\)"
+    ;;
+outletUpstream)   # the outlet plane behind the cell: removed at the first step
+    foamDictionary -entry outlet -set "{ direction (1 0 0); position 5e-6; }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="position 5e-06 m: cell sphere .* starts beyond it"
+    ;;
+outletOutside)    # the outlet plane beyond the domain: it never acts
+    foamDictionary -entry outlet -set "{ direction (1 0 0); position 520e-6; }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="position 0.00052 m lies outside the domain along direction \\(1 0 0\\): allowed \\(0, 4e-05\\) m"
     ;;
 passageUnknownCell)   # several cells followed, one of them not placed
     foamDictionary -entry passage -set \

@@ -18,6 +18,11 @@ emptyPatch)       # a 2-D case's empty patch: the message had named lbmPropertie
     foamDictionary -entry boundaryField/walls -set "{ type empty; }" 0/p > /dev/null || exit 1
     expect="Patch 'walls' of .*constant/polyMesh/boundary\" is of type empty"
     ;;
+misspelledForcesEntry)  # forces/writeIntrval: the default interval had stayed
+    foamDictionary -entry forces -add "{ patches (walls); writeIntrval 10; }" \
+        constant/lbmProperties > /dev/null || exit 1
+    expect="unknown entry 'writeIntrval' \\(did you mean 'writeInterval'\\?\\)"
+    ;;
 turbulenceModel)  # a RAS model for the lattice, which resolves the flow
     set_entry constant/turbulenceProperties simulationType RAS
     expect="simulationType RAS is not allowed: laminar"

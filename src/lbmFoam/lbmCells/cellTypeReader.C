@@ -276,6 +276,14 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
                 << " valid:" << valid.c_str() << exit(FatalIOError);
         }
         const dictionary& td = e.dict();
+        {
+            wordList names;
+            for (const mb::ModulusInfo& info : mb::MembraneForce::moduli(term))
+            {
+                names.append(word(info.name));
+            }
+            rbcFatal::onlyEntries(td, names);
+        }
         mb::Moduli k;
         for (const mb::ModulusInfo& info : mb::MembraneForce::moduli(term))
         {

@@ -212,6 +212,7 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
             for (const entry& pe : pf)
             {
                 const dictionary& d = pe.dict();
+                rbcFatal::onlyEntries(d, {"points", "force"});
                 const labelList idx = d.get<labelList>("points");
                 const vector f = d.get<vector>("force");
                 std::vector<int> pts;
@@ -726,8 +727,21 @@ void Foam::lbmCells::readContact(const dictionary& cd)
 {
     namespace cp = rbc::coupling;
     const scalar dx = fluid_.lattice().dx();
-    auto repulsion = [&](const dictionary& d)
+    rbcFatal::onlyEntries(cd, {"walls", "cells"});
+    // (a misspelled floor or exponent had left the default in force)
+    auto repulsion = [&](const dictionary& d, const bool pair)
     {
+        if (pair)
+        {
+            rbcFatal::onlyEntries
+            (
+                d, {"types", "strength", "cutoff", "exponent", "floor"}
+            );
+        }
+        else
+        {
+            rbcFatal::onlyEntries(d, {"strength", "cutoff", "exponent", "floor"});
+        }
         cp::SoftRepulsion s;
         s.F0 = d.get<scalar>("strength")/forceToSI();
         s.cutoff = d.get<scalar>("cutoff")/dx;
@@ -770,7 +784,7 @@ void Foam::lbmCells::readContact(const dictionary& cd)
         scalar maxCut = 0;
         for (const entry& e : cd.subDict("walls"))
         {
-            const cp::SoftRepulsion s = repulsion(e.dict());
+            const cp::SoftRepulsion s = repulsion(e.dict(), false);
             type(e.keyword());
             checkStable(e.dict(), s, e.keyword());
             contact_.setWall(e.keyword(), s);
@@ -812,13 +826,13 @@ void Foam::lbmCells::readContact(const dictionary& cd)
     {
         for (const entry& e : cd.subDict("cells"))
         {
+            const cp::SoftRepulsion s = repulsion(e.dict(), true);
             const wordList t = e.dict().get<wordList>("types");
             if (t.size() != 2)
             {
                 FatalIOErrorInFunction(e.dict()) << "types needs two cell types"
                     << exit(FatalIOError);
             }
-            const cp::SoftRepulsion s = repulsion(e.dict());
             checkStable(e.dict(), s, t[0]);
             checkStable(e.dict(), s, t[1]);
             // Point-to-point repulsion holds a membrane only where its
@@ -853,6 +867,7 @@ void Foam::lbmCells::readContact(const dictionary& cd)
 
 void Foam::lbmCells::readOutlet(const dictionary& od)
 {
+    rbcFatal::onlyEntries(od, {"direction", "position", "reinsert"});
     outletDirection_ = od.get<vector>("direction");
     if (mag(outletDirection_) < SMALL)
     {
@@ -861,6 +876,40 @@ void Foam::lbmCells::readOutlet(const dictionary& od)
     }
     outletDirection_ /= mag(outletDirection_);
     outletPosition_ = od.get<scalar>("position");
+    // The plane within the domain and downstream of every cell's centroid
+    // (one upstream of a cell had removed it at the first step; one
+    // beyond the domain never acts)
+    {
+        const pointField corners(fluid_.U().mesh().bounds().points());
+        scalar lo = GREAT, hi = -GREAT;
+        for (const point& c : corners)
+        {
+            lo = min(lo, c & outletDirection_);
+            hi = max(hi, c & outletDirection_);
+        }
+        if (!(outletPosition_ > lo && outletPosition_ < hi))
+        {
+            FatalIOErrorInFunction(od)
+                << "position " << outletPosition_ << " m lies outside the"
+                << " domain along direction " << outletDirection_
+                << ": allowed (" << lo << ", " << hi << ") m"
+                << exit(FatalIOError);
+        }
+        for (const mb::Cell& c : system_->cells())
+        {
+            const scalar s = toSI(c.centroid()) & outletDirection_;
+            if (!(s < outletPosition_))
+            {
+                FatalIOErrorInFunction(od)
+                    << "position " << outletPosition_ << " m: "
+                    << cellLabel(c.id).c_str() << " starts beyond it (its"
+                    << " centroid at " << s << " m along " << outletDirection_
+                    << ") and would be removed at the first step. Allowed:"
+                    << " position > " << s << " m (and below " << hi << ")"
+                    << exit(FatalIOError);
+            }
+        }
+    }
     reinsert_ = od.getOrDefault<bool>("reinsert", false);
     if (reinsert_ && !hostOf_.empty())
     {
@@ -1046,6 +1095,11 @@ void Foam::lbmCells::readPassage
     const std::map<word, std::pair<int, word>>& placed
 )
 {
+    rbcFatal::onlyEntries
+    (
+        pd,
+        {"cell", "cells", "gap", "blockedSpeed", "blockedTime", "stopAtOutcome"}
+    );
     const bool several = pd.found("cells");
     severalPassage_ = several;
     if (several == pd.found("cell"))

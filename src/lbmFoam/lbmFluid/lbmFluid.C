@@ -269,6 +269,7 @@ void Foam::lbmFluid::setForces()
 {
     if (!lbmProperties_.found("forces")) return;
     const dictionary& d = lbmProperties_.subDict("forces");
+    rbcFatal::onlyEntries(d, {"patches", "writeInterval"});
     const wordRes patches(d.get<wordRes>("patches"));
     forceInterval_ = d.getOrDefault<label>("writeInterval", 100);
     if (forceInterval_ < 1)
