@@ -31,7 +31,7 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         negativeDensity latticeVelocityLimit velocityDimensions
         pressureInPascal pressureValueInPascal writeIntervalZero viscosityDimensions tauTooLarge
         latticeSpacingTooFine emptyPatch turbulenceModel laminarModel
-        misspelledForcesEntry)
+        misspelledForcesEntry transportModel)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
         ${kind} ${TUT}/channel ${W}/bad_${kind})
 endforeach()

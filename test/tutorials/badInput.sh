@@ -23,6 +23,10 @@ misspelledForcesEntry)  # forces/writeIntrval: the default interval had stayed
         constant/lbmProperties > /dev/null || exit 1
     expect="unknown entry 'writeIntrval' \\(did you mean 'writeInterval'\\?\\)"
     ;;
+transportModel)   # a non-Newtonian model pimpleFoam would take: ignored before
+    set_entry constant/transportProperties transportModel CrossPowerLaw
+    expect="transportModel CrossPowerLaw is not allowed: Newtonian"
+    ;;
 turbulenceModel)  # a RAS model for the lattice, which resolves the flow
     set_entry constant/turbulenceProperties simulationType RAS
     expect="simulationType RAS is not allowed: laminar"

@@ -503,6 +503,18 @@ Foam::lbmFluid::lbmFluid
     steps_(0),
     lastWritten_(runTime.timeName())
 {
+    // (pimpleFoam reads transportModel; the lattice is Newtonian: another
+    // model had been ignored without a word)
+    const word transportModel =
+        transportProperties_.getOrDefault<word>("transportModel", "Newtonian");
+    if (transportModel != "Newtonian")
+    {
+        FatalIOErrorInFunction(transportProperties_)
+            << "transportModel " << transportModel << " is not allowed:"
+            << " Newtonian (the lattice's viscosity is the one nu; a"
+            << " non-Newtonian plasma is not modelled)"
+            << exit(FatalIOError);
+    }
     if (nu_.value() <= 0)
     {
         FatalIOErrorInFunction(transportProperties_)
