@@ -161,6 +161,16 @@ int main(int argc, char *argv[])
 
         cells.write();
 
+        // (Time::run steps while time < endTime - deltaT/2)
+        if (!(runTime.endTime().value() - runTime.value() > 0.5*runTime.deltaTValue()))
+        {
+            WarningInFunction
+                << "endTime " << runTime.endTime().value() << " s is at most"
+                << " half a deltaT (" << runTime.deltaTValue() << " s)"
+                << " after the start time " << runTime.value() << " s: no"
+                << " step is made (system/controlDict)" << endl;
+        }
+
         // Function objects that act between writes read U and p every
         // step: form them from the lattice every step for them. Asked
         // again every step: controlDict may be edited while the run goes

@@ -69,6 +69,11 @@ rbc_case_test(purgeWriteMembranes tutorial 300 purgeWrite.sh
 rbc_case_test(postProcessWallShear tutorial 300 postProcess.sh
     ${TUT}/channel ${W}/postProcess)
 
+# The reason of an undecided passage: the cell as placed (no step made) or
+# where the outlet removed it
+rbc_case_test(passageReasons tutorial 300 passageReasons.sh
+    ${TUT}/rbcConstriction ${W}/passageReasons)
+
 # rbcLbmFoam -dry-run: the case's own mesh checked, no step
 rbc_case_test(dryRun tutorial 300 dryRun.sh
     ${TUT}/rbcConstriction ${W}/dryRun)

@@ -933,6 +933,10 @@ void Foam::lbmCells::checkOutlet()
         Info<< "Cell " << id << " (" << cs[i].type->name().c_str()
             << ") left through the outlet at time " << runTime_.timeName()
             << ", centroid " << c << " m" << endl;
+        for (const auto& m : passage_)
+        {
+            if (m->cellId() == id) m->cellRemoved(c);
+        }
         system_->removeCell(i);
         hostOf_.erase(id);
         const word name = nameOf_.count(id) ? nameOf_[id] : word();
@@ -1159,10 +1163,14 @@ void Foam::lbmCells::readPassage
 }
 
 
-void Foam::lbmCells::samplePassage()
+void Foam::lbmCells::samplePassage(const bool unsampledOnly)
 {
     for (const auto& m : passage_)
     {
+        if (unsampledOnly && !(m->lastSampleTime() < runTime_.value()))
+        {
+            continue;
+        }
         const mb::Cell* found = nullptr;
         for (const mb::Cell& c : system_->cells())
         {
@@ -1170,8 +1178,7 @@ void Foam::lbmCells::samplePassage()
         }
         if (!found)
         {
-            m->cellRemoved();
-            continue;
+            continue;   // (removed by the outlet: told then)
         }
         std::vector<point> pts;
         pts.reserve(found->size());
@@ -1189,6 +1196,14 @@ void Foam::lbmCells::finish()
         Info<< "Points inside walls in " << crossingSteps_ << " of " << steps_
             << " steps, at most " << maxCrossings_ << " at once" << endl;
     }
+    // the final state sampled too where the run ended between samples (or
+    // before the first): the outcome and its reason are the end's
+    bool unsampled = false;
+    for (const auto& m : passage_)
+    {
+        unsampled = unsampled || m->lastSampleTime() < runTime_.value();
+    }
+    if (unsampled) samplePassage(true);
     for (const auto& m : passage_) m->finish();
     if (!severalPassage_) return;
     // The table of all outcomes, beside the cells' folders

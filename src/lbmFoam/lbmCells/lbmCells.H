@@ -202,8 +202,9 @@ class lbmCells
     //- Cells past the outlet: removed (and placed again if asked)
     void checkOutlet();
 
-    //- Sample the cells the passage monitors follow
-    void samplePassage();
+    //- Sample the cells the passage monitors follow (unsampledOnly: those
+    //  not sampled at this time yet)
+    void samplePassage(bool unsampledOnly = false);
 
     //- The passage dictionary: one monitor per cell named
     void readPassage(const dictionary& dict, const std::map<word, std::pair<int, word>>& placed);

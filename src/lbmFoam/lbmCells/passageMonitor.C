@@ -117,6 +117,7 @@ void Foam::passageMonitor::sample
     const scalar t = runTime_.value();
     lastS_ = s;
     lastSpeed_ = v;
+    tSample_ = t;
     series_()
         << t << ' ' << s << ' ' << hi << ' ' << v << ' ' << elong << endl;
     if (outcome_ != Outcome::none) return;
@@ -189,12 +190,13 @@ void Foam::passageMonitor::readState(const dictionary& d)
 }
 
 
-void Foam::passageMonitor::cellRemoved()
+void Foam::passageMonitor::cellRemoved(const point& centroid)
 {
     decide
     (
         Outcome::inconclusive,
-        "the cell was removed (outlet) before an outcome"
+        "the cell was removed by the outlet before an outcome, its centroid"
+        " at " + Foam::name(centroid & dir_) + " m"
     );
 }
 
@@ -204,7 +206,9 @@ void Foam::passageMonitor::finish()
     decide
     (
         Outcome::inconclusive,
-        "the run ended (time limit) with the centroid at " + Foam::name(lastS_)
+        tSample_ < 0
+      ? string("the run ended before the first sample of the cell")
+      : "the run ended undecided with the centroid at " + Foam::name(lastS_)
       + " m moving at " + Foam::name(lastSpeed_) + " m/s"
     );
     OFstream os(outDir_/"outcome");

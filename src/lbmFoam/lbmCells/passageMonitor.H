@@ -84,6 +84,9 @@ private:
         scalar tSlow_;
         scalar maxElongation_;
         scalar lastS_, lastSpeed_;
+
+        //- Time of the last sample (-1: none)
+        scalar tSample_ = -1;
         Outcome outcome_;
         string reason_;
         scalar tOutcome_;
@@ -138,8 +141,12 @@ public:
         const vector& velocity
     );
 
-    //- The followed cell left the system (outlet) before an outcome
-    void cellRemoved();
+    //- The followed cell left the system (outlet) before an outcome, its
+    //  centroid then at centroid (m)
+    void cellRemoved(const point& centroid);
+
+    //- The time of the last sample (-1: none yet)
+    scalar lastSampleTime() const { return tSample_; }
 
     //- At the end of the run: inconclusive if still undecided; writes the
     //  outcome file
