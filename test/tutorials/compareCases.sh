@@ -5,7 +5,7 @@
 # a case compared with the same channel at a 20% faster inlet (U differs
 # from the reference's by a sixth, 0.166 measured, above -tolU 0.02). Short
 # runs: 200 steps. (It returned status 0 on failure until it exited through
-# a FatalError.)
+# a FatalError.) A reference on another mesh is refused.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 src=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
@@ -45,4 +45,19 @@ expect1 atRest "the reference velocity is zero everywhere at time 0" -time 0
   run_case ) || exit 1
 cd "$work/slowBinary" || exit 1
 compare_passes ../slow 1e-7 1e-7 log.binary "binary against ASCII" || exit 1
+# a reference on another mesh of the same cell count (graded along x,
+# voxelised at the uniform case's spacing): refused, naming the centres
+# (it had compared cell by cell at different places: 0.084 "difference")
+( variant_copy "$src" "$work" graded 2e-5 2e-5
+  sed -i 's/simpleGrading *([^)]*)/simpleGrading (3 1 1)/' system/blockMeshDict
+  grep -q "simpleGrading (3 1 1)" system/blockMeshDict || exit 1
+  foamDictionary -entry latticeSpacing -add "[0 1 0 0 0 0 0] 1e-6" \
+      constant/lbmProperties > /dev/null || exit 1
+  run_case ) || exit 1
+cd "$work/slow" || exit 1
+rbcCompareCases -reference ../graded > log.graded 2>&1
+st=$?
+grep -A2 "FATAL" log.graded | head -3
+[ $st -eq 1 ] && grep -q "has another mesh: 12288 cells against 12288, cell centres up to" log.graded \
+    || { echo "graded reference: status $st, expected 1 and 'has another mesh'"; exit 1; }
 echo "compareCases: passed"

@@ -6,7 +6,9 @@
 # at the next force), residual -1 or one-point patches (199 999 iterations,
 # "NOT converged", status 0), a misspelt tolerance; rbcDragCalibrate with
 # samples 0 (-nan residuals, status 0) or fewer paper masses than radii
-# (zeros); rbcCalibrate with maxEvaluations -5 (a "fitted" type written)
+# (zeros); rbcCalibrate with maxEvaluations -5 (a "fitted" type written);
+# rbcStretch with the transverse direction along the axis (the axial
+# diameter reported twice)
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 tut=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
@@ -33,6 +35,8 @@ fails() {   # name, dictionary, entry, value, message regex, utility...
       "the contact patches hold .* at least 2 each" rbcStretch -mode membrane
   fails misspelt $s tolerence 1e-3 \
       "unknown entry 'tolerence' \(did you mean 'tolerance'\?\)" rbcStretch -mode membrane
+  fails transverseAlongAxis $s transverse "(1 0 0)" \
+      "transverse \(1 0 0\) must be perpendicular to axis \(1 0 0\)" rbcStretch -mode membrane
   fails maxEvaluations system/calibrationDict maxEvaluations -5 \
       "maxEvaluations -5 must be >= 1" rbcCalibrate
 ) || exit 1

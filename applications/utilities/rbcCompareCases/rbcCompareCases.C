@@ -13,6 +13,9 @@ Description
         (area-weighted mean p of the cells cut by each), and its relative
         difference
     and writes them to postProcessing/rbcCompareCases/<time>/compare.dat.
+    The two meshes must be the same: the same cells at the same centres
+    (within 1e-6 of the domain's extent), else a fatal error (cell by cell
+    on two different meshes compares the flow at different places).
     With -tolU / -tolDp it exits with status 1 when a difference is larger.
 
 Usage
@@ -127,6 +130,43 @@ int main(int argc, char *argv[])
         #include "createMesh.H"
 
         const label n = mesh.nCells();
+        {
+            // The reference case's own mesh, as its solver read it
+            const fileName ref = refCase.isAbsolute() ? refCase : cwd()/refCase;
+            Time refTime(ref.path(), ref.name(), "system", "constant", false, false);
+            const polyMesh refMesh
+            (
+                IOobject
+                (
+                    polyMesh::defaultRegion,
+                    refTime.constant(),
+                    refTime,
+                    IOobject::MUST_READ
+                )
+            );
+            const scalar span = mag(mesh.bounds().span());
+            scalar dMax = 0;
+            if (refMesh.nCells() == n)
+            {
+                dMax = gMax(mag(refMesh.cellCentres() - mesh.C().primitiveField()));
+            }
+            if (refMesh.nCells() != n || !(dMax <= 1e-6*span))
+            {
+                FatalErrorInFunction
+                    << "the reference case " << refCase << " has another mesh: "
+                    << refMesh.nCells() << " cells against " << n;
+                if (refMesh.nCells() == n)
+                {
+                    FatalError
+                        << ", cell centres up to " << dMax << " m apart"
+                        << " (allowed " << 1e-6*span << " m, 1e-6 of the"
+                        << " domain's extent)";
+                }
+                FatalError
+                    << ". The comparison is cell by cell: mesh both cases"
+                    << " with the same blockMeshDict" << exit(FatalError);
+            }
+        }
         const fileName here = runTime.path()/timeName;
         const fileName there = refCase/timeName;
 

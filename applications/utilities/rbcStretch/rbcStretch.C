@@ -132,6 +132,12 @@ int main(int argc, char *argv[])
         const word mode = args.getOrDefault<word>("mode", sd.get<word>("mode"));
         if (mode != "fluid" && mode != "membrane" && mode != "both")
         {
+            if (args.found("mode"))
+            {
+                FatalErrorInFunction
+                    << "-mode " << mode << " unknown; valid: fluid membrane"
+                    << " both" << exit(FatalError);
+            }
             FatalIOErrorInFunction(sd)
                 << "mode " << mode << " unknown; valid: fluid membrane both"
                 << exit(FatalIOError);

@@ -36,6 +36,17 @@ struct stretchSetup
         }
         axis = mb::Vec3(a.x(), a.y(), a.z()).normalized();
         transverse = mb::Vec3(t.x(), t.y(), t.z()).normalized();
+        // (a transverse along the axis had measured the axial diameter
+        // twice, without a word)
+        const scalar c = axis.dot(transverse);
+        if (!(std::abs(c) <= 1e-3))
+        {
+            FatalIOErrorInFunction(sd)
+                << "transverse " << t << " must be perpendicular to axis " << a
+                << " (the diameter across the force): the angle between them"
+                << " is " << radToDeg(std::acos(max(-1.0, min(1.0, c))))
+                << " deg, allowed 90 +- 0.06 deg" << exit(FatalIOError);
+        }
         x0 = cells.addCell
         (
             typeName, sd.get<point>("position"),

@@ -929,6 +929,9 @@ bool Foam::lbmFluid::functionObjectsBetweenWrites() const
 
 void Foam::lbmFluid::report(bool force)
 {
+    // (at the end too: a run stopped by stopAt writeNow, or ending, within
+    // checkInterval steps of an edit had not said it)
+    if (force) checkEdits();
     const auto now = std::chrono::steady_clock::now();
     const scalar since =
         std::chrono::duration<scalar>(now - lastReport_).count();

@@ -239,7 +239,8 @@ public:
     //  formed every step, or it reads the last write's
     bool functionObjectsBetweenWrites() const;
 
-    //- Progress line every reportInterval seconds (force: now)
+    //- Progress line every reportInterval seconds (force: now, at the end
+    //  of the run, with a last look for edits of the constant files)
     void report(bool force = false);
 
     //- Force (N) on the 'forces' patches at the last sample
