@@ -731,17 +731,9 @@ void Foam::lbmCells::readContact(const dictionary& cd)
     // (a misspelled floor or exponent had left the default in force)
     auto repulsion = [&](const dictionary& d, const bool pair)
     {
-        if (pair)
-        {
-            rbcFatal::onlyEntries
-            (
-                d, {"types", "strength", "cutoff", "exponent", "floor"}
-            );
-        }
-        else
-        {
-            rbcFatal::onlyEntries(d, {"strength", "cutoff", "exponent", "floor"});
-        }
+        wordList keys({"strength", "cutoff", "exponent", "floor"});
+        if (pair) keys.append("types");
+        rbcFatal::onlyEntries(d, keys);
         cp::SoftRepulsion s;
         s.F0 = d.get<scalar>("strength")/forceToSI();
         s.cutoff = d.get<scalar>("cutoff")/dx;

@@ -344,22 +344,39 @@ namespace
     //- The lattice density's largest deviation from 1 the divergence
     //  checks accept (checkHealth below)
     constexpr Foam::scalar maxDensityDeviation = 0.5;
+
+
+//- The largest magnitude of a field, internal and on its patches, and
+//  where it is ("internalField" or "patch <name>")
+template<class Type>
+Foam::scalar largestMagnitude
+(
+    const Foam::GeometricField<Type, Foam::fvPatchField, Foam::volMesh>& f,
+    Foam::word& where
+)
+{
+    using namespace Foam;
+    scalar m = gMax(mag(f.primitiveField()));
+    where = "internalField";
+    forAll(f.boundaryField(), patchi)
+    {
+        const fvPatchField<Type>& fp = f.boundaryField()[patchi];
+        if (fp.size() && gMax(mag(fp)) > m)
+        {
+            m = gMax(mag(fp));
+            where = "patch " + fp.patch().name();
+        }
+    }
+    return m;
+}
+
 }
 
 
 void Foam::lbmFluid::checkInitialFields() const
 {
-    scalar uMax = gMax(mag(U_.primitiveField()));
-    word where = "internalField";
-    forAll(U_.boundaryField(), patchi)
-    {
-        const fvPatchVectorField& Up = U_.boundaryField()[patchi];
-        if (Up.size() && gMax(mag(Up)) > uMax)
-        {
-            uMax = gMax(mag(Up));
-            where = "patch " + Up.patch().name();
-        }
-    }
+    word where;
+    const scalar uMax = largestMagnitude(U_, where);
     const scalar uLb = uMax*units_.dt()/units_.dx();
     const scalar minTau = this->minTau();
     if (uLb > maxLatticeVelocity_)
@@ -383,17 +400,7 @@ void Foam::lbmFluid::checkInitialFields() const
     // which the divergence checks hold within [0.5, 1.5] (a value typed in
     // Pa, or as an absolute pressure, had run on to "lattice density
     // -5.9e+93" or thrown the cells out, with advice about the velocity)
-    scalar pMax = gMax(mag(p_.primitiveField()));
-    where = "internalField";
-    forAll(p_.boundaryField(), patchi)
-    {
-        const fvPatchScalarField& pp = p_.boundaryField()[patchi];
-        if (pp.size() && gMax(mag(pp)) > pMax)
-        {
-            pMax = gMax(mag(pp));
-            where = "patch " + pp.patch().name();
-        }
-    }
+    const scalar pMax = largestMagnitude(p_, where);
     const scalar dRho = units_.pToRho(pMax) - 1;
     if (!(dRho < maxDensityDeviation))
     {
