@@ -1242,7 +1242,7 @@ void Foam::lbmCells::write()
     const fileName f = writer_->write
     (
         runTime_.controlDict().getOrDefault<label>("purgeWrite", 0),
-        runTime_.value(), system_->cells(), typeNames_,
+        runTime_.value(), runTime_.timeName(), system_->cells(), typeNames_,
         fluid_.lattice().origin(), fluid_.lattice().dx(),
         velocityToSI(), forceToSI()
     );

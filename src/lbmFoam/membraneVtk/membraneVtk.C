@@ -116,6 +116,7 @@ Foam::fileName Foam::membraneVtkWriter::write
 (
     const label keep,
     const scalar time,
+    const word& timeName,
     const std::deque<rbc::membrane::Cell>& cells,
     const std::vector<std::string>& typeNames,
     const point& origin,
@@ -179,7 +180,7 @@ Foam::fileName Foam::membraneVtkWriter::write
     pd->GetCellData()->AddArray(triType);
 
     std::ostringstream name;
-    name << "membranes_" << time << ".vtp";
+    name << "membranes_" << timeName.c_str() << ".vtp";
     const fileName file = dir_/name.str();
     auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
     writer->SetFileName(file.c_str());

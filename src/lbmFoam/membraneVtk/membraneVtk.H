@@ -62,11 +62,13 @@ public:
     //  origin + dx x; velocity and force factors to m/s and N. With keep
     //  > 0 (controlDict's purgeWrite) only the last keep files after the
     //  start time stay, as OpenFOAM keeps only the last keep time
-    //  directories
+    //  directories. The file is named for the time as its time directory
+    //  is (timeName: timeFormat and timePrecision of controlDict)
     fileName write
     (
         const label keep,
         const scalar time,
+        const word& timeName,
         const std::deque<rbc::membrane::Cell>& cells,
         const std::vector<std::string>& typeNames,
         const point& origin,
