@@ -35,6 +35,10 @@ expect1() {   # name, message, options...
         || { echo "$name: status $st, expected 1 and '$msg'"; exit 1; }
 }
 expect1 axis "-axis w: the flow axis is x, y or z" -axis w
+rbcCompareCases -reference ../nowhere > log.nowhere 2>&1
+st=$?
+[ $st -eq 1 ] && grep -q -e '-reference "../nowhere": no such case' log.nowhere \
+    || { echo "a missing reference: status $st, expected 1 and 'no such case'"; exit 1; }
 expect1 sameSections "both lie in the cell layer" -sections '(3e-5 3e-5)'
 expect1 atRest "the reference velocity is zero everywhere at time 0" -time 0
 # binary fields (writeFormat binary) read as ASCII ones: the slow case

@@ -50,6 +50,8 @@ check gapStepNegative "gapStep in .*gapStudyDict must be >= 0" rbcGapStudy -case
 foamDictionary -entry gapStep -set 1 negativeValues/system/gapStudyDict > /dev/null
 # parallel -1 had been taken as 0 (one run per core) without a word
 check parallelNegative "-parallel -1 must be >= 0" rbcGapStudy -case negativeValues -parallel -1
+foamDictionary -entry parallel -set -2 negativeValues/system/gapStudyDict > /dev/null
+check parallelNegativeEntry "parallel -2 in .*gapStudyDict must be >= 0" rbcGapStudy -case negativeValues
 # every run failing (the mesh command): the report says so and the status
 # is 1, with no design window (runs that failed had counted as blocked)
 cp -r negativeValues failingRuns

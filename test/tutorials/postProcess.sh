@@ -11,10 +11,11 @@
 # m2/s2, within 8%: OpenFOAM's wall gradient takes the first cell centre,
 # half a cell from the wall, which on a parabola reads d/a = 3% low, more
 # near the corners (measured -6.2%); the run's pressure drop is 0.3% from
-# the developed duct's (README). The two agree face by face within 1e-5
-# relative: the run's from the fields in memory, -postProcess's from U as
-# written (writePrecision 8 in the case, whose rounding the gradient
-# magnifies by the cell's U over its difference to the wall's, about 10)
+# the developed duct's (README). The two agree face by face within 1e-6
+# of the largest shear (3.4e-8 measured): the run's from the fields in
+# memory, -postProcess's from U as written (writePrecision 8 in the case,
+# whose rounding of 5e-9 the gradient magnifies by the cell's U over its
+# difference to the wall's, about 10)
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 case_copy "$1" "$2"
 rm -rf [0-9]*.[0-9]* [1-9]* postProcessing pimpleFoam log.*
@@ -68,6 +69,6 @@ assert len(run) == len(tau), "the run's wall list differs"
 scale = max(abs(x) for t in tau for x in t)
 diff = max(abs(a - b) for r, t in zip(run, tau) for a, b in zip(r, t))/scale
 print("run-time function object against -postProcess: largest difference %.1e of the largest shear" % diff)
-sys.exit(0 if against and abs(mean/ref - 1) <= 0.08 and diff <= 1e-5 else 1)
+sys.exit(0 if against and abs(mean/ref - 1) <= 0.08 and diff <= 1e-6 else 1)
 PY
 echo "postProcess: wallShearStress during the run and by rbcLbmFoam -postProcess; the wall shear is the duct's"

@@ -54,22 +54,27 @@ grep -q "restart from it (startFrom latestTime) with the new deltaT" log.deltaT 
     || { echo "deltaT edit: no advice"; exit 1; }
 echo "deltaT edit: $(grep -m1 'deltaT changed' log.deltaT)"
 
-# 1b. nu and lbmProperties edited: the lattice took them at the start (and
-# OpenFOAM had re-read them without a word): a warning for each, once, and
-# the run goes on with its values
+# 1b. nu, lbmProperties and turbulenceProperties edited: the lattice took
+# them at the start (and OpenFOAM had re-read them without a word): a
+# warning for each, once, and the run goes on with its values
 rm -rf [0-9]*.[0-9]* [1-9]* postProcessing
 cp controlDict.orig system/controlDict
 cp constant/transportProperties transportProperties.orig
 cp constant/lbmProperties lbmProperties.orig
+cp constant/turbulenceProperties turbulenceProperties.orig
 start 2e-3 log.constant
 sleep 0.2
 live constant/transportProperties -entry nu -set "[0 2 -1 0 0 0 0] 3e-6"
 live constant/lbmProperties -entry collisionModel -set BGK
+# (the laminar model's dictionary, which OpenFOAM would re-read: it had
+# stopped the run, its Stokes model asking for a 'laminar' sub-dictionary)
+live constant/turbulenceProperties -entry simulationType -set RAS
 wait $pid || { tail -20 log.constant; echo "the run with edited constants failed"; exit 1; }
 pid=
 cp transportProperties.orig constant/transportProperties
 cp lbmProperties.orig constant/lbmProperties
-for f in transportProperties lbmProperties; do
+cp turbulenceProperties.orig constant/turbulenceProperties
+for f in transportProperties lbmProperties turbulenceProperties; do
     [ "$(grep -c "constant/$f\" changed during the run" log.constant)" = 1 ] \
         || { grep -A3 "changed during" log.constant; echo "$f: not warned once"; exit 1; }
 done

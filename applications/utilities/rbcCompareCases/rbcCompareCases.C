@@ -133,6 +133,14 @@ int main(int argc, char *argv[])
         {
             // The reference case's own mesh, as its solver read it
             const fileName ref = refCase.isAbsolute() ? refCase : cwd()/refCase;
+            if (!isDir(ref/"constant"/"polyMesh"))
+            {
+                FatalErrorInFunction
+                    << "-reference " << refCase << ": "
+                    << (isDir(ref) ? "no mesh in it (constant/polyMesh)" : "no such case")
+                    << ". The reference is a case on the same mesh, with its"
+                    << " results" << exit(FatalError);
+            }
             Time refTime(ref.path(), ref.name(), "system", "constant", false, false);
             const polyMesh refMesh
             (

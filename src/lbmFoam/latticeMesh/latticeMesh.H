@@ -105,6 +105,13 @@ public:
     const point& origin() const { return origin_; }
     const Vector<label>& n() const { return n_; }
 
+    //- The domain the lattice covers (m): each node's cube of side dx
+    boundBox domain() const
+    {
+        const point lo = origin_ - 0.5*dx_*vector::one;
+        return boundBox(lo, lo + dx_*vector(n_.x(), n_.y(), n_.z()));
+    }
+
     rbc::lbm::Lattice& lattice() { return *lattice_; }
     const rbc::lbm::Lattice& lattice() const { return *lattice_; }
 

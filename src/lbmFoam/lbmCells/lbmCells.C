@@ -404,11 +404,11 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
     {
         // the centroid inside the domain (a periodic axis would wrap a
         // position given in the wrong units into a valid one)
-        const latticeMesh& lm = fluid_.lattice();
+        const boundBox domain(fluid_.lattice().domain());
         for (direction a = 0; a < 3; ++a)
         {
-            const scalar lo = lm.origin()[a] - 0.5*lm.dx();
-            const scalar hi = lo + lm.n()[a]*lm.dx();
+            const scalar lo = domain.min()[a];
+            const scalar hi = domain.max()[a];
             if (!(position[a] >= lo && position[a] <= hi))
             {
                 FatalErrorInFunction
@@ -868,11 +868,13 @@ void Foam::lbmCells::readOutlet(const dictionary& od)
     }
     outletDirection_ /= mag(outletDirection_);
     outletPosition_ = od.get<scalar>("position");
-    // The plane within the domain and downstream of every cell's centroid
-    // (one upstream of a cell had removed it at the first step; one
-    // beyond the domain never acts)
+    // The plane within the domain (the lattice's, as for the cells'
+    // positions) and downstream of every placed cell's centroid (one
+    // upstream of a cell had removed it at the first step; one beyond the
+    // domain never acts). A restart takes the plane as it is: cells
+    // restored beyond it leave at the first step, logged
     {
-        const pointField corners(fluid_.U().mesh().bounds().points());
+        const pointField corners(fluid_.lattice().domain().points());
         scalar lo = GREAT, hi = -GREAT;
         for (const point& c : corners)
         {
@@ -889,6 +891,7 @@ void Foam::lbmCells::readOutlet(const dictionary& od)
         }
         for (const mb::Cell& c : system_->cells())
         {
+            if (restartState_.valid()) break;
             const scalar s = toSI(c.centroid()) & outletDirection_;
             if (!(s < outletPosition_))
             {
@@ -1159,10 +1162,7 @@ void Foam::lbmCells::samplePassage(const bool unsampledOnly)
 {
     for (const auto& m : passage_)
     {
-        if (unsampledOnly && !(m->lastSampleTime() < runTime_.value()))
-        {
-            continue;
-        }
+        if (unsampledOnly && m->sampledNow()) continue;
         const mb::Cell* found = nullptr;
         for (const mb::Cell& c : system_->cells())
         {
@@ -1193,7 +1193,7 @@ void Foam::lbmCells::finish()
     bool unsampled = false;
     for (const auto& m : passage_)
     {
-        unsampled = unsampled || m->lastSampleTime() < runTime_.value();
+        unsampled = unsampled || !m->sampledNow();
     }
     if (unsampled) samplePassage(true);
     for (const auto& m : passage_) m->finish();

@@ -118,6 +118,7 @@ void Foam::passageMonitor::sample
     lastS_ = s;
     lastSpeed_ = v;
     tSample_ = t;
+    sampled_ = true;
     series_()
         << t << ' ' << s << ' ' << hi << ' ' << v << ' ' << elong << endl;
     if (outcome_ != Outcome::none) return;
@@ -206,9 +207,7 @@ void Foam::passageMonitor::finish()
     decide
     (
         Outcome::inconclusive,
-        tSample_ < 0
-      ? string("the run ended before the first sample of the cell")
-      : "the run ended undecided with the centroid at " + Foam::name(lastS_)
+        "the run ended undecided with the centroid at " + Foam::name(lastS_)
       + " m moving at " + Foam::name(lastSpeed_) + " m/s"
     );
     OFstream os(outDir_/"outcome");

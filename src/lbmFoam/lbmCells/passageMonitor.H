@@ -85,8 +85,9 @@ private:
         scalar maxElongation_;
         scalar lastS_, lastSpeed_;
 
-        //- Time of the last sample (-1: none)
-        scalar tSample_ = -1;
+        //- Time of the last sample, if any
+        bool sampled_ = false;
+        scalar tSample_ = 0;
         Outcome outcome_;
         string reason_;
         scalar tOutcome_;
@@ -145,8 +146,11 @@ public:
     //  centroid then at centroid (m)
     void cellRemoved(const point& centroid);
 
-    //- The time of the last sample (-1: none yet)
-    scalar lastSampleTime() const { return tSample_; }
+    //- Whether the cell was sampled at the current time
+    bool sampledNow() const
+    {
+        return sampled_ && tSample_ == runTime_.value();
+    }
 
     //- At the end of the run: inconclusive if still undecided; writes the
     //  outcome file

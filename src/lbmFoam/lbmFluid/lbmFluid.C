@@ -522,6 +522,9 @@ Foam::lbmFluid::lbmFluid
             << " non-Newtonian plasma is not modelled)"
             << exit(FatalIOError);
     }
+    // (before the lattice is built: a RAS case is refused at once; the
+    // model itself is made once U and phi hold the lattice's state)
+    lbmLaminar::checkCase(mesh_);
     if (nu_.value() <= 0)
     {
         FatalIOErrorInFunction(transportProperties_)
@@ -709,33 +712,41 @@ void Foam::lbmFluid::evolve()
 void Foam::lbmFluid::checkEdits()
 {
     // The lattice took nu and lbmProperties when the run started (tau, the
-    // collision, the storage); an edit of either file during the run is
-    // said once for each, and the run goes on with its values. The files
-    // are not read again (a half-saved or broken file must not stop a run
-    // that would not use it): their modification times tell
-    const fileName files[2] =
-        {transportProperties_.objectPath(), lbmProperties_.objectPath()};
+    // collision, the storage), and the laminar model its turbulenceProperties;
+    // an edit of any of them during the run is said once for each, and the
+    // run goes on with its values. The lattice's files are not read again
+    // (a half-saved or broken file must not stop a run that would not use
+    // it): their modification times tell
+    const fileName files[3] =
+    {
+        transportProperties_.objectPath(), lbmProperties_.objectPath(),
+        runTime_.path()/runTime_.constant()/lbmLaminar::dictName()
+    };
     if (!editTimesKept_)
     {
-        for (int i = 0; i < 2; ++i) editTimes_[i] = highResLastModified(files[i]);
+        for (int i = 0; i < 3; ++i) editTimes_[i] = highResLastModified(files[i]);
         editTimesKept_ = true;
         return;
     }
-    for (int i = 0; i < 2; ++i)
+    for (int i = 0; i < 3; ++i)
     {
         if (editsWarned_[i] || highResLastModified(files[i]) == editTimes_[i])
         {
             continue;
         }
+        const string kept =
+            i == 0
+          ? "the lattice keeps nu = " + Foam::name(nu_.value())
+            + " m2/s (its tau " + Foam::name(units_.tau(nu_.value()))
+            + " is set when the run starts)."
+          : i == 1
+          ? string("its entries are taken when the run starts, and this run"
+            " goes on with those.")
+          : string("the laminar model is chosen when the run starts, and"
+            " this run goes on with it.");
         WarningInFunction
             << "time " << runTime_.timeName() << ": " << files[i]
-            << " changed during the run; "
-            << (i == 0
-                ? "the lattice keeps nu = " + Foam::name(nu_.value())
-                  + " m2/s (its tau " + Foam::name(units_.tau(nu_.value()))
-                  + " is set when the run starts)."
-                : string("its entries are taken when the run starts, and this"
-                  " run goes on with those."))
+            << " changed during the run; " << kept.c_str()
             << " Restart from a written time (startFrom latestTime) to take"
             << " the change." << endl;
         editsWarned_[i] = true;

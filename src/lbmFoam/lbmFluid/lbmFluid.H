@@ -154,11 +154,12 @@ class lbmFluid
     mutable scalar uMaxSeen_ = 0;
     mutable scalar uWarned_ = 0;
 
-    //- The modification times of transportProperties and lbmProperties
-    //  as the run started, and whether their change was warned about
-    double editTimes_[2] = {0, 0};
+    //- The modification times of transportProperties, lbmProperties and
+    //  turbulenceProperties as the run started, and whether their change
+    //  was warned about
+    double editTimes_[3] = {0, 0, 0};
     bool editTimesKept_ = false;
-    bool editsWarned_[2] = {false, false};
+    bool editsWarned_[3] = {false, false, false};
 
     //- Warn once for each of the two files edited during the run
     void checkEdits();

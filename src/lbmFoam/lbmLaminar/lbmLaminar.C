@@ -4,6 +4,7 @@
 #include "lbmLaminar.H"
 
 #include "IOdictionary.H"
+#include "fileOperation.H"
 #include "turbulentTransportModel.H"
 
 namespace
@@ -81,20 +82,29 @@ public:
         model_(incompressible::turbulenceModel::New(U, phi, transport_))
     {
         model_->validate();
+        // Not re-read during the run (runTimeModifiable): the model is the
+        // lattice's, chosen at the start; an edit is warned about instead
+        // (lbmFluid::checkEdits), and a half-saved file cannot stop the run
+        labelList& watches = model_->watchIndices();
+        forAllReverse(watches, i)
+        {
+            fileHandler().removeWatch(watches[i]);
+        }
+        watches.clear();
     }
 };
 
 } // End anonymous namespace
 
 
-std::unique_ptr<Foam::lbmLaminar> Foam::lbmLaminar::New
-(
-    const volVectorField& U,
-    const surfaceScalarField& phi,
-    const dimensionedScalar& nu
-)
+Foam::word Foam::lbmLaminar::dictName()
 {
-    const fvMesh& mesh = U.mesh();
+    return turbulenceModel::propertiesName;
+}
+
+
+bool Foam::lbmLaminar::checkCase(const fvMesh& mesh)
+{
     IOobject io
     (
         turbulenceModel::propertiesName,
@@ -106,7 +116,7 @@ std::unique_ptr<Foam::lbmLaminar> Foam::lbmLaminar::New
     );
     if (!io.typeHeaderOk<IOdictionary>(true))
     {
-        return nullptr;
+        return false;
     }
     {
         const IOdictionary dict(io);
@@ -137,5 +147,17 @@ std::unique_ptr<Foam::lbmLaminar> Foam::lbmLaminar::New
             }
         }
     }
+    return true;
+}
+
+
+std::unique_ptr<Foam::lbmLaminar> Foam::lbmLaminar::New
+(
+    const volVectorField& U,
+    const surfaceScalarField& phi,
+    const dimensionedScalar& nu
+)
+{
+    if (!checkCase(U.mesh())) return nullptr;
     return std::unique_ptr<lbmLaminar>(new laminarStokes(U, phi, nu));
 }

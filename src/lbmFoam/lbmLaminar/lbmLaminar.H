@@ -22,6 +22,7 @@ SourceFiles
 #ifndef lbmLaminar_H
 #define lbmLaminar_H
 
+#include "fvMesh.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 
@@ -33,6 +34,14 @@ namespace Foam
 class lbmLaminar
 {
 public:
+
+    //- The dictionary's name, turbulenceProperties
+    static word dictName();
+
+    //- Fatal unless the case's constant/turbulenceProperties, if any, asks
+    //  for what the lattice resolves (simulationType laminar, the Stokes
+    //  model); whether the case has the file
+    static bool checkCase(const fvMesh& mesh);
 
     //- The model of constant/turbulenceProperties (nullptr where the case
     //  has none), on U and phi, with the kinematic viscosity nu
