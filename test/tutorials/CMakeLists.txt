@@ -127,7 +127,8 @@ foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
         emptyCellProperties duplicateName misspelledCellEntry misspelledTopEntry
         misspelledTypeEntry tooFewNodes misspelledContactEntry
         misspelledPassageEntry misspelledOutletEntry misspelledModulus
-        outletUpstream outletOutside)
+        outletUpstream outletOutside passageGapBehind passageGapOutside
+        bothNodeCounts)
     rbc_case_test(badCellInput_${kind} badInput 300 badCellInput.sh
         ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
 endforeach()

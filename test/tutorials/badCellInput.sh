@@ -189,6 +189,22 @@ outletOutside)    # the outlet plane beyond the domain: it never acts
         constant/cellProperties > /dev/null || exit 1
     expect="position 0.00052 m lies outside the domain along direction \\(1 0 0\\): allowed \\(0, 4e-05\\) m"
     ;;
+passageGapBehind)   # the gap behind the cell: "passed" at once, transit 0 s
+    foamDictionary -entry passage -set \
+        "{ cell sphere; gap (2e-6 5e-6); blockedSpeed 1e-4; blockedTime 1e-4; }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="gap \\(2e-06 5e-06\\) m: cell sphere starts beyond its end \\(centroid at 2e-05 m"
+    ;;
+passageGapOutside)  # the gap beyond the domain: never decided
+    foamDictionary -entry passage -set \
+        "{ cell sphere; gap (200e-6 210e-6); blockedSpeed 1e-4; blockedTime 1e-4; }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="gap \\(0.0002 0.00021\\) m lies outside the domain along flowDirection \\(1 0 0\\): allowed within \\(0 4e-05\\) m"
+    ;;
+bothNodeCounts)     # nodes beside surfacePerNode: one had been ignored
+    foamDictionary -entry mesh/nodes -add 200 $type > /dev/null || exit 1
+    expect="nodes and surfacePerNode both given: give one"
+    ;;
 passageUnknownCell)   # several cells followed, one of them not placed
     foamDictionary -entry passage -set \
         "{ cells (sphere ghost); gap (20e-6 30e-6); blockedSpeed 1e-4; blockedTime 1e-4; }" \

@@ -92,6 +92,15 @@ rbc::membrane::TriMesh makeMesh
 
     auto nodes = [&](const scalar surface)
     {
+        if (md.found("nodes") && md.found("surfacePerNode"))
+        {
+            // (one of the two had been ignored without a word)
+            FatalIOErrorInFunction(md)
+                << "nodes and surfacePerNode both given: give one (nodes, the"
+                << " number of points; or surfacePerNode, the surface per"
+                << " point, from which the number follows)"
+                << exit(FatalIOError);
+        }
         if (md.found("nodes"))
         {
             const label n = md.get<label>("nodes");

@@ -299,6 +299,10 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
             << "# time cell type cx cy cz vx vy vz volume surface"
             << " dAlong dAcross1 dAcross2   (SI: s, m, m/s, m3, m2)" << nl;
         writeStatistics();
+        // the passage from the start too: the rest extent the elongation
+        // is measured against is the placed cell's (it had been the one of
+        // the first sample, statisticsInterval steps later)
+        samplePassage();
     }
 }
 
@@ -1142,6 +1146,7 @@ void Foam::lbmCells::readPassage
             )
         );
         passage_.back()->setCell(it->second.first, it->second.second);
+        checkPassageGap(pd, *passage_.back());
         if
         (
             restartState_.valid()
@@ -1153,6 +1158,50 @@ void Foam::lbmCells::readPassage
             (
                 restartState_().subDict("passage").subDict(n)
             );
+        }
+    }
+}
+
+
+void Foam::lbmCells::checkPassageGap
+(
+    const dictionary& pd,
+    const passageMonitor& m
+) const
+{
+    // The gap within the domain, and beyond the followed cell's start (a
+    // gap behind the cell had given "passed" at the first sample, with a
+    // transit of 0 s; one beyond the domain never decides). A restart
+    // takes the gap as it is: its cell may have gone through already
+    const vector n = flowDirection_/mag(flowDirection_);
+    const pointField corners(fluid_.lattice().domain().points());
+    scalar lo = GREAT, hi = -GREAT;
+    for (const point& c : corners)
+    {
+        lo = min(lo, c & n);
+        hi = max(hi, c & n);
+    }
+    if (!(m.gapStart() >= lo && m.gapEnd() <= hi))
+    {
+        FatalIOErrorInFunction(pd)
+            << "gap (" << m.gapStart() << ' ' << m.gapEnd() << ") m lies"
+            << " outside the domain along flowDirection " << n
+            << ": allowed within (" << lo << ' ' << hi << ") m"
+            << exit(FatalIOError);
+    }
+    if (restartState_.valid()) return;
+    for (const mb::Cell& c : system_->cells())
+    {
+        if (c.id != m.cellId()) continue;
+        const scalar s = toSI(c.centroid()) & n;
+        if (!(s < m.gapEnd()))
+        {
+            FatalIOErrorInFunction(pd)
+                << "gap (" << m.gapStart() << ' ' << m.gapEnd() << ") m: cell "
+                << m.cellName() << " starts beyond its end (centroid at " << s
+                << " m along " << n << ") and would pass at once. Allowed: a"
+                << " gap that ends beyond " << s << " m"
+                << exit(FatalIOError);
         }
     }
 }

@@ -202,6 +202,10 @@ class lbmCells
     //- Cells past the outlet: removed (and placed again if asked)
     void checkOutlet();
 
+    //- Fatal unless the gap of m lies in the domain and beyond its cell's
+    //  start (pd: the passage dictionary, for the message)
+    void checkPassageGap(const dictionary& pd, const passageMonitor& m) const;
+
     //- Sample the cells the passage monitors follow (unsampledOnly: those
     //  not sampled at this time yet)
     void samplePassage(bool unsampledOnly = false);

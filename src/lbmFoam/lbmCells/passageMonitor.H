@@ -117,6 +117,10 @@ public:
 
     const word& cellName() const { return cellName_; }
 
+    //- The gap region along the flow direction (m)
+    scalar gapStart() const { return gapStart_; }
+    scalar gapEnd() const { return gapEnd_; }
+
     //- Set once the followed cell is placed
     void setCell(const int id, const word& type)
     {
