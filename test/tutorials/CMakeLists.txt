@@ -113,6 +113,11 @@ rbc_case_test(utilitiesBadInput badInput 300 utilitiesBadInput.sh
 rbc_case_test(gapStudyBadInput badInput 120 gapStudyBadInput.sh
     ${TUT} ${W}/gapStudyBadInput)
 
+# rbcGapStudy resumes only the runs made from the same inputs, and a
+# stopped study stops its runs
+rbc_case_test(gapStudyResume tutorial 300 gapStudyResume.sh
+    ${TUT} ${W}/gapStudyResume)
+
 # Immersed cells, Sect. 4.1 of the paper: the sphere run and the m_ib
 # calibration (rbcDragCalibrate -check: one convex minimum per shape,
 # residual <= 5%, m_ib linear in volume with R^2 >= 0.98), and the

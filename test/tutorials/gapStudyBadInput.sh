@@ -48,6 +48,18 @@ foamDictionary -entry endTime -set 0.006 negativeValues/system/gapStudyDict > /d
 foamDictionary -entry gapStep -set -1 negativeValues/system/gapStudyDict > /dev/null
 check gapStepNegative "gapStep in .*gapStudyDict must be >= 0" rbcGapStudy -case negativeValues
 foamDictionary -entry gapStep -set 1 negativeValues/system/gapStudyDict > /dev/null
+# a rotation for a type not studied (misspelt): the cell had met the gap unrotated
+foamDictionary -entry rotation -set "{ RBc (90 0 0); }" negativeValues/system/gapStudyDict > /dev/null
+check rotationType "rotation/RBc in .*gapStudyDict: RBc is not one of the types (RBC CTC); did you mean 'RBC'?" \
+    rbcGapStudy -case negativeValues
+foamDictionary -entry rotation -set "{ RBC (90 0 0); }" negativeValues/system/gapStudyDict > /dev/null
+# a number with its unit: the message had been Python's, naming no entry
+foamDictionary -entry resolution -set "0.25um" negativeValues/system/gapStudyDict > /dev/null
+check unitInNumber "resolution in .*gapStudyDict: '0.25 um' is not a number" rbcGapStudy -case negativeValues
+foamDictionary -entry resolution -set 0.25 negativeValues/system/gapStudyDict > /dev/null
+foamDictionary -entry position -set "(10e-6 10e-6)" negativeValues/system/gapStudyDict > /dev/null
+check positionTwo "position in .*gapStudyDict must be a point (x y z) in m" rbcGapStudy -case negativeValues
+foamDictionary -entry position -set "(10e-6 10e-6 10e-6)" negativeValues/system/gapStudyDict > /dev/null
 # parallel -1 had been taken as 0 (one run per core) without a word
 check parallelNegative "-parallel -1 must be >= 0" rbcGapStudy -case negativeValues -parallel -1
 foamDictionary -entry parallel -set -2 negativeValues/system/gapStudyDict > /dev/null

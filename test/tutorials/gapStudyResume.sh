@@ -1,0 +1,64 @@
+#!/bin/bash
+# gapStudyResume.sh <tutorials dir> <work dir>: rbcGapStudy takes an
+# earlier run's outcome only if the run was made from the same inputs.
+# A two-run study (RBC, gaps 10 and 11 um, 0.6 ms each) is run; run again
+# as it is, both runs are resumed; after endTime is changed both are run
+# again (they had been resumed, their controlDict keeping the old endTime)
+# and carry the new endTime. Then SIGTERM during the first run of a study
+# of two queued runs (-parallel 1): the study stops within seconds with
+# status 1, no solver is left running and the second run is not started
+# (the queued runs had been run to their end, and a killed study had left
+# its solver running).
+source "$(dirname "$0")/caseCopy.sh" || exit 1
+tut=$1; work=$2
+rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
+cp -r "$tut/rbcConstriction" template
+( cd template && ./Allclean > /dev/null && rm -rf constant/cellTypes )
+D=template/system/gapStudyDict
+cp "$tut/ctcFilter/system/gapStudyDict" $D
+foamDictionary -entry types -set "(RBC)" $D > /dev/null
+foamDictionary -entry gaps -set "(10 11)" $D > /dev/null
+foamDictionary -entry endTime -set 0.0006 $D > /dev/null
+study() { rbcGapStudy -case template -parallel 1 > "log.$1" 2>&1; echo $? > "log.$1.status"; }
+study first
+grep "run [0-9]" log.first
+[ "$(grep -c "run [0-9]: .* ([0-9]* s)$" log.first)" = 2 ] || { cat log.first; echo "first: two runs expected"; exit 1; }
+study same
+grep "run [0-9]" log.same
+[ "$(grep -c "(resumed)" log.same)" = 2 ] || { echo "same inputs: both runs should be resumed"; exit 1; }
+foamDictionary -entry endTime -set 0.0007 $D > /dev/null
+study changed
+grep "run [0-9]" log.changed
+[ "$(grep -c "run again: its inputs had changed" log.changed)" = 2 ] \
+    || { echo "changed endTime: both runs should be run again"; exit 1; }
+for g in 10 11; do
+    e=$(foamDictionary -entry endTime -value template/gapStudy/runs/RBC_$g/system/controlDict)
+    [ "$e" = 0.0007 ] || { echo "RBC_$g: endTime $e, expected 0.0007"; exit 1; }
+done
+# interrupted: a fresh study (other gaps), SIGTERM once the first solver runs
+foamDictionary -entry gaps -set "(12 13)" $D > /dev/null
+foamDictionary -entry endTime -set 0.01 $D > /dev/null
+rbcGapStudy -case template -parallel 1 > log.term 2>&1 &
+pid=$!
+for _ in $(seq 300); do
+    grep -q "^Starting time loop" template/gapStudy/runs/RBC_12/log.rbcLbmFoam 2>/dev/null && break
+    sleep 0.1
+done
+grep -q "^Starting time loop" template/gapStudy/runs/RBC_12/log.rbcLbmFoam \
+    || { kill $pid; echo "the first run did not start"; exit 1; }
+t0=$(date +%s)
+kill -TERM $pid
+wait $pid
+st=$?
+dt=$(( $(date +%s) - t0 ))
+tail -3 log.term
+echo "SIGTERM: status $st after $dt s"
+[ $st -eq 1 ] && [ $dt -le 15 ] || { echo "expected status 1 within 15 s"; exit 1; }
+sleep 1
+for p in $(pgrep -x rbcLbmFoam); do
+    case "$(readlink /proc/$p/cwd)" in
+        "$work"/*) echo "a solver of the study still runs ($p)"; exit 1 ;;
+    esac
+done
+[ ! -d template/gapStudy/runs/RBC_13 ] || { echo "the queued run was started"; exit 1; }
+echo "gapStudyResume: outcomes taken only from the same inputs; a stopped study stops its runs"
