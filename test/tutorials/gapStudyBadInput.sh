@@ -60,6 +60,15 @@ foamDictionary -entry resolution -set 0.25 negativeValues/system/gapStudyDict > 
 foamDictionary -entry position -set "(10e-6 10e-6)" negativeValues/system/gapStudyDict > /dev/null
 check positionTwo "position in .*gapStudyDict must be a point (x y z) in m" rbcGapStudy -case negativeValues
 foamDictionary -entry position -set "(10e-6 10e-6 10e-6)" negativeValues/system/gapStudyDict > /dev/null
+# an entry the solver needs missing from the study's passage: one fatal
+# error naming gapStudyDict, from a dry run of the first run's case (every
+# run had failed in turn, naming its generated cellProperties)
+cp -r negativeValues noBlockedTime
+foamDictionary -entry passage/blockedTime -remove noBlockedTime/system/gapStudyDict > /dev/null
+check noBlockedTime "the runs of .*gapStudyDict fail rbcLbmFoam's checks" \
+    rbcGapStudy -case noBlockedTime -parallel 1
+grep -q "blockedTime" log.noBlockedTime || { echo "noBlockedTime: the entry not named"; exit 1; }
+[ -z "$(ls noBlockedTime/gapStudy/runs 2>/dev/null)" ] || { echo "noBlockedTime: runs were made"; exit 1; }
 # parallel -1 had been taken as 0 (one run per core) without a word
 check parallelNegative "-parallel -1 must be >= 0" rbcGapStudy -case negativeValues -parallel -1
 foamDictionary -entry parallel -set -2 negativeValues/system/gapStudyDict > /dev/null
