@@ -112,6 +112,7 @@ misspelledTypeEntry)   # a cell type's mesh/node (for nodes) was ignored
     expect="unknown entry 'node' \\(did you mean 'nodes'\\?\\)"
     ;;
 tooFewNodes)      # 3 nodes: the message had named the radii too
+    foamDictionary -entry mesh/surfacePerNode -remove $type > /dev/null || exit 1
     foamDictionary -entry mesh/nodes -add 3 $type > /dev/null || exit 1
     expect="nodes 3 out of range: a generated membrane needs at least 12 nodes"
     ;;
