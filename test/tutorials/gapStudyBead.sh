@@ -37,12 +37,12 @@ awk -v b="$b" -v p="$p" 'BEGIN { exit !(p >= 5 && p <= 7 && p - b == 1) }' \
 [ -f gapStudy/gapStudy.dat ] && [ -f gapStudy/gapStudy.plot.dat ] || { echo "no study table"; exit 1; }
 
 # again in place: every run resumed, the same answer
-cp gapStudy/gapStudy.summary summary.first
+cp gapStudy/gapStudy.summary log.summary.first
 rbcGapStudy > log.rbcGapStudy.2 2>&1 || { cat log.rbcGapStudy.2; exit 1; }
 n=$(grep -c "^rbcGapStudy: run " log.rbcGapStudy.2 || true)
 r=$(grep -c "(resumed)" log.rbcGapStudy.2 || true)
 [ "$n" = "$r" ] && [ "$r" -gt 0 ] || { echo "resumed $r of $n runs"; cat log.rbcGapStudy.2; exit 1; }
-cmp -s summary.first gapStudy/gapStudy.summary || { echo "resumed study differs"; exit 1; }
+cmp -s log.summary.first gapStudy/gapStudy.summary || { echo "resumed study differs"; exit 1; }
 
 # the run at the passing gap redone from scratch: the same outcome exactly
 o=gapStudy/runs/bead_$p/postProcessing/passage/0/outcome

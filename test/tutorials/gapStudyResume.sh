@@ -5,7 +5,7 @@
 # as it is, both runs are resumed; after endTime is changed both are run
 # again (they had been resumed, their controlDict keeping the old endTime)
 # and carry the new endTime; so are they after a change of the template's
-# transportProperties, but not after a note is put beside its files. Then SIGTERM during the first run of a study
+# transportProperties, but not after a change of the study's parallel. Then SIGTERM during the first run of a study
 # of two queued runs (-parallel 1): the study stops within seconds with
 # status 1, no solver is left running and the second run is not started
 # (the queued runs had been run to their end, and a killed study had left
@@ -37,14 +37,16 @@ for g in 10 11; do
     [ "$e" = 0.0007 ] || { echo "RBC_$g: endTime $e, expected 0.0007"; exit 1; }
 done
 # a file of the template changed (the plasma's viscosity): run again too;
-# a note written beside the template's files: resumed
+# an entry of the study that no run is made from (parallel, a comment):
+# resumed (the study dictionary had counted as a template file)
 foamDictionary -entry nu -set "[0 2 -1 0 0 0 0] 1.3e-6" template/constant/transportProperties > /dev/null
-echo "a note" > template/notes.txt
 study template
 [ "$(grep -c "run again: its inputs had changed" log.template)" = 2 ] \
     || { cat log.template; echo "changed template: both runs should be run again"; exit 1; }
-study note
-[ "$(grep -c "(resumed)" log.note)" = 2 ] || { cat log.note; echo "a note beside the template: both runs should be resumed"; exit 1; }
+foamDictionary -entry parallel -set 2 $D > /dev/null
+echo "// a comment" >> $D
+study entry
+[ "$(grep -c "(resumed)" log.entry)" = 2 ] || { cat log.entry; echo "parallel and a comment changed: both runs should be resumed"; exit 1; }
 # interrupted: a fresh study (other gaps), SIGTERM once the first solver runs
 foamDictionary -entry gaps -set "(12 13)" $D > /dev/null
 foamDictionary -entry endTime -set 0.01 $D > /dev/null
