@@ -112,6 +112,19 @@ public:
         return boundBox(lo, lo + dx_*vector(n_.x(), n_.y(), n_.z()));
     }
 
+    //- The domain's extent (m) along the unit direction d: lo to hi
+    void extentAlong(const vector& d, scalar& lo, scalar& hi) const
+    {
+        lo = GREAT;
+        hi = -GREAT;
+        const pointField corners(domain().points());  // (held: a tmp)
+        for (const point& c : corners)
+        {
+            lo = min(lo, c & d);
+            hi = max(hi, c & d);
+        }
+    }
+
     rbc::lbm::Lattice& lattice() { return *lattice_; }
     const rbc::lbm::Lattice& lattice() const { return *lattice_; }
 

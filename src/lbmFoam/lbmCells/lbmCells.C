@@ -878,13 +878,8 @@ void Foam::lbmCells::readOutlet(const dictionary& od)
     // domain never acts). A restart takes the plane as it is: cells
     // restored beyond it leave at the first step, logged
     {
-        const pointField corners(fluid_.lattice().domain().points());
-        scalar lo = GREAT, hi = -GREAT;
-        for (const point& c : corners)
-        {
-            lo = min(lo, c & outletDirection_);
-            hi = max(hi, c & outletDirection_);
-        }
+        scalar lo, hi;
+        fluid_.lattice().extentAlong(outletDirection_, lo, hi);
         if (!(outletPosition_ > lo && outletPosition_ < hi))
         {
             FatalIOErrorInFunction(od)
@@ -1174,13 +1169,8 @@ void Foam::lbmCells::checkPassageGap
     // transit of 0 s; one beyond the domain never decides). A restart
     // takes the gap as it is: its cell may have gone through already
     const vector n = flowDirection_/mag(flowDirection_);
-    const pointField corners(fluid_.lattice().domain().points());
-    scalar lo = GREAT, hi = -GREAT;
-    for (const point& c : corners)
-    {
-        lo = min(lo, c & n);
-        hi = max(hi, c & n);
-    }
+    scalar lo, hi;
+    fluid_.lattice().extentAlong(n, lo, hi);
     if (!(m.gapStart() >= lo && m.gapEnd() <= hi))
     {
         FatalIOErrorInFunction(pd)
