@@ -27,9 +27,10 @@ rm -rf 0.* [1-9]* membranes membranes.pvd postProcessing
 foamDictionary -entry timeFormat -set fixed system/controlDict > /dev/null || exit 1
 foamDictionary -entry timePrecision -set 5 system/controlDict > /dev/null || exit 1
 run_case || exit 1
-times=$(foamListTimes 2>/dev/null | tr '\n' ' ')
-files=$(cd membranes && ls membranes_*.vtp | sed 's/membranes_\(.*\)\.vtp/\1/' | sort -g | awk '$1 + 0 > 0' | tr '\n' ' ')
+times=$(foamListTimes -withZero 2>/dev/null | tr '\n' ' ')
+files=$(cd membranes && ls membranes_*.vtp | sed 's/membranes_\(.*\)\.vtp/\1/' | sort -g | tr '\n' ' ')
 echo "timeFormat fixed: time directories $times; membrane files $files"
-[ "$times" = "0.00150 0.00200 " ] && [ "$files" = "$times" ] \
+# (the start time's file as its directory, 0: it had been membranes_0.00000)
+[ "$times" = "0 0.00150 0.00200 " ] && [ "$files" = "$times" ] \
     || { echo "the membrane files are not named as the time directories"; exit 1; }
 echo "purgeWrite: the membranes follow the time directories"

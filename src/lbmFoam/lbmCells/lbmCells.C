@@ -1278,10 +1278,20 @@ void Foam::lbmCells::write()
     {
         writer_.reset(new membraneVtkWriter(runTime_.path(), runTime_.startTime().value()));
     }
+    // (the start time's file named as its directory: with timeFormat
+    // fixed, timeName() is 0.00000 where the case's directory is 0)
+    word timeName = runTime_.timeName();
+    if (!isDir(runTime_.path()/timeName))
+    {
+        for (const instant& t : runTime_.times())
+        {
+            if (t.equal(runTime_.value())) timeName = t.name();
+        }
+    }
     const fileName f = writer_->write
     (
         runTime_.controlDict().getOrDefault<label>("purgeWrite", 0),
-        runTime_.value(), runTime_.timeName(), system_->cells(), typeNames_,
+        runTime_.value(), timeName, system_->cells(), typeNames_,
         fluid_.lattice().origin(), fluid_.lattice().dx(),
         velocityToSI(), forceToSI()
     );
