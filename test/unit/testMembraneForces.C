@@ -4,7 +4,10 @@
 //  - stretching against kappa(lambda) by hand
 //  - bending along the exact gradient of the dihedral angle
 //  - the volume term (and all terms together) restore a compressed cell
+//  - the membrane-only equilibrium (FIRE) converges under a moderate
+//    pull and stops as diverged, not converged, under an absurd one
 #include "CellType.H"
+#include "equilibrium.H"
 #include "meshGenerators.H"
 
 #include <gtest/gtest.h>
@@ -228,6 +231,45 @@ TEST(MembraneForces, volumeRestoresCompressedCell)
             // with all terms the rest shape itself comes back (r = 4),
             // up to a rigid rotation
             EXPECT_LT(maxDev, 1e-3);
+        }
+    }
+}
+
+
+TEST(MembraneForces, equilibriumConvergesOrSaysItDiverged)
+{
+    // A red cell pulled at its rims (the stretching test, lattice units of
+    // the tutorial's moduli scale): a pull of the order of the moduli
+    // converges to a stretched shape; a pull 1e13 times larger (pN typed
+    // as N) overflows, and a NaN residual had been taken as converged
+    const TriMesh m = evansFung(3.91, 400);
+    CellType type("rbc", m, 1.0, 0.0);
+    type.addForce("stretching", {{"ks", 0.005}});
+    type.addForce("bending", {{"kb", 0.0005}});
+    type.addForce("localArea", {{"kal", 0.01}});
+    type.addForce("globalArea", {{"kag", 0.5}});
+    type.addForce("volume", {{"kv", 0.5}});
+    const Vec3 axis(1, 0, 0);
+    const StretchPatches P = patchesByFraction(m.points(), axis, 0.02);
+    for (const double f : {0.01, 1e11})
+    {
+        Points x = m.points();
+        const EquilibriumResult r =
+            relaxToEquilibrium(type, stretchForces(x.size(), P, axis, f), x, 3e-4*f/P.plus.size());
+        std::cout << "pull " << f << ": converged " << r.converged << ", diverged "
+                  << r.diverged << ", " << r.iterations << " iterations, axial "
+                  << extent(x, axis) << '\n';
+        if (f < 1)
+        {
+            EXPECT_TRUE(r.converged);
+            EXPECT_FALSE(r.diverged);
+            // stretched along the pull: longer than the rest diameter 7.82
+            EXPECT_GT(extent(x, axis), extent(m.points(), axis) + 0.1);
+        }
+        else
+        {
+            EXPECT_FALSE(r.converged);
+            EXPECT_TRUE(r.diverged);
         }
     }
 }

@@ -28,7 +28,7 @@ EquilibriumResult relaxToEquilibrium
     double dt = dt0, alpha = alpha0;
     int sinceUphill = 0;
 
-    EquilibriumResult r{false, 0, 0};
+    EquilibriumResult r{false, 0, 0, false};
     for (long it = 0; it < maxIterations; ++it)
     {
         for (std::size_t i = 0; i < n; ++i) F[i] = Fext.empty() ? Vec3::Zero() : Fext[i];
@@ -45,6 +45,13 @@ EquilibriumResult relaxToEquilibrium
         }
         r.iterations = it;
         r.maxResidual = std::sqrt(fMax);
+        // (std::max drops a NaN: the sum does not)
+        if (!std::isfinite(fn))
+        {
+            r.maxResidual = fn;
+            r.diverged = true;
+            return r;
+        }
         if (r.maxResidual < forceTolerance)
         {
             r.converged = true;

@@ -11,7 +11,9 @@ Description
     uphill) in a small fraction of the time.
 
     Converged when the largest residual force on a point is below
-    forceTolerance (absolute, the caller's units).
+    forceTolerance (absolute, the caller's units); stopped as diverged
+    as soon as a force is not finite (it had counted a NaN residual as
+    converged).
 
 SourceFiles
     equilibrium.C
@@ -33,6 +35,9 @@ struct EquilibriumResult
     bool converged;
     long iterations;
     double maxResidual;     //!< largest |F_el + F_ext| on a point
+    //- A force or a position not finite: the relaxation blew up (a load
+    //  far beyond what the moduli hold; the shape is then meaningless)
+    bool diverged = false;
 };
 
 //- Relax x (in place) under the elastic forces of type and Fext
