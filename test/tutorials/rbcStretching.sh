@@ -18,6 +18,12 @@ awk '!/^#/ { if (n++ && ($2 <= a || $3 >= t)) bad = 1; a = $2; t = $3 }
      END { exit bad }' postProcessing/stretching/membrane.dat \
     || { echo "diameters not monotonic in force"; exit 1; }
 grep -q DataSet membranes.pvd || { echo "no membranes written"; exit 1; }
+# the finer mesh's run takes its type by option: stretchingDict as shipped
+# (an interrupted Allrun had left it naming a type Allclean removes)
+[ "$(foamDictionary -entry cellType -value system/stretchingDict)" = RBC ] \
+    || { echo "Allrun changed system/stretchingDict"; exit 1; }
+grep -q "^Stretching RBCcalibrated1000: 1000 points" log.rbcStretch.fine \
+    || { echo "the finer mesh's run did not stretch RBCcalibrated1000"; exit 1; }
 
 # The library's RBCfitted is this calibration: its ks and kb within 1% of
 # the fresh fit (a change of the membrane code that moves the fit fails

@@ -27,11 +27,13 @@ Description
     cellType        RBC;                // start values and the other moduli
     parameters      (ks kb);            // moduli to fit (force terms' names)
     method          nelderMead;         // or grid
-    maxEvaluations  80;
+    maxEvaluations  80;                 // per fitting round (nelderMead),
+                                        // its first simplex included
     grid            { ks (1e-3 1e-1); kb (1e-5 1e-2); points 7; refinements 2; }
     holdSurface     0.02;               // |dS/S| allowed at the largest force
     holdVolume      0.01;               // |dV/V| allowed at the largest force
     output          RBCcalibrated;      // written to constant/cellTypes/
+                                        // (not the cellType: its start values)
     \endverbatim
     Loads (cell placement, axis, patch, forces, measured diameters) come
     from system/stretchingDict (rbcStretch).
@@ -120,7 +122,10 @@ int main(int argc, char *argv[])
         const scalar holdS = cd.getOrDefault<scalar>("holdSurface", 0.02);
         const scalar holdV = cd.getOrDefault<scalar>("holdVolume", 0.01);
         const scalar residual = sd.getOrDefault<scalar>("residual", 3e-4);
-        const List<vector> measured = sd.get<List<vector>>("measured");
+        // (the file rbcStretch reads, checked as it checks it: measured
+        // also present, in increasing force and in metres)
+        stretchSetup::checkEntries(sd);
+        const List<vector> measured = stretchSetup::measured(sd, true);
         if (method != "nelderMead" && method != "grid")
         {
             FatalIOErrorInFunction(cd) << "method " << method
@@ -136,9 +141,25 @@ int main(int argc, char *argv[])
         );
         rbcFatal::require
         (
-            cd, "maxEvaluations", maxEval, maxEval >= 1,
-            ">= 1 (stretching runs the fit may make)"
+            cd, "maxEvaluations", maxEval,
+            maxEval >= (method == "grid" ? 1 : params.size() + 1),
+            method == "grid"
+          ? ">= 1 (stretching runs the fit may make)"
+          : std::string
+            (
+                ">= " + Foam::name(params.size() + 1) + " (the fit's first"
+                " simplex: one evaluation more than parameters)"
+            ).c_str()
         );
+        const word outName = cd.getOrDefault<word>("output", typeName + "Calibrated");
+        if (outName == typeName)
+        {
+            FatalIOErrorInFunction(cd)
+                << "output " << outName << " is the cellType fitted: the"
+                << " fit would overwrite its start values (the next run"
+                << " would start from the fit); name another type"
+                << exit(FatalIOError);
+        }
         rbcFatal::require
         (
             cd, "holdSurface", holdS, holdS > 0,
@@ -221,18 +242,25 @@ int main(int argc, char *argv[])
             for (std::size_t i = 0; i < out.size(); ++i) from[i] = out[i].x;
             return out;
         };
+        // (a diverged equilibrium costs GREAT: the search moves away from
+        // it; a NaN cost had compared as neither better nor worse)
         auto costOf = [&](const std::vector<mb::StretchState>& st)
         {
             scalar c = 0;
             for (std::size_t i = 0; i < st.size(); ++i)
             {
+                if (st[i].relax.diverged) return GREAT;
                 c += sqr((st[i].axial*dx - measured[i].y())*1e6)
                    + sqr((st[i].transverse*dx - measured[i].z())*1e6);
             }
             return c;
         };
+        // Each round of the fit makes at most maxEvaluations (nelderMead)
+        struct budgetSpent {};
+        label roundStart = 0;
         auto evaluate = [&](const std::vector<scalar>& k)
         {
+            if (nEval - roundStart >= maxEval) throw budgetSpent();
             setModuli(k);
             auto t = buildCellType(typeName, work, runTime, fluid.units(), rho, false);
             evaluation e;
@@ -242,8 +270,16 @@ int main(int argc, char *argv[])
             ++nEval;
             Info<< "  evaluation " << nEval << ':';
             forAll(params, i) Info<< ' ' << params[i] << ' ' << k[i];
-            Info<< "  cost " << e.cost << " um2, rms " << std::sqrt(e.cost/(2*measured.size()))
-                << " um  (" << std::chrono::duration<scalar>
+            if (e.cost == GREAT)
+            {
+                Info<< "  diverged (the membrane blew up at a measured force)";
+            }
+            else
+            {
+                Info<< "  cost " << e.cost << " um2, rms "
+                    << std::sqrt(e.cost/(2*measured.size())) << " um";
+            }
+            Info<< "  (" << std::chrono::duration<scalar>
                    (std::chrono::steady_clock::now() - start).count() << " s)" << endl;
             return e;
         };
@@ -255,8 +291,10 @@ int main(int argc, char *argv[])
         }
 
         evaluation best;
+        std::string stopped;
         for (label hold = 0; hold <= 4; ++hold)
         {
+            roundStart = nEval;
             Info<< nl << "Fitting (" << method << ") from";
             forAll(params, i) Info<< ' ' << params[i] << ' ' << k0[i];
             Info<< endl;
@@ -275,8 +313,19 @@ int main(int argc, char *argv[])
                 };
                 std::vector<evaluation> E;
                 for (const auto& x : X) E.push_back(evaluate(toK(x)));
-                const label evalStart = nEval;
-                while (nEval - evalStart < maxEval)
+                // (the best point seen: a step the budget cuts short may
+                // have found it)
+                auto keep = [&](const evaluation& e)
+                {
+                    if (e.cost < best.cost) best = e;
+                    return e;
+                };
+                best = E[0];
+                for (const evaluation& e : E) keep(e);
+                stopped = "maxEvaluations " + Foam::name(maxEval) + " spent";
+                try
+                {
+                while (nEval - roundStart < maxEval)
                 {
                     std::vector<label> o(n + 1);
                     for (label i = 0; i <= n; ++i) o[i] = i;
@@ -287,7 +336,11 @@ int main(int argc, char *argv[])
                     scalar size = 0;
                     for (label i = 1; i <= n; ++i)
                         for (label j = 0; j < n; ++j) size = max(size, mag(X[i][j] - X[0][j]));
-                    if (size < 2e-3 || E[n].cost - E[0].cost < 1e-6*max(E[0].cost, 1e-3)) break;
+                    if (size < 2e-3 || E[n].cost - E[0].cost < 1e-6*max(E[0].cost, 1e-3))
+                    {
+                        stopped = "converged (simplex size " + Foam::name(size) + ")";
+                        break;
+                    }
 
                     std::vector<scalar> c(n, 0);
                     for (label i = 0; i < n; ++i) for (label j = 0; j < n; ++j) c[j] += X[i][j]/n;
@@ -298,11 +351,11 @@ int main(int argc, char *argv[])
                         return x;
                     };
                     const auto xr = along(-1);
-                    evaluation er = evaluate(toK(xr));
+                    evaluation er = keep(evaluate(toK(xr)));
                     if (er.cost < E[0].cost)
                     {
                         const auto xe = along(-2);
-                        evaluation ee = evaluate(toK(xe));
+                        evaluation ee = keep(evaluate(toK(xe)));
                         if (ee.cost < er.cost) { X[n] = xe; E[n] = ee; }
                         else { X[n] = xr; E[n] = er; }
                     }
@@ -314,27 +367,54 @@ int main(int argc, char *argv[])
                     {
                         const bool outside = er.cost < E[n].cost;
                         const auto xc = along(outside ? -0.5 : 0.5);
-                        evaluation ec = evaluate(toK(xc));
+                        evaluation ec = keep(evaluate(toK(xc)));
                         if (ec.cost < (outside ? er.cost : E[n].cost)) { X[n] = xc; E[n] = ec; }
                         else
                         {
                             for (label i = 1; i <= n; ++i)
                             {
                                 for (label j = 0; j < n; ++j) X[i][j] = X[0][j] + 0.5*(X[i][j] - X[0][j]);
-                                E[i] = evaluate(toK(X[i]));
+                                E[i] = keep(evaluate(toK(X[i])));
                             }
                         }
                     }
                 }
-                label b = 0;
-                for (label i = 1; i <= n; ++i) if (E[i].cost < E[b].cost) b = i;
-                best = E[b];
+                }
+                catch (const budgetSpent&) {}
+                Info<< "Nelder-Mead: " << stopped.c_str() << ", "
+                    << nEval - roundStart << " evaluations" << endl;
             }
             else
             {
                 const dictionary& gd = cd.subDict("grid");
+                {
+                    wordList keys(params);
+                    keys.append("points");
+                    keys.append("refinements");
+                    rbcFatal::onlyEntries(gd, keys);
+                }
                 const label pts = gd.getOrDefault<label>("points", 7);
                 const label refinements = gd.getOrDefault<label>("refinements", 2);
+                rbcFatal::require
+                (
+                    gd, "points", pts, pts >= 2, ">= 2 (per modulus and level)"
+                );
+                rbcFatal::require
+                (
+                    gd, "refinements", refinements, refinements >= 0, ">= 0"
+                );
+                // (the grid makes points^2 (refinements + 1) evaluations:
+                // a maxEvaluations given below that had been ignored)
+                const label gridEvals = pts*pts*(refinements + 1);
+                if (cd.found("maxEvaluations") && gridEvals > maxEval)
+                {
+                    FatalIOErrorInFunction(cd)
+                        << "maxEvaluations " << maxEval << " is fewer than the"
+                        << " grid's points^2 (refinements + 1) = " << gridEvals
+                        << ": fewer points or refinements, or a larger"
+                        << " maxEvaluations" << exit(FatalIOError);
+                }
+                stopped = "grid of " + Foam::name(gridEvals) + " points done";
                 std::vector<scalar> lo, hi;
                 for (const word& p : params)
                 {
@@ -397,6 +477,14 @@ int main(int argc, char *argv[])
                 }
             }
 
+            if (best.cost == GREAT)
+            {
+                FatalIOErrorInFunction(sd)
+                    << "every equilibrium the fit tried diverged at a measured"
+                    << " force: the forces are far beyond what the moduli of "
+                    << typeName << " hold (forces in N: 67 pN is 67e-12)"
+                    << exit(FatalIOError);
+            }
             // Surface and volume held at the largest force?
             const mb::StretchState& top = best.states.back();
             const scalar dS = top.surface/S0 - 1, dV = top.volume/V0 - 1;
@@ -424,10 +512,25 @@ int main(int argc, char *argv[])
         mkDir(dir);
         const scalar rms = std::sqrt(best.cost/(2*measured.size()));
         scalar dSmax = 0, dVmax = 0;
+        // (the equilibria of the fit stop at 200 000 iterations: such a
+        // shape is not at rest, and had been used without a word)
+        label unconverged = 0;
+        for (const auto& st : best.states) unconverged += !st.relax.converged;
+        if (unconverged)
+        {
+            WarningInFunction
+                << unconverged << " of the fit's " << label(best.states.size())
+                << " equilibria did not reach the residual " << residual
+                << " of system/stretchingDict: their diameters are not at"
+                << " rest (a larger residual)" << endl;
+        }
         {
             OFstream r(dir/"report.dat");
             r   << "# rbcCalibrate (" << method << "), cell type " << typeName
-                << ", " << nEval << " evaluations" << nl << "# fitted:";
+                << ", " << nEval << " evaluations, " << stopped.c_str()
+                << (unconverged ? ", equilibria NOT converged: " : "")
+                << (unconverged ? Foam::name(unconverged) : word())
+                << nl << "# fitted:";
             forAll(params, i) r << ' ' << params[i] << ' ' << best.k[i];
             r   << nl << "# cost " << best.cost << " um2, rms diameter error " << rms
                 << " um" << nl
@@ -474,9 +577,12 @@ int main(int argc, char *argv[])
         }
         std::system(("cd '" + dir + "' && gnuplot calibration.gp 2> /dev/null").c_str());
 
-        const word outName = cd.getOrDefault<word>("output", typeName + "Calibrated");
         {
-            const fileName f = runTime.constant()/"cellTypes"/outName;
+            // (in the case: constant() is a name relative to it, and -case
+            // had written into the working directory)
+            const fileName dirTypes = runTime.path()/runTime.constant()/"cellTypes";
+            mkDir(dirTypes);
+            const fileName f = dirTypes/outName;
             OFstream os(f);
             os  << "/*--- written by rbcCalibrate ---*/" << nl
                 << "FoamFile { version 2.0; format ascii; class dictionary; object "

@@ -123,12 +123,17 @@ int main(int argc, char *argv[])
         const label scanPoints = calib.getOrDefault<label>("scanPoints", 13);
         const scalarList paper =
             calib.getOrDefault<scalarList>("paperMass", scalarList());
-        if (range.first() <= 0 || range.second() <= range.first() || scanPoints < 3)
-        {
-            FatalIOErrorInFunction(calib)
-                << "massRange must be 0 < low < high and scanPoints >= 3"
-                << exit(FatalIOError);
-        }
+        rbcFatal::require
+        (
+            calib, "massRange", range,
+            range.first() > 0 && range.second() > range.first(),
+            "(low high) with 0 < low < high (m_ib, the type's mass unit)"
+        );
+        rbcFatal::require
+        (
+            calib, "scanPoints", scanPoints, scanPoints >= 3,
+            ">= 3 (masses of the logarithmic scan)"
+        );
         rbcFatal::onlyEntries
         (
             calib,
@@ -164,6 +169,44 @@ int main(int argc, char *argv[])
             calib, "velocity", velocity, mag(velocity) > 0,
             "nonzero (m/s: the cell's initial velocity, whose decay is fitted)"
         );
+        // (-check's linear fit of m_ib against the volume: one shape had
+        // given R^2 = 1 and passed)
+        if (args.found("check") && radii.size() < 2)
+        {
+            FatalIOErrorInFunction(calib)
+                << "axialRadii " << radii << ": -check fits m_ib linearly"
+                << " against the volume, which needs at least 2 radii"
+                << exit(FatalIOError);
+        }
+        // The Stokes factor K is that of a spheroid moving along its axis
+        // (the body z axis, rotated as lbmCells::addCell rotates it): a
+        // spheroid across the motion had been fitted with the axial K
+        {
+            const vector r = rotation*M_PI/180;
+            const Eigen::Matrix3d R =
+                (
+                    Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ())
+                   *Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY())
+                   *Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX())
+                ).toRotationMatrix();
+            const Eigen::Vector3d axis = R*Eigen::Vector3d::UnitZ();
+            const scalar c =
+                mag(axis.x()*velocity.x() + axis.y()*velocity.y()
+                  + axis.z()*velocity.z())/mag(velocity);
+            bool spheres = true;
+            for (const scalar a : radii) spheres = spheres && a == b;
+            if (!spheres && !(c > std::cos(degToRad(0.5))))
+            {
+                FatalIOErrorInFunction(calib)
+                    << "rotation " << rotation << " turns the spheroids' axis"
+                    << " (the body z axis) to " << vector(axis.x(), axis.y(), axis.z())
+                    << ", " << radToDeg(std::acos(min(1.0, c))) << " deg from"
+                    << " velocity " << velocity << ": the drag law (Stokes"
+                    << " factor K) is that of motion along the axis. Allowed:"
+                    << " the axis along velocity within 0.5 deg (for motion"
+                    << " along x, rotation (0 90 0))" << exit(FatalIOError);
+            }
+        }
 
         lbmFluid fluid(mesh, runTime);
         lbmCells cells(fluid, runTime, false);
@@ -193,6 +236,27 @@ int main(int argc, char *argv[])
             cells.clearCells();
             rbc::membrane::CellType& type =
                 cells.addType(typeName, d, results.empty());
+            // (the type's check is at its own mass: the scan goes down to
+            // massRange's low end, and the convexity test to 0.75 of the
+            // fitted m_ib; a mass below the stable one had ended in
+            // "outside the lattice")
+            {
+                const scalar kMax = type.maxStiffness();
+                const scalar lowest = 0.75*range.first();
+                const scalar mLat = fluid.units().massToLattice(lowest*cu.mass, rho);
+                if (!(std::sqrt(kMax/mLat) < 2))
+                {
+                    const scalar stable =
+                        kMax/4/fluid.units().massToLattice(cu.mass, rho);
+                    FatalIOErrorInFunction(calib)
+                        << "massRange " << range << ": at a = " << a << " the"
+                        << " point update is unstable below m_ib = " << stable
+                        << ' ' << cu.massName() << " (deltaT sqrt(kMax/m_ib)"
+                        << " < 2), and the scan and its convexity test reach "
+                        << lowest << " (0.75 of the low end). Allowed: a low"
+                        << " end above " << stable/0.75 << exit(FatalIOError);
+                }
+            }
 
             shapeResult r;
             r.a = a;
@@ -313,8 +377,9 @@ int main(int argc, char *argv[])
 
             const scalar elapsed = std::chrono::duration<scalar>
                 (std::chrono::steady_clock::now() - start).count();
-            Info<< "    fitted m_ib " << r.mass << ' ' << cu.massName()
-                << " (paper " << r.paper << "), relative L2 residual "
+            Info<< "    fitted m_ib " << r.mass << ' ' << cu.massName();
+            if (!paper.empty()) Info<< " (paper " << r.paper << ")";
+            Info<< ", relative L2 residual "
                 << r.residual << ", " << r.minima << " minimum on the scan, "
                 << (r.convex ? "convex" : "NOT convex") << " on [" << r.convexLow
                 << ", " << r.convexHigh << "]" << nl
@@ -349,6 +414,12 @@ int main(int argc, char *argv[])
 
         const fileName dir = runTime.globalPath()/"postProcessing"/"dragCalibration";
         mkDir(dir);
+        // (the velocity files of radii no longer asked for, from an
+        // earlier run, had stayed beside the new ones)
+        for (const fileName& f : readDir(dir, fileName::FILE))
+        {
+            if (f.starts_with("velocity_a") && f.hasExt("dat")) rm(dir/f);
+        }
         {
             OFstream t(dir/"table1.dat");
             t   << "# Table 1 analogue (Cimrak et al. 2012, Sect. 4.1), units "
@@ -397,8 +468,16 @@ int main(int argc, char *argv[])
                 << r.volume << "  " << r.nodes << "  " << r.mass << "  "
                 << r.residual << "  " << r.paper << nl;
         }
-        Info<< "m_ib = " << slope << " volume + " << intercept << ", R^2 = " << R2
-            << nl << "Results in " << dir << endl;
+        if (n >= 2)
+        {
+            Info<< "m_ib = " << slope << " volume + " << intercept << ", R^2 = "
+                << R2 << nl;
+        }
+        else
+        {
+            Info<< "one shape: no line of m_ib against the volume fitted" << nl;
+        }
+        Info<< "Results in " << dir << endl;
 
         // Plots (gnuplot, when installed)
         {
@@ -423,14 +502,24 @@ int main(int argc, char *argv[])
                 << slope << ", " << intercept << ", " << R2 << ")" << nl
                 << "set key left" << nl
                 << "plot 'table1.dat' u 6:8 w p pt 7 t 'fitted (rbcLbmFoam)', "
-                << slope << "*x+" << intercept << " w l t 'linear fit', "
-                << "'table1.dat' u 6:14 w p pt 5 t 'paper Table 1'" << nl
+                << slope << "*x+" << intercept << " w l t 'linear fit'"
+                // (the paper's points only where paperMass gives them: they
+                // had been drawn at m_ib = 0)
+                << (paper.empty() ? "" : ", 'table1.dat' u 6:14 w p pt 5 t 'paper Table 1'")
+                << nl
                 << "set output 'distance.png'" << nl
                 << "set logscale x; set xlabel 'm_{ib} (" << cu.massName()
                 << ")'; set ylabel 'D/|v_{ex}|'" << nl
                 << "set title 'Distance function of each spheroid'" << nl
-                << "plot for [i=0:" << results.size() - 1
-                << "] 'distance.dat' index i u 2:3 w lp t sprintf('a = %d', i+2)" << nl;
+                << "plot \\" << nl;
+            // (each curve named by its radius: they had been numbered
+            // 2, 3, ... whatever the radii)
+            for (std::size_t k = 0; k < results.size(); ++k)
+            {
+                gp  << "  'distance.dat' index " << k << " u 2:3 w lp t 'a = "
+                    << results[k].a << "'" << (k + 1 < results.size() ? ", \\" : "")
+                    << nl;
+            }
         }
         if (std::system(("cd '" + dir + "' && gnuplot plots.gp 2> /dev/null").c_str()) == 0)
         {

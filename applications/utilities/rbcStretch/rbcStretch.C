@@ -19,7 +19,9 @@ Description
       membrane  the membrane alone (FIRE minimiser, equilibrium.H): the
                 same final shape in a small fraction of the time
       both      both, and the difference of the diameters (-check: fail
-                above 1%)
+                above 1%, or if no fluid force is among the forces)
+    -cellType name stands for the dictionary's cellType (the tutorial's
+    finer mesh of the calibrated type).
 
     system/stretchingDict:
     \verbatim
@@ -107,7 +109,14 @@ int main(int argc, char *argv[])
         " system/stretchingDict."
     );
     argList::addOption("mode", "fluid|membrane|both", "override the mode");
-    argList::addBoolOption("check", "fail if the modes differ by over 1%");
+    argList::addOption
+    (
+        "cellType", "name", "override the cellType of system/stretchingDict"
+    );
+    argList::addBoolOption
+    (
+        "check", "fail if the modes differ by over 1% (mode both)"
+    );
     argList::noParallel();
 
     #include "setRootCase.H"
@@ -142,42 +151,44 @@ int main(int argc, char *argv[])
                 << "mode " << mode << " unknown; valid: fluid membrane both"
                 << exit(FatalIOError);
         }
-        const word typeName = sd.get<word>("cellType");
+        // (-check compares the two modes: with one, it had passed without
+        // a word)
+        if (args.found("check") && mode != "both")
+        {
+            FatalErrorInFunction
+                << "-check compares the fluid run with the membrane-only"
+                << " equilibrium: it needs mode both, not " << mode
+                << exit(FatalError);
+        }
+        const word typeName =
+            args.getOrDefault<word>("cellType", sd.get<word>("cellType"));
         const point position = sd.get<point>("position");
         const vector rotation = sd.getOrDefault<vector>("rotation", Zero);
-        // forces: a list, or sweep { from; to; steps; } (steps + 1 forces)
-        scalarList forces;
-        if (sd.found("sweep"))
-        {
-            const dictionary& sw = sd.subDict("sweep");
-            const scalar from = sw.get<scalar>("from");
-            const scalar to = sw.get<scalar>("to");
-            const label steps = sw.get<label>("steps");
-            if (steps < 1)
-            {
-                FatalIOErrorInFunction(sw) << "steps " << steps << " must be >= 1"
-                    << exit(FatalIOError);
-            }
-            for (label i = 0; i <= steps; ++i) forces.append(from + (to - from)*i/steps);
-        }
-        else
-        {
-            forces = sd.get<scalarList>("forces");
-        }
-        rbcFatal::onlyEntries
-        (
-            sd,
-            {
-                "cellType", "position", "rotation", "axis", "transverse",
-                "forces", "sweep", "fluidForces", "patch", "mode", "rampTime",
-                "checkTime", "tolerance", "maxTime", "residual", "measured"
-            }
-        );
+        stretchSetup::checkEntries(sd);
+        const scalarList forces = stretchSetup::forces(sd);
+        const List<vector> meas = stretchSetup::measured(sd, false);
+        const scalarList fluidForces =
+            sd.getOrDefault<scalarList>("fluidForces", forces);
         rbcFatal::require
         (
-            sd, "forces", forces, !forces.empty() && min(forces) >= 0,
-            "a list of pulls >= 0 (N, on each patch; 0: the cell at rest)"
+            sd, "fluidForces", fluidForces,
+            !fluidForces.empty() && min(fluidForces) >= 0,
+            "a list of pulls >= 0 (N, on each patch)"
         );
+        // (no force in both lists had given "difference 0%", and -check
+        // passed; checked before the runs)
+        label common = 0;
+        for (const scalar f : fluidForces)
+        {
+            for (const scalar g : forces) common += mag(f - g) <= 1e-6*f;
+        }
+        if (args.found("check") && !common)
+        {
+            FatalIOErrorInFunction(sd)
+                << "-check: no force of fluidForces " << fluidForces
+                << " is in forces " << forces << ": nothing to compare"
+                << exit(FatalIOError);
+        }
         const scalar residual = sd.getOrDefault<scalar>("residual", 3e-4);
         rbcFatal::require
         (
@@ -217,6 +228,16 @@ int main(int argc, char *argv[])
             );
             for (const auto& s : states)
             {
+                if (s.relax.diverged)
+                {
+                    FatalIOErrorInFunction(sd)
+                        << "membrane: the equilibrium under F = "
+                        << s.force/fluid.units().forceToLattice(1, rho)
+                        << " N diverged (the shape is no longer finite):"
+                        << " the pull is far beyond what the moduli of "
+                        << typeName << " hold. forces are in N (67 pN is"
+                        << " 67e-12)" << exit(FatalIOError);
+                }
                 membraneRows.push_back
                 ({
                     s.force/fluid.units().forceToLattice(1, rho), s.axial*dx,
@@ -253,6 +274,19 @@ int main(int argc, char *argv[])
             }
             const label rampSteps = label(sd.get<scalar>("rampTime")/dt + 0.5);
             const label checkSteps = max(1, label(sd.get<scalar>("checkTime")/dt + 0.5));
+            // (a force still ramping at maxTime had been reported as that
+            // force; a maxTime below deltaT as a run of one step)
+            rbcFatal::require
+            (
+                sd, "maxTime", sd.get<scalar>("maxTime"),
+                label(sd.get<scalar>("maxTime")/dt + 0.5) > rampSteps,
+                std::string
+                (
+                    "> rampTime (" + Foam::name(sd.get<scalar>("rampTime"))
+                  + " s, over which each force is ramped) and at least"
+                    " deltaT (" + Foam::name(dt) + " s)"
+                ).c_str()
+            );
             const scalar tol = sd.get<scalar>("tolerance");
             rbcFatal::require
             (
@@ -266,15 +300,13 @@ int main(int argc, char *argv[])
             mb::Cell& cell = cells.addCell(typeName, position, rotation, Zero, sd.name());
             label step = 0;
             scalar fPrev = 0;
-            const scalarList fluidForces =
-                sd.getOrDefault<scalarList>("fluidForces", forces);
             for (const scalar f : fluidForces)
             {
                 const scalar fl = fluid.units().forceToLattice(f, rho);
                 const scalar flPrev = fluid.units().forceToLattice(fPrev, rho);
                 scalar dAxPrev = -1, dTrPrev = -1;
                 bool converged = false;
-                label s = 0;
+                label s = 0, made = 0;
                 for (; s < maxSteps; ++s)
                 {
                     const scalar w = rampSteps > 0 ? min(1.0, scalar(s + 1)/rampSteps) : 1;
@@ -284,6 +316,7 @@ int main(int argc, char *argv[])
                     );
                     cells.step();
                     ++step;
+                    ++made;
                     if (s >= rampSteps && (s - rampSteps) % checkSteps == 0)
                     {
                         const scalar dAx = mb::extent(cell.x, ax);
@@ -307,7 +340,7 @@ int main(int argc, char *argv[])
                 ({
                     f, mb::extent(cell.x, ax)*dx, mb::extent(cell.x, tr)*dx,
                     cell.volume()/V0 - 1, cell.surface()/S0 - 1,
-                    (s + 1)*dt*1e6, converged
+                    made*dt*1e6, converged
                 });
                 runTime.setTime(step*dt, step);
                 cells.write();
@@ -331,7 +364,6 @@ int main(int argc, char *argv[])
         {
             OFstream m(dir/"measured.dat");
             m << "# force(pN) axial(um) transverse(um)" << nl;
-            const List<vector> meas = sd.getOrDefault<List<vector>>("measured", List<vector>());
             for (const vector& v : meas)
             {
                 m << v.x()*1e12 << ' ' << v.y()*1e6 << ' ' << v.z()*1e6 << nl;
@@ -363,11 +395,13 @@ int main(int argc, char *argv[])
         if (mode == "both")
         {
             scalar worst = 0;
+            label compared = 0;
             for (const row& fr : fluidRows)
             {
                 for (const row& mr : membraneRows)
                 {
                     if (mag(mr.force - fr.force) > 1e-6*fr.force) continue;
+                    ++compared;
                     worst = max(worst, mag(fr.axial/mr.axial - 1));
                     worst = max(worst, mag(fr.transverse/mr.transverse - 1));
                     Info<< "F = " << fr.force*1e12 << " pN: fluid/membrane - 1 ="
@@ -375,8 +409,17 @@ int main(int argc, char *argv[])
                         << fr.transverse/mr.transverse - 1 << endl;
                 }
             }
-            Info<< "fluid against membrane-only equilibrium: largest diameter"
-                << " difference " << 100*worst << "%" << endl;
+            if (!compared)
+            {
+                WarningInFunction
+                    << "no force of the fluid run is among the membrane-only"
+                    << " forces: the modes are not compared" << endl;
+            }
+            else
+            {
+                Info<< "fluid against membrane-only equilibrium: largest"
+                    << " diameter difference " << 100*worst << "%" << endl;
+            }
             if (args.found("check") && !(worst <= 0.01))
             {
                 FatalErrorInFunction

@@ -15,6 +15,8 @@ Description
 #include "stretchLoad.H"
 #include "fatalExit.H"
 
+#include <algorithm>
+
 namespace Foam
 {
 
@@ -23,6 +25,90 @@ struct stretchSetup
     rbc::membrane::Vec3 axis, transverse;
     rbc::membrane::Points x0;
     rbc::membrane::StretchPatches patches;
+
+    //- The entries of system/stretchingDict (both utilities read it: a
+    //  misspelled one is a fatal error in either)
+    static void checkEntries(const dictionary& sd)
+    {
+        rbcFatal::onlyEntries
+        (
+            sd,
+            {
+                "cellType", "position", "rotation", "axis", "transverse",
+                "forces", "sweep", "fluidForces", "patch", "mode", "rampTime",
+                "checkTime", "tolerance", "maxTime", "residual", "measured"
+            }
+        );
+    }
+
+    //- The pulls: forces (N), or sweep { from; to; steps; } (steps + 1
+    //  forces), not both
+    static scalarList forces(const dictionary& sd)
+    {
+        scalarList f;
+        if (sd.found("sweep"))
+        {
+            if (sd.found("forces"))
+            {
+                FatalIOErrorInFunction(sd)
+                    << "both forces and sweep are given: the pulls are one or"
+                    << " the other" << exit(FatalIOError);
+            }
+            const dictionary& sw = sd.subDict("sweep");
+            rbcFatal::onlyEntries(sw, {"from", "to", "steps"});
+            const scalar from = sw.get<scalar>("from");
+            const scalar to = sw.get<scalar>("to");
+            const label steps = sw.get<label>("steps");
+            rbcFatal::require(sw, "steps", steps, steps >= 1, ">= 1");
+            for (label i = 0; i <= steps; ++i) f.append(from + (to - from)*i/steps);
+        }
+        else
+        {
+            f = sd.get<scalarList>("forces");
+        }
+        rbcFatal::require
+        (
+            sd, "forces", f, !f.empty() && min(f) >= 0,
+            "a list of pulls >= 0 (N, on each patch; 0: the cell at rest)"
+        );
+        return f;
+    }
+
+    //- The measurements (force N, axial and transverse diameter m), in
+    //  increasing force: the fit's hold test and its curve take the last
+    //  as the largest. Required: at least one
+    static List<vector> measured(const dictionary& sd, const bool required)
+    {
+        const List<vector> m = required
+            ? sd.get<List<vector>>("measured")
+            : sd.getOrDefault<List<vector>>("measured", List<vector>());
+        if (required && m.empty())
+        {
+            FatalIOErrorInFunction(sd)
+                << "measured is empty: at least one (force axial transverse)"
+                << " triple (N m m) is needed to fit" << exit(FatalIOError);
+        }
+        forAll(m, i)
+        {
+            const vector& v = m[i];
+            if (!(v.x() >= 0) || !(i == 0 || v.x() > m[i - 1].x()))
+            {
+                FatalIOErrorInFunction(sd)
+                    << "measured: the forces must be >= 0 (N) and increasing;"
+                    << " entry " << i << " is " << v << exit(FatalIOError);
+            }
+            // (diameters typed in um, 12.34 for 12.34e-6 m, had given an
+            // rms error of 1e7 um and a "calibrated" type)
+            if (!(v.y() > 1e-7 && v.y() < 1e-3 && v.z() > 1e-7 && v.z() < 1e-3))
+            {
+                FatalIOErrorInFunction(sd)
+                    << "measured: entry " << i << " is " << v << ": the"
+                    << " diameters are in m, allowed (1e-7, 1e-3) (a red"
+                    << " cell's 7.8 um is 7.8e-6)" << exit(FatalIOError);
+            }
+        }
+        return m;
+    }
 
     stretchSetup(const dictionary& sd, lbmCells& cells, const word& typeName)
     {
@@ -56,6 +142,12 @@ struct stretchSetup
         const dictionary& pd = sd.subDict("patch");
         const scalar dx = (cells.toSI(mb::Vec3(1, 0, 0)) - cells.toSI(mb::Vec3::Zero())).x();
         rbcFatal::onlyEntries(pd, {"radius", "fraction"});
+        if (pd.found("radius") && pd.found("fraction"))
+        {
+            FatalIOErrorInFunction(pd)
+                << "both radius and fraction are given: a patch is one or the"
+                << " other" << exit(FatalIOError);
+        }
         const scalar fraction = pd.getOrDefault<scalar>("fraction", 0.02);
         const scalar radius = pd.getOrDefault<scalar>("radius", 1e-6);
         rbcFatal::require
@@ -77,6 +169,22 @@ struct stretchSetup
                 << " and " << label(patches.plus.size()) << " points: at least"
                 << " 2 each are needed (a larger radius or fraction)"
                 << exit(FatalIOError);
+        }
+        // (a radius past the cell's middle had put every point in both
+        // patches, and the pulls cancelled: the rest shape at every force)
+        label shared = 0;
+        for (const auto i : patches.minus)
+        {
+            shared += std::count(patches.plus.begin(), patches.plus.end(), i);
+        }
+        if (shared)
+        {
+            FatalIOErrorInFunction(pd)
+                << "the contact patches (" << label(patches.minus.size())
+                << " and " << label(patches.plus.size()) << " of the "
+                << label(x0.size()) << " points) share " << shared
+                << " points: the patch is larger than half the cell (a"
+                << " smaller radius or fraction)" << exit(FatalIOError);
         }
     }
 };
