@@ -159,6 +159,11 @@ rbc_case_test(tutorialRbcConstrictionSingle tutorial 300 rbcConstrictionSingle.s
 rbc_case_test(tutorialRestart tutorial 600 restart.sh
     ${TUT}/rbcConstriction ${W}/restart)
 
+# A restart on a voxelised mesh (micropost's O-grid) continues the flow:
+# from the written node state, and from U and p at every node
+rbc_case_test(restartVoxelised tutorial 300 restartVoxelised.sh
+    ${TUT}/micropost ${W}/restartVoxelised)
+
 # Flow past a micropost and past a row of three posts: rbcLbmFoam against
 # pimpleFoam on the same O-grid (velocity L2 difference <= 3% (micropost)
 # and <= 4% (row), pressure drop within 3%, the force on every post and on

@@ -337,13 +337,17 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
 
     meshSearch ms(mesh_);
     label nFluid = 0;
+    // (kept: the fields are set on every node from the cell holding it)
+    nodeCell_.setSize(n_.x()*n_.y()*n_.z(), -1);
     for (label k = 0; k < n_.z(); ++k)
     for (label j = 0; j < n_.y(); ++j)
     for (label i = 0; i < n_.x(); ++i)
     {
-        if (ms.findCell(nodePosition(Vector<label>(i, j, k))) >= 0)
+        const label c = ms.findCell(nodePosition(Vector<label>(i, j, k)));
+        if (c >= 0)
         {
             lattice_->setFlag(i, j, k, FLUID);
+            nodeCell_[i + n_.x()*(j + n_.y()*k)] = c;
             ++nFluid;
         }
     }

@@ -60,6 +60,10 @@ class latticeMesh
     //- Global node coordinates of each cell
     List<Vector<label>> cellNode_;
 
+    //- Voxelised mesh: the cell holding each node (-1: none), nodes in
+    //  the order i + n.x (j + n.y k)
+    labelList nodeCell_;
+
     std::unique_ptr<rbc::lbm::Lattice> lattice_;
 
     //- Nodes are not cell centres (the mesh was voxelised)
@@ -129,6 +133,16 @@ public:
     const rbc::lbm::Lattice& lattice() const { return *lattice_; }
 
     const List<Vector<label>>& cellNode() const { return cellNode_; }
+
+    //- Voxelised mesh: the mesh cell holding node g, -1 where none (a
+    //  uniform hex mesh: each cell is its node, cellNode)
+    label nodeCell(const Vector<label>& g) const
+    {
+        return nodeCell_[g.x() + n_.x()*(g.y() + n_.y()*g.z())];
+    }
+
+    //- Nodes per direction
+    const Vector<label>& nodes() const { return n_; }
 
     //- Was the mesh voxelised (cells are not nodes)
     bool voxelised() const { return voxelised_; }

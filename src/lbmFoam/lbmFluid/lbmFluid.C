@@ -1,4 +1,6 @@
 #include "lbmFluid.H"
+#include "interpolationCellPoint.H"
+#include "IOField.H"
 #include "Time.H"
 #include "CollisionModel.H"
 #include "BoundaryCondition.H"
@@ -238,27 +240,90 @@ void Foam::lbmFluid::setBoundaries()
 void Foam::lbmFluid::initialise()
 {
     using namespace rbc::lbm;
-    // Fluid at rest everywhere, then each cell's node from U and p (a
-    // voxelised mesh has nodes that are no cell's nearest node)
+    // Fluid at rest everywhere, then the equilibrium of U and p at every
+    // fluid node: on a uniform hex mesh each cell's own node; on a
+    // voxelised mesh every node, U and p interpolated (cell to point,
+    // OpenFOAM's cellPoint) at it in the cell that holds it (only each
+    // cell's nearest node had been set: on the micropost's O-grid 87% of
+    // the nodes restarted at rest, and the flow two steps after a restart
+    // was 88% off the uninterrupted run's)
     lmesh_.lattice().initialise(1.0, {0, 0, 0});
     Block& B = lmesh_.lattice().blocks()[0];
-    const List<Vector<label>>& cn = lmesh_.cellNode();
+    auto setNode = [&](auto& f0, auto& f1, const std::size_t idx, const scalar p, const vector& U)
+    {
+        const scalar rho = units_.pToRho(p);
+        const vector u = units_.uToLattice(U);
+        for (int q = 0; q < D3Q19::Q; ++q)
+        {
+            const double feq = D3Q19::equilibrium(q, rho, u.x(), u.y(), u.z());
+            f0.set(q, idx, feq);
+            f1.set(q, idx, feq);
+        }
+    };
+    if (!lmesh_.voxelised())
+    {
+        const List<Vector<label>>& cn = lmesh_.cellNode();
+        B.visitBoth
+        (
+            [&](auto f0, auto f1)
+            {
+                forAll(cn, celli)
+                {
+                    setNode(f0, f1, lmesh_.nodeIndex(cn[celli]), p_[celli], U_[celli]);
+                }
+            }
+        );
+        return;
+    }
+    const Vector<label>& n = lmesh_.nodes();
+    if (startNodes_.size())
+    {
+        // (the state written with the start time: the nodes as they were)
+        B.visitBoth
+        (
+            [&](auto f0, auto f1)
+            {
+                label at = 0;
+                for (label k = 0; k < n.z(); ++k)
+                for (label j = 0; j < n.y(); ++j)
+                for (label i = 0; i < n.x(); ++i)
+                {
+                    const Vector<label> g(i, j, k);
+                    if (lmesh_.nodeCell(g) < 0) continue;
+                    const scalar* v = startNodes_.cdata() + 4*at++;
+                    const double rho = 1 + v[0];
+                    const std::size_t idx = lmesh_.nodeIndex(g);
+                    for (int q = 0; q < D3Q19::Q; ++q)
+                    {
+                        const double feq =
+                            D3Q19::equilibrium(q, rho, v[1], v[2], v[3]);
+                        f0.set(q, idx, feq);
+                        f1.set(q, idx, feq);
+                    }
+                }
+            }
+        );
+        return;
+    }
+    const interpolationCellPoint<vector> iU(U_);
+    const interpolationCellPoint<scalar> ip(p_);
     B.visitBoth
     (
         [&](auto f0, auto f1)
         {
-            forAll(cn, celli)
+            for (label k = 0; k < n.z(); ++k)
+            for (label j = 0; j < n.y(); ++j)
+            for (label i = 0; i < n.x(); ++i)
             {
-                const std::size_t idx = lmesh_.nodeIndex(cn[celli]);
-                const scalar rho = units_.pToRho(p_[celli]);
-                const vector u = units_.uToLattice(U_[celli]);
-                for (int q = 0; q < D3Q19::Q; ++q)
-                {
-                    const double feq =
-                        D3Q19::equilibrium(q, rho, u.x(), u.y(), u.z());
-                    f0.set(q, idx, feq);
-                    f1.set(q, idx, feq);
-                }
+                const Vector<label> g(i, j, k);
+                const label celli = lmesh_.nodeCell(g);
+                if (celli < 0) continue;
+                const point x = lmesh_.nodePosition(g);
+                setNode
+                (
+                    f0, f1, lmesh_.nodeIndex(g),
+                    ip.interpolate(x, celli), iU.interpolate(x, celli)
+                );
             }
         }
     );
@@ -642,6 +707,7 @@ Foam::lbmFluid::lbmFluid
     setBoundaries();
     setForces();
     checkInitialFields();
+    readNodeState();
     initialise();
     laminar_ = lbmLaminar::New(U_, phi_, nu_);
 
@@ -919,7 +985,98 @@ void Foam::lbmFluid::updateFields()
     p_.correctBoundaryConditions();
     // (formed every step for function objects too: only a write time is
     // a written one)
-    if (runTime_.writeTime()) lastWritten_ = runTime_.timeName();
+    if (runTime_.writeTime())
+    {
+        lastWritten_ = runTime_.timeName();
+        writeNodeState();
+    }
+}
+
+
+void Foam::lbmFluid::writeNodeState() const
+{
+    if (!lmesh_.voxelised()) return;
+    // n.x, n.y, n.z and dx (m) of the lattice, then rho - 1, ux, uy, uz of
+    // each fluid node (lattice units), i fastest, then j, k; binary, 32
+    // bytes a node, whatever the case's writeFormat
+    const Vector<label>& n = lmesh_.nodes();
+    DynamicList<scalar> v;
+    v.append(n.x());
+    v.append(n.y());
+    v.append(n.z());
+    v.append(lmesh_.dx());
+    for (label k = 0; k < n.z(); ++k)
+    for (label j = 0; j < n.y(); ++j)
+    for (label i = 0; i < n.x(); ++i)
+    {
+        if (lmesh_.nodeCell(Vector<label>(i, j, k)) < 0) continue;
+        std::array<double, 3> uu;
+        double r;
+        solver_->moments(i, j, k, r, uu);
+        v.append(r - 1);
+        v.append(uu[0]);
+        v.append(uu[1]);
+        v.append(uu[2]);
+    }
+    mkDir(runTime_.timePath()/"uniform");
+    const IOField<scalar> f
+    (
+        IOobject
+        (
+            "latticeState", runTime_.timeName(), "uniform", runTime_,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
+        scalarField(std::move(v))
+    );
+    f.writeObject(IOstream::BINARY, IOstream::currentVersion, IOstream::UNCOMPRESSED, true);
+}
+
+
+void Foam::lbmFluid::readNodeState()
+{
+    if (!lmesh_.voxelised()) return;
+    IOobject io
+    (
+        "latticeState", runTime_.timeName(), "uniform", runTime_,
+        IOobject::MUST_READ, IOobject::NO_WRITE, false
+    );
+    if (!io.typeHeaderOk<IOField<scalar>>(false))
+    {
+        // (at the case's first time there is none: said only later)
+        scalar first = GREAT;
+        for (const instant& t : runTime_.times())
+        {
+            if (t.name() != runTime_.constant()) first = min(first, t.value());
+        }
+        if (runTime_.value() > first + 0.5*runTime_.deltaTValue())
+        {
+            Info<< "    no " << io.objectPath() << ": the nodes start"
+                << " from U and p, interpolated (cellPoint) at them" << nl;
+        }
+        return;
+    }
+    const scalarField values = IOField<scalar>(io);
+    label nFluid = 0;
+    const Vector<label>& m = lmesh_.nodes();
+    for (label k = 0; k < m.z(); ++k)
+    for (label j = 0; j < m.y(); ++j)
+    for (label i = 0; i < m.x(); ++i)
+    {
+        nFluid += lmesh_.nodeCell(Vector<label>(i, j, k)) >= 0;
+    }
+    const bool same = values.size() == 4 + 4*nFluid
+     && values[0] == m.x() && values[1] == m.y() && values[2] == m.z()
+     && mag(values[3] - lmesh_.dx()) <= 1e-9*lmesh_.dx();
+    if (!same)
+    {
+        WarningInFunction
+            << io.objectPath() << " is of another lattice (not "
+            << m << " nodes of " << lmesh_.dx() << " m with " << nFluid
+            << " fluid nodes): the nodes start from U and p" << endl;
+        return;
+    }
+    startNodes_ = SubField<scalar>(values, 4*nFluid, 4);
+    Info<< "    restart: the fluid nodes from " << io.objectPath() << nl;
 }
 
 

@@ -175,9 +175,23 @@ class lbmFluid
     //  objects (declared after U and phi: it holds them)
     std::unique_ptr<lbmLaminar> laminar_;
 
+    //- Voxelised mesh: the state of the fluid nodes of the start time
+    //  (uniform/latticeState: rho - 1 and u per node, lattice units), if
+    //  it was written there; initialise() starts from it
+    scalarField startNodes_;
+
     void checkRelaxation() const;
     void setBoundaries();
     void initialise();
+
+    //- Voxelised mesh: read the start time's uniform/latticeState
+    //  (startNodes_), or say why the nodes start from U and p
+    void readNodeState();
+
+    //- Voxelised mesh: write uniform/latticeState at a write time (the
+    //  written U and p are the lattice's at the cell centres, fewer than
+    //  the nodes: a restart from them alone loses the flow between them)
+    void writeNodeState() const;
     void checkInitialFields() const;
 
     //- The smallest tau allowed (lbmProperties minTau, default 0.501)
