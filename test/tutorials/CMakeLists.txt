@@ -133,7 +133,7 @@ foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
         misspelledTypeEntry tooFewNodes misspelledContactEntry
         misspelledPassageEntry misspelledOutletEntry misspelledModulus
         outletUpstream outletOutside passageGapBehind passageGapOutside
-        bothNodeCounts)
+        bothNodeCounts wallCutoffInMicrons pairCutoffInMetres)
     rbc_case_test(badCellInput_${kind} badInput 300 badCellInput.sh
         ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
 endforeach()

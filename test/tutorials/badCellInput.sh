@@ -164,6 +164,18 @@ misspelledContactEntry)   # contact/walls/<type>/flor: the default floor had sta
         constant/cellProperties > /dev/null || exit 1
     expect="unknown entry 'flor' \\(did you mean 'floor'\\?\\)"
     ;;
+wallCutoffInMicrons)   # contact/walls/<type>/cutoff 0.5 (um for m): the set-up had hung
+    foamDictionary -entry contact -set \
+        "{ walls { ellipsoid { strength 1e-14; cutoff 0.5; } } }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="cutoff 0.5 m is 500000 lattice spacings. Allowed: at most 8 spacings \\(8e-06 m\\)"
+    ;;
+pairCutoffInMetres)   # contact/cells/<pair>/cutoff 1: every point pair repelled at the cap
+    foamDictionary -entry contact -set \
+        "{ cells { pair { types (ellipsoid ellipsoid); strength 1e-14; cutoff 1; } } }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="cutoff 1 m is 1000000 lattice spacings. Allowed: at most 8 spacings"
+    ;;
 misspelledPassageEntry)   # passage/stopAtOutcom: the default yes had stayed
     foamDictionary -entry passage -set \
         "{ cell sphere; gap (25e-6 30e-6); blockedSpeed 1e-4; blockedTime 1e-4; stopAtOutcom no; }" \

@@ -756,6 +756,20 @@ void Foam::lbmCells::readContact(const dictionary& cd)
                 << " the cutoff, below which the force stays constant) must"
                 << " lie in (0, 1)" << exit(FatalIOError);
         }
+        // (a cutoff typed in um, 0.5 for 0.5e-6, had hung the wall
+        // distance's set-up, which searches the cutoff around every node;
+        // a cell pair's had pressed every point of the two cells apart at
+        // the capped force)
+        constexpr scalar maxSpacings = 8;
+        if (!(s.cutoff <= maxSpacings))
+        {
+            FatalIOErrorInFunction(d)
+                << "cutoff " << d.get<scalar>("cutoff") << " m is "
+                << s.cutoff << " lattice spacings. Allowed: at most "
+                << maxSpacings << " spacings (" << maxSpacings*dx << " m):"
+                << " the contact is a short-range repulsion (the tutorials'"
+                << " 0.5 to 1.5 um); the cutoff is in m" << exit(FatalIOError);
+        }
         return s;
     };
     // Explicit update of the points: stable while dt sqrt(k/m_ib) < 2,
