@@ -136,4 +136,24 @@ grep -m1 "points restart in a wall" log.rbcLbmFoam
 shifted 1.6e-6
 set +e
 expect_fatal restart deepInWall "in a wall with no fluid node among the 8 around them.*written for another geometry"
-echo "restart: continues the run, skips cells that left, refuses another type, takes points a run left in a wall"
+# 6. an empty state is a fatal error, a missing one a warning (the cells
+# placed from cellProperties; both had placed them anew without a word),
+# and a cell of the state no longer in cellProperties is warned about
+rm -rf "$work/state"; cp -r "$work/reference" "$work/state"; cd "$work/state"
+rm -rf 0.0015 0.002 postProcessing
+foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
+foamDictionary -entry endTime -set 0.00102 system/controlDict > /dev/null
+cp 0.001/uniform/cellState cellState.orig
+: > 0.001/uniform/cellState
+meshed=1 expect_fatal restart emptyState "0.001/uniform/cellState.* is there but not an OpenFOAM dictionary"
+rm 0.001/uniform/cellState
+rbcLbmFoam > log.noState 2>&1 || { tail -20 log.noState; exit 1; }
+grep -q "no .*0.001/uniform/cellState.*: the cells are placed as .*cellProperties.* says, at time 0.001" log.noState \
+    || { echo "a restart without the cell state did not say so"; exit 1; }
+rm -rf 0.00102 postProcessing
+mv cellState.orig 0.001/uniform/cellState
+sed -i 's/rbc0/rbcA/' constant/cellProperties
+rbcLbmFoam > log.renamed 2>&1 || { tail -20 log.renamed; exit 1; }
+grep -q "cell rbc0 of .*cellState.* is not in .*cellProperties.*: not restored" log.renamed \
+    || { echo "a cell of the state missing from cellProperties was dropped silently"; exit 1; }
+echo "restart: continues the run, skips cells that left, refuses another type, takes points a run left in a wall, says what it does without a state"

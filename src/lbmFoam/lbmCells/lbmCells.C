@@ -54,6 +54,35 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
             Info<< "Restart: cells from " << restartState_().objectPath()
                 << nl;
         }
+        else if (isFile(state.objectPath()))
+        {
+            // (an empty or cut state had placed the cells anew, silently)
+            FatalErrorInFunction
+                << state.objectPath() << " is there but not an OpenFOAM"
+                << " dictionary (empty, or without its FoamFile header): the"
+                << " cells of this time cannot be restored. Restart from"
+                << " another written time, or remove the file to place the"
+                << " cells as " << io.objectPath() << " says"
+                << exit(FatalError);
+        }
+        else
+        {
+            // a later time without a state: a run written without cells
+            // (a fluid run first), or the state removed
+            scalar first = GREAT;
+            for (const instant& t : runTime.times())
+            {
+                if (t.name() != runTime.constant()) first = min(first, t.value());
+            }
+            if (runTime.value() > first + 0.5*runTime.deltaTValue())
+            {
+                WarningInFunction
+                    << "no " << state.objectPath() << ": the cells are"
+                    << " placed as " << io.objectPath() << " says, at time "
+                    << runTime.timeName() << " (the run that wrote this time"
+                    << " had no cells, or its state was removed)" << endl;
+            }
+        }
         readCells(IOdictionary(io));
     }
     else if (readCase && isFile(io.objectPath()))
@@ -232,6 +261,21 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
                 (
                     pts, mb::Vec3(f.x(), f.y(), f.z())/forceToSI()
                 );
+            }
+        }
+    }
+    // (a cell of the state no longer in cellProperties had been dropped
+    // without a word)
+    if (restartState_.valid())
+    {
+        for (const entry& e : restartState_().subDict("cells"))
+        {
+            if (!cd.found(e.keyword()))
+            {
+                WarningInFunction
+                    << "cell " << e.keyword() << " of "
+                    << restartState_().objectPath() << " is not in "
+                    << dict.objectPath() << ": not restored" << endl;
             }
         }
     }
