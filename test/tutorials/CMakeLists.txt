@@ -30,7 +30,7 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch nonUniformMesh
         bodyForceTooStrong parallelOption
         negativeDensity latticeVelocityLimit velocityDimensions
         pressureInPascal pressureValueInPascal writeIntervalZero viscosityDimensions tauTooLarge
-        latticeSpacingTooFine emptyPatch turbulenceModel laminarModel
+        latticeSpacingTooFine latticeSpacingTooCoarse emptyPatch turbulenceModel laminarModel
         misspelledForcesEntry transportModel)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
         ${kind} ${TUT}/channel ${W}/bad_${kind})

@@ -288,6 +288,17 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
 {
     using namespace rbc::lbm;
     const boundBox bb(mesh_.points(), false);
+    // (a spacing in um typed as m had been refused as wider than "the
+    // narrowest gap, 0 m")
+    if (!(dx_ < cmptMin(bb.span())))
+    {
+        FatalIOErrorInFunction(dict)
+            << "latticeSpacing " << dx_ << " m is not smaller than the mesh,"
+            << " whose bounding box spans " << bb.span() << " m. Allowed:"
+            << " latticeSpacing below " << cmptMin(bb.span()) << " m, better"
+            << " a few nodes across the narrowest gap (m, not um)"
+            << exit(FatalIOError);
+    }
     // The lattice must fit the memory (a spacing typed a thousand times
     // too fine had ended in a bare "new cannot satisfy memory request"):
     // populations, flags and the cells' force density, against the

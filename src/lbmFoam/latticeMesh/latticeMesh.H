@@ -141,9 +141,6 @@ public:
         return nodeCell_[g.x() + n_.x()*(g.y() + n_.y()*g.z())];
     }
 
-    //- Nodes per direction
-    const Vector<label>& nodes() const { return n_; }
-
     //- Was the mesh voxelised (cells are not nodes)
     bool voxelised() const { return voxelised_; }
 

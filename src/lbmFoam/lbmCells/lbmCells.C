@@ -455,8 +455,12 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
         const boundBox domain(fluid_.lattice().domain());
         for (direction a = 0; a < 3; ++a)
         {
-            const scalar lo = domain.min()[a];
-            const scalar hi = domain.max()[a];
+            // (rounding of the origin's half spacing had printed
+            // -6.9e-22 for 0)
+            const scalar dx = fluid_.lattice().dx();
+            auto clean = [dx](const scalar v) { return mag(v) < 1e-9*dx ? 0 : v; };
+            const scalar lo = clean(domain.min()[a]);
+            const scalar hi = clean(domain.max()[a]);
             if (!(position[a] >= lo && position[a] <= hi))
             {
                 FatalErrorInFunction

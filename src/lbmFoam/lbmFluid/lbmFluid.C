@@ -275,7 +275,7 @@ void Foam::lbmFluid::initialise()
         );
         return;
     }
-    const Vector<label>& n = lmesh_.nodes();
+    const Vector<label>& n = lmesh_.n();
     if (startNodes_.size())
     {
         // (the state written with the start time: the nodes as they were)
@@ -999,7 +999,7 @@ void Foam::lbmFluid::writeNodeState() const
     // n.x, n.y, n.z and dx (m) of the lattice, then rho - 1, ux, uy, uz of
     // each fluid node (lattice units), i fastest, then j, k; binary, 32
     // bytes a node, whatever the case's writeFormat
-    const Vector<label>& n = lmesh_.nodes();
+    const Vector<label>& n = lmesh_.n();
     DynamicList<scalar> v;
     v.append(n.x());
     v.append(n.y());
@@ -1057,7 +1057,7 @@ void Foam::lbmFluid::readNodeState()
     }
     const scalarField values = IOField<scalar>(io);
     label nFluid = 0;
-    const Vector<label>& m = lmesh_.nodes();
+    const Vector<label>& m = lmesh_.n();
     for (label k = 0; k < m.z(); ++k)
     for (label j = 0; j < m.y(); ++j)
     for (label i = 0; i < m.x(); ++i)
