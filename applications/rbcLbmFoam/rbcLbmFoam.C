@@ -222,7 +222,8 @@ int main(int argc, char *argv[])
             if (cells.stopRequested())
             {
                 // the passage is decided: keep this state and end the run
-                fluid.updateFields();
+                // (writeAndEnd writes without a write time)
+                fluid.updateFields(true);
                 cells.write();
                 runTime.writeAndEnd();
                 Info<< "Run ended at time " << runTime.timeName()

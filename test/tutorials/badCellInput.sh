@@ -168,13 +168,13 @@ wallCutoffInMicrons)   # contact/walls/<type>/cutoff 0.5 (um for m): the set-up 
     foamDictionary -entry contact -set \
         "{ walls { ellipsoid { strength 1e-14; cutoff 0.5; } } }" \
         constant/cellProperties > /dev/null || exit 1
-    expect="cutoff 0.5 m is 500000 lattice spacings. Allowed: at most 8 spacings \\(8e-06 m\\)"
+    expect="cutoff 0.5 m \\(500000 lattice spacings\\). Allowed: at most 1e-05 m"
     ;;
 pairCutoffInMetres)   # contact/cells/<pair>/cutoff 1: every point pair repelled at the cap
     foamDictionary -entry contact -set \
         "{ cells { pair { types (ellipsoid ellipsoid); strength 1e-14; cutoff 1; } } }" \
         constant/cellProperties > /dev/null || exit 1
-    expect="cutoff 1 m is 1000000 lattice spacings. Allowed: at most 8 spacings"
+    expect="cutoff 1 m \\(1000000 lattice spacings\\). Allowed: at most 1e-05 m"
     ;;
 misspelledPassageEntry)   # passage/stopAtOutcom: the default yes had stayed
     foamDictionary -entry passage -set \

@@ -51,7 +51,7 @@ latticeSpacingTooCoarse)   # 0.5 (um typed as m): refused as wider than
                   # "the narrowest gap, 0 m"
     foamDictionary -entry latticeSpacing -add "[0 1 0 0 0 0 0] 0.5" \
         constant/lbmProperties > /dev/null || exit 1
-    expect="latticeSpacing 0.5 m is not smaller than the mesh, whose bounding box spans .* Allowed: latticeSpacing below"
+    expect="latticeSpacing 0.5 m is larger than the mesh, whose bounding box spans .* Allowed: latticeSpacing at most"
     ;;
 tauTooSmall)      # tau = 3 nu dt/dx^2 + 1/2 = 0.50045
     set_entry system/controlDict deltaT 1e-10

@@ -239,7 +239,12 @@ int main(int argc, char *argv[])
                     t, x0, patches, ax, tr, {forcesLat[i]}, residual, &s
                 )[0];
             }
-            for (std::size_t i = 0; i < out.size(); ++i) from[i] = out[i].x;
+            // (a diverged shape is no start: the next evaluations would
+            // begin from it and diverge at once)
+            for (std::size_t i = 0; i < out.size(); ++i)
+            {
+                if (!out[i].relax.diverged) from[i] = out[i].x;
+            }
             return out;
         };
         // (a diverged equilibrium costs GREAT: the search moves away from
@@ -336,9 +341,14 @@ int main(int argc, char *argv[])
                     scalar size = 0;
                     for (label i = 1; i <= n; ++i)
                         for (label j = 0; j < n; ++j) size = max(size, mag(X[i][j] - X[0][j]));
-                    if (size < 2e-3 || E[n].cost - E[0].cost < 1e-6*max(E[0].cost, 1e-3))
+                    if (size < 2e-3)
                     {
                         stopped = "converged (simplex size " + Foam::name(size) + ")";
+                        break;
+                    }
+                    if (E[n].cost - E[0].cost < 1e-6*max(E[0].cost, 1e-3))
+                    {
+                        stopped = "converged (costs of the simplex within 1e-6)";
                         break;
                     }
 
@@ -463,6 +473,15 @@ int main(int argc, char *argv[])
                     {
                         best.k = K[bg]; best.cost = cost[bg]; best.states = S[bg];
                     }
+                    if (best.cost == GREAT)
+                    {
+                        FatalIOErrorInFunction(sd)
+                            << "every equilibrium of the grid's level " << level
+                            << " diverged at a measured force: the forces are"
+                            << " far beyond what the moduli of the grid hold"
+                            << " (forces in N: 67 pN is 67e-12)"
+                            << exit(FatalIOError);
+                    }
                     Info<< "  grid level " << level << ": best ks " << best.k[0]
                         << " kb " << best.k[1] << " cost " << best.cost << " um2 ("
                         << nEval << " evaluations, " << std::chrono::duration<scalar>
@@ -489,6 +508,18 @@ int main(int argc, char *argv[])
             const mb::StretchState& top = best.states.back();
             const scalar dS = top.surface/S0 - 1, dV = top.volume/V0 - 1;
             if (mag(dS) <= holdS && mag(dV) <= holdV) break;
+            // (the fifth round's moduli had been raised once more, and
+            // written unevaluated)
+            if (hold == 4)
+            {
+                WarningInFunction
+                    << "surface change " << 100*dS << "%, volume change "
+                    << 100*dV << "% at the largest force after 4 raises of"
+                    << " kal, kag and kv: holdSurface " << holdS
+                    << " and holdVolume " << holdV << " are not met" << endl;
+                stopped += ", surface and volume NOT held";
+                break;
+            }
             Info<< "surface change " << 100*dS << "%, volume change " << 100*dV
                 << "% at the largest force: raising kal, kag, kv three times" << endl;
             const std::pair<word, word> areaVolume[] =

@@ -182,14 +182,8 @@ int main(int argc, char *argv[])
         // (the body z axis, rotated as lbmCells::addCell rotates it): a
         // spheroid across the motion had been fitted with the axial K
         {
-            const vector r = rotation*M_PI/180;
-            const Eigen::Matrix3d R =
-                (
-                    Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ())
-                   *Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY())
-                   *Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX())
-                ).toRotationMatrix();
-            const Eigen::Vector3d axis = R*Eigen::Vector3d::UnitZ();
+            const Eigen::Vector3d axis =
+                lbmCells::rotationMatrix(rotation)*Eigen::Vector3d::UnitZ();
             const scalar c =
                 mag(axis.x()*velocity.x() + axis.y()*velocity.y()
                   + axis.z()*velocity.z())/mag(velocity);

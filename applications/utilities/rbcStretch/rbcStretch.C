@@ -138,7 +138,8 @@ int main(int argc, char *argv[])
                 IOobject::MUST_READ, IOobject::NO_WRITE
             )
         );
-        const word mode = args.getOrDefault<word>("mode", sd.get<word>("mode"));
+        const word mode = args.found("mode")
+          ? args.get<word>("mode") : sd.get<word>("mode");
         if (mode != "fluid" && mode != "membrane" && mode != "both")
         {
             if (args.found("mode"))
@@ -160,8 +161,8 @@ int main(int argc, char *argv[])
                 << " equilibrium: it needs mode both, not " << mode
                 << exit(FatalError);
         }
-        const word typeName =
-            args.getOrDefault<word>("cellType", sd.get<word>("cellType"));
+        const word typeName = args.found("cellType")
+          ? args.get<word>("cellType") : sd.get<word>("cellType");
         const point position = sd.get<point>("position");
         const vector rotation = sd.getOrDefault<vector>("rotation", Zero);
         stretchSetup::checkEntries(sd);
@@ -233,7 +234,7 @@ int main(int argc, char *argv[])
                     FatalIOErrorInFunction(sd)
                         << "membrane: the equilibrium under F = "
                         << s.force/fluid.units().forceToLattice(1, rho)
-                        << " N diverged (the shape is no longer finite):"
+                        << " N diverged (its forces are no longer finite):"
                         << " the pull is far beyond what the moduli of "
                         << typeName << " hold. forces are in N (67 pN is"
                         << " 67e-12)" << exit(FatalIOError);

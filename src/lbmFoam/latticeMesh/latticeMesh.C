@@ -289,14 +289,16 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
     using namespace rbc::lbm;
     const boundBox bb(mesh_.points(), false);
     // (a spacing in um typed as m had been refused as wider than "the
-    // narrowest gap, 0 m")
-    if (!(dx_ < cmptMin(bb.span())))
+    // narrowest gap, 0 m"; a slab one spacing thick, one node across, is
+    // a lattice)
+    if (!(dx_ <= 2*cmptMin(bb.span())))
     {
         FatalIOErrorInFunction(dict)
-            << "latticeSpacing " << dx_ << " m is not smaller than the mesh,"
+            << "latticeSpacing " << dx_ << " m is larger than the mesh,"
             << " whose bounding box spans " << bb.span() << " m. Allowed:"
-            << " latticeSpacing below " << cmptMin(bb.span()) << " m, better"
-            << " a few nodes across the narrowest gap (m, not um)"
+            << " latticeSpacing at most " << 2*cmptMin(bb.span()) << " m"
+            << " (one node across the thinnest direction), better a few"
+            << " nodes across the narrowest gap (m, not um)"
             << exit(FatalIOError);
     }
     // The lattice must fit the memory (a spacing typed a thousand times
@@ -362,6 +364,7 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
             ++nFluid;
         }
     }
+    nNodeCells_ = nFluid;
     if (nFluid == 0)
     {
         FatalIOErrorInFunction(dict)

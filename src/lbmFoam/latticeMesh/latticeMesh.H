@@ -61,8 +61,9 @@ class latticeMesh
     List<Vector<label>> cellNode_;
 
     //- Voxelised mesh: the cell holding each node (-1: none), nodes in
-    //  the order i + n.x (j + n.y k)
+    //  the order i + n.x (j + n.y k), and the number of those nodes
     labelList nodeCell_;
+    label nNodeCells_ = 0;
 
     std::unique_ptr<rbc::lbm::Lattice> lattice_;
 
@@ -140,6 +141,9 @@ public:
     {
         return nodeCell_[g.x() + n_.x()*(g.y() + n_.y()*g.z())];
     }
+
+    //- Voxelised mesh: the nodes inside a cell (nodeCell >= 0)
+    label nFluid() const { return nNodeCells_; }
 
     //- Was the mesh voxelised (cells are not nodes)
     bool voxelised() const { return voxelised_; }

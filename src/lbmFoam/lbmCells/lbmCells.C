@@ -1,4 +1,5 @@
 #include "lbmCells.H"
+#include "laterThanFirstTime.H"
 #include "fatalExit.H"
 #include "OSspecific.H"
 #include "IFstream.H"
@@ -69,12 +70,7 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
         {
             // a later time without a state: a run written without cells
             // (a fluid run first), or the state removed
-            scalar first = GREAT;
-            for (const instant& t : runTime.times())
-            {
-                if (t.name() != runTime.constant()) first = min(first, t.value());
-            }
-            if (runTime.value() > first + 0.5*runTime.deltaTValue())
+            if (laterThanFirstTime(runTime))
             {
                 WarningInFunction
                     << "no " << state.objectPath() << ": the cells are"
@@ -438,6 +434,18 @@ Foam::label Foam::lbmCells::pointsOutsideFluid
 }
 
 
+Eigen::Matrix3d Foam::lbmCells::rotationMatrix(const vector& degrees)
+{
+    const vector r = degrees*M_PI/180;
+    return
+        (
+            Eigen::AngleAxisd(r.z(), mb::Vec3::UnitZ())
+           *Eigen::AngleAxisd(r.y(), mb::Vec3::UnitY())
+           *Eigen::AngleAxisd(r.x(), mb::Vec3::UnitX())
+        ).toRotationMatrix();
+}
+
+
 rbc::membrane::Cell& Foam::lbmCells::addCell
 (
     const word& typeName,
@@ -471,13 +479,7 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
             }
         }
     }
-    const vector r = rotationDeg*M_PI/180;
-    const Eigen::Matrix3d R =
-        (
-            Eigen::AngleAxisd(r.z(), mb::Vec3::UnitZ())
-           *Eigen::AngleAxisd(r.y(), mb::Vec3::UnitY())
-           *Eigen::AngleAxisd(r.x(), mb::Vec3::UnitX())
-        ).toRotationMatrix();
+    const Eigen::Matrix3d R = rotationMatrix(rotationDeg);
     const mb::Vec3 c = toLattice(position);
     mb::Points x = t.mesh().points();
     for (mb::Vec3& p : x) p = R*p + c;
@@ -808,15 +810,22 @@ void Foam::lbmCells::readContact(const dictionary& cd)
         // distance's set-up, which searches the cutoff around every node;
         // a cell pair's had pressed every point of the two cells apart at
         // the capped force)
-        constexpr scalar maxSpacings = 8;
-        if (!(s.cutoff <= maxSpacings))
+        const scalar cutoffSI = d.get<scalar>("cutoff");
+        constexpr scalar maxCutoff = 1e-5;
+        if (!(cutoffSI <= maxCutoff))
         {
             FatalIOErrorInFunction(d)
-                << "cutoff " << d.get<scalar>("cutoff") << " m is "
-                << s.cutoff << " lattice spacings. Allowed: at most "
-                << maxSpacings << " spacings (" << maxSpacings*dx << " m):"
-                << " the contact is a short-range repulsion (the tutorials'"
-                << " 0.5 to 1.5 um); the cutoff is in m" << exit(FatalIOError);
+                << "cutoff " << cutoffSI << " m (" << s.cutoff << " lattice"
+                << " spacings). Allowed: at most " << maxCutoff << " m: the"
+                << " contact is a short-range repulsion (the tutorials' 0.5"
+                << " to 1.5 um); the cutoff is in m" << exit(FatalIOError);
+        }
+        if (!pair && s.cutoff > 16)
+        {
+            WarningInFunction
+                << "wall cutoff " << cutoffSI << " m is " << s.cutoff
+                << " lattice spacings: the wall distance, searched that far"
+                << " around every node, takes long to set up" << endl;
         }
         return s;
     };

@@ -285,6 +285,10 @@ public:
         bool verbose = true
     );
 
+    //- The rotation of a placed cell: rotation (deg) about x, then y,
+    //  then z
+    static Eigen::Matrix3d rotationMatrix(const vector& degrees);
+
     //- Place a cell: centroid (m), rotation (deg), velocity (m/s); fatal
     //  (naming where) if any point is outside the fluid, or the cell
     //  overlaps another. With host >= 0 the cell is a nucleus: it must lie

@@ -68,7 +68,8 @@ struct stretchSetup
         }
         rbcFatal::require
         (
-            sd, "forces", f, !f.empty() && min(f) >= 0,
+            sd, sd.found("sweep") ? "sweep" : "forces", f,
+            !f.empty() && min(f) >= 0,
             "a list of pulls >= 0 (N, on each patch; 0: the cell at rest)"
         );
         return f;

@@ -1,6 +1,7 @@
 #include "lbmFluid.H"
 #include "interpolationCellPoint.H"
 #include "IOField.H"
+#include "laterThanFirstTime.H"
 #include "Time.H"
 #include "CollisionModel.H"
 #include "BoundaryCondition.H"
@@ -290,7 +291,7 @@ void Foam::lbmFluid::initialise()
                 {
                     const Vector<label> g(i, j, k);
                     if (lmesh_.nodeCell(g) < 0) continue;
-                    const scalar* v = startNodes_.cdata() + 4*at++;
+                    const scalar* v = startNodes_.cdata() + 4 + 4*at++;
                     const double rho = 1 + v[0];
                     const std::size_t idx = lmesh_.nodeIndex(g);
                     for (int q = 0; q < D3Q19::Q; ++q)
@@ -318,11 +319,11 @@ void Foam::lbmFluid::initialise()
                 const Vector<label> g(i, j, k);
                 const label celli = lmesh_.nodeCell(g);
                 if (celli < 0) continue;
-                const point x = lmesh_.nodePosition(g);
+                // (one set of weights for both fields)
+                const cellPointWeight w(mesh_, lmesh_.nodePosition(g), celli);
                 setNode
                 (
-                    f0, f1, lmesh_.nodeIndex(g),
-                    ip.interpolate(x, celli), iU.interpolate(x, celli)
+                    f0, f1, lmesh_.nodeIndex(g), ip.interpolate(w), iU.interpolate(w)
                 );
             }
         }
@@ -957,7 +958,7 @@ void Foam::lbmFluid::cellValue
 }
 
 
-void Foam::lbmFluid::updateFields()
+void Foam::lbmFluid::updateFields(const bool written)
 {
     checkHealth();
     vectorField& U = U_.primitiveFieldRef();
@@ -985,7 +986,7 @@ void Foam::lbmFluid::updateFields()
     p_.correctBoundaryConditions();
     // (formed every step for function objects too: only a write time is
     // a written one)
-    if (runTime_.writeTime())
+    if (written || runTime_.writeTime())
     {
         lastWritten_ = runTime_.timeName();
         writeNodeState();
@@ -1000,11 +1001,12 @@ void Foam::lbmFluid::writeNodeState() const
     // each fluid node (lattice units), i fastest, then j, k; binary, 32
     // bytes a node, whatever the case's writeFormat
     const Vector<label>& n = lmesh_.n();
-    DynamicList<scalar> v;
-    v.append(n.x());
-    v.append(n.y());
-    v.append(n.z());
-    v.append(lmesh_.dx());
+    scalarField v(4 + 4*lmesh_.nFluid());
+    v[0] = n.x();
+    v[1] = n.y();
+    v[2] = n.z();
+    v[3] = lmesh_.dx();
+    label at = 4;
     for (label k = 0; k < n.z(); ++k)
     for (label j = 0; j < n.y(); ++j)
     for (label i = 0; i < n.x(); ++i)
@@ -1013,10 +1015,10 @@ void Foam::lbmFluid::writeNodeState() const
         std::array<double, 3> uu;
         double r;
         solver_->moments(i, j, k, r, uu);
-        v.append(r - 1);
-        v.append(uu[0]);
-        v.append(uu[1]);
-        v.append(uu[2]);
+        v[at++] = r - 1;
+        v[at++] = uu[0];
+        v[at++] = uu[1];
+        v[at++] = uu[2];
     }
     mkDir(runTime_.timePath()/"uniform");
     const IOField<scalar> f
@@ -1026,7 +1028,7 @@ void Foam::lbmFluid::writeNodeState() const
             "latticeState", runTime_.timeName(), "uniform", runTime_,
             IOobject::NO_READ, IOobject::NO_WRITE, false
         ),
-        scalarField(std::move(v))
+        std::move(v)
     );
     f.writeObject(IOstream::BINARY, IOstream::currentVersion, IOstream::UNCOMPRESSED, true);
 }
@@ -1043,27 +1045,16 @@ void Foam::lbmFluid::readNodeState()
     if (!io.typeHeaderOk<IOField<scalar>>(false))
     {
         // (at the case's first time there is none: said only later)
-        scalar first = GREAT;
-        for (const instant& t : runTime_.times())
-        {
-            if (t.name() != runTime_.constant()) first = min(first, t.value());
-        }
-        if (runTime_.value() > first + 0.5*runTime_.deltaTValue())
+        if (laterThanFirstTime(runTime_))
         {
             Info<< "    no " << io.objectPath() << ": the nodes start"
                 << " from U and p, interpolated (cellPoint) at them" << nl;
         }
         return;
     }
-    const scalarField values = IOField<scalar>(io);
-    label nFluid = 0;
+    IOField<scalar> values(io);
+    const label nFluid = lmesh_.nFluid();
     const Vector<label>& m = lmesh_.n();
-    for (label k = 0; k < m.z(); ++k)
-    for (label j = 0; j < m.y(); ++j)
-    for (label i = 0; i < m.x(); ++i)
-    {
-        nFluid += lmesh_.nodeCell(Vector<label>(i, j, k)) >= 0;
-    }
     const bool same = values.size() == 4 + 4*nFluid
      && values[0] == m.x() && values[1] == m.y() && values[2] == m.z()
      && mag(values[3] - lmesh_.dx()) <= 1e-9*lmesh_.dx();
@@ -1075,8 +1066,10 @@ void Foam::lbmFluid::readNodeState()
             << " fluid nodes): the nodes start from U and p" << endl;
         return;
     }
-    startNodes_ = SubField<scalar>(values, 4*nFluid, 4);
-    Info<< "    restart: the fluid nodes from " << io.objectPath() << nl;
+    startNodes_.transfer(values);
+    Info<< "    restart: the fluid nodes from " << io.objectPath()
+        << " (the written state of every node; U and p of this time are"
+        << " not read into the lattice)" << nl;
 }
 
 

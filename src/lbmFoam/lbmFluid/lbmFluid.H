@@ -176,8 +176,9 @@ class lbmFluid
     std::unique_ptr<lbmLaminar> laminar_;
 
     //- Voxelised mesh: the state of the fluid nodes of the start time
-    //  (uniform/latticeState: rho - 1 and u per node, lattice units), if
-    //  it was written there; initialise() starts from it
+    //  (uniform/latticeState: the lattice's n and dx, then rho - 1 and u
+    //  per node, lattice units), if it was written there; initialise()
+    //  starts from it (offset 4), reset() too
     scalarField startNodes_;
 
     void checkRelaxation() const;
@@ -245,8 +246,11 @@ public:
     //- Stop with a FatalError if the state is not finite or out of range
     void checkHealth() const;
 
-    //- Copy the lattice state into U and p (checks health first)
-    void updateFields();
+    //- Copy the lattice state into U and p (checks health first); at a
+    //  write time, or where written says the fields are written now (a
+    //  run that ends on a decided passage, writeAndEnd), also the time's
+    //  uniform/latticeState (voxelised meshes)
+    void updateFields(bool written = false);
 
     //- True where a function object of controlDict may execute or write
     //  between write times (an executeControl or writeControl other than
