@@ -2,6 +2,8 @@
 #include "cyclicPolyPatch.H"
 #include "emptyPolyPatch.H"
 #include "meshSearch.H"
+#include "indexedOctree.H"
+#include "treeDataFace.H"
 
 #include <stdexcept>
 #include <unistd.h>
@@ -445,7 +447,7 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
             const std::size_t idx = nodeIndex(y);
             if (done[idx]) continue;
             done[idx] = true;
-            const label f = ms.findNearestBoundaryFace(nodePosition(y));
+            const label f = nearestBoundaryFace(ms, nodePosition(y));
             const label patchi = pbm.whichPatch(f);
             if (patchi < 0 || isA<cyclicPolyPatch>(pbm[patchi])) continue;
             ghosts[patchi].append(y);
@@ -457,6 +459,44 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
         faceGhost_[patchi].transfer(ghosts[patchi]);
         ghostFace_[patchi].transfer(faces[patchi]);
     }
+}
+
+
+Foam::label Foam::latticeMesh::nearestBoundaryFace
+(
+    const meshSearch& ms,
+    const point& x
+) const
+{
+    // The nearest boundary face, ties broken by the lower patch index: a
+    // ghost node below a post's foot is as near the post's side as the
+    // floor beside it (both faces meet at the foot's edge), and the
+    // octree's own choice differed between mirror-image nodes (on the
+    // micropost the force on the post had F_y = -F_z exactly, 4e-4 of
+    // F_x, where both vanish by symmetry)
+    const label f0 = ms.findNearestBoundaryFace(x);
+    if (f0 < 0) return f0;
+    const faceList& F = mesh_.faces();
+    const pointField& P = mesh_.points();
+    const scalar d0 = F[f0].nearestPoint(x, P).distance();
+    const scalar tol = 1e-9*dx_;
+    const indexedOctree<treeDataFace>& tree = ms.boundaryTree();
+    const vector r((d0 + tol)*vector::one);
+    const labelList near(tree.findBox(treeBoundBox(x - r, x + r)));
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    label best = f0, bestPatch = pbm.whichPatch(f0);
+    for (const label s : near)
+    {
+        const label f = tree.shapes().faceLabels()[s];
+        const label patchi = pbm.whichPatch(f);
+        if (patchi >= bestPatch) continue;
+        if (F[f].nearestPoint(x, P).distance() <= d0 + tol)
+        {
+            best = f;
+            bestPatch = patchi;
+        }
+    }
+    return best;
 }
 
 

@@ -74,6 +74,10 @@ class latticeMesh
     List<List<Vector<label>>> faceGhost_;
     List<labelList> ghostFace_;
 
+    //- The boundary face nearest x, of the lowest patch index where
+    //  faces of several patches are as near
+    label nearestBoundaryFace(const meshSearch& ms, const point& x) const;
+
     //- Is the mesh a uniform hex mesh of spacing dx; sets dx_
     bool checkUniform(word& why);
 
