@@ -305,8 +305,8 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
     }
     // The lattice must fit the memory (a spacing typed a thousand times
     // too fine had ended in a bare "new cannot satisfy memory request"):
-    // populations, flags and the cells' force density, against the
-    // machine's physical memory
+    // populations, flags, the cells' force density and the cell of each
+    // node (nodeCell_), against the machine's physical memory
     {
         double nodes = 1;
         for (direction a = 0; a < 3; ++a)
@@ -315,7 +315,7 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
         }
         const double bytesPerNode =
             19*(storage(dict) == Storage::Single ? 4 : 8)
-           *(scheme(dict) == Scheme::AB ? 2 : 1) + 3 + 24;
+           *(scheme(dict) == Scheme::AB ? 2 : 1) + 3 + 24 + sizeof(label);
         const double need = nodes*bytesPerNode;
         const double have =
             double(::sysconf(_SC_PHYS_PAGES))*double(::sysconf(_SC_PAGESIZE));
