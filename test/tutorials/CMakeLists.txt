@@ -78,7 +78,7 @@ rbc_case_test(passageReasons tutorial 300 passageReasons.sh
 rbc_case_test(dryRun tutorial 300 dryRun.sh
     ${TUT}/rbcConstriction ${W}/dryRun)
 
-# The threads' wait policy: passive unless the user sets one (the log says
+# The threads' wait policy: a 300-round spin unless the user sets one (the log says
 # which), the arguments kept through the program's second execution, the
 # fields the same under each policy
 rbc_case_test(threadsWaitPolicy tutorial 300 waitPolicy.sh

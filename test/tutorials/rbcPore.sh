@@ -1,5 +1,5 @@
 #!/bin/bash
-# rbcPore.sh <tutorials dir> <work dir>: the calibrated red cell through a
+# rbcPore.sh <tutorials dir> <work dir>: the red cell (RBC, Table 3 moduli) through a
 # square pore (ctcFilter's ./Allrun -pore: a 10 um long pore in a 10 x 10 um
 # channel, 0.5 um lattice), at 2 and 4 um only (the study's resolution set
 # to 2 um: no bisection between them) and at 300 Pa, half the tutorial's

@@ -88,7 +88,8 @@ TEST(Poiseuille, TRTMagicIsExact)
 {
     // Lambda = 3/16: walls exactly midway for any tau; the parabola is
     // reproduced to the steady-state tolerance. Asserted below 1e-3 (the
-    // issue's bound); measured values are printed (about 1e-10).
+    // issue's bound) and 1e-8 (the magic parameter's exactness); measured
+    // values are printed (7e-12 at tau 0.55 to 4e-15 at tau 2).
     for (double tau : {0.55, 0.8, 1.2, 2.0})
     {
         const Result r = poiseuille("TRT", tau, 3.0/16.0, 16);
