@@ -8,8 +8,9 @@
 #    U within 2% (relative L2; measured 0.71%, what an equilibrium restart
 #    loses near the post; 0.16% on the uniform channel mesh), pressure
 #    drop within 1e-4 (measured 2e-6);
-#  - without it, from U and p interpolated (cellPoint) at every node:
-#    within 10% (measured 5.7%: the cells are coarser than the lattice).
+#  - without it, or with it cut short (a warning), from U and p
+#    interpolated (cellPoint) at every node: within 10% (measured 5.7%:
+#    the cells are coarser than the lattice).
 # Before, only each cell's nearest node was set and the other 87% started
 # at rest: U 88% off and the pressure drop 80%.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
@@ -34,6 +35,15 @@ rbcLbmFoam > log.restart 2>&1 || { tail log.restart; exit 1; }
 grep -q "restart: the fluid nodes from .*5e-05/uniform/latticeState" log.restart \
     || { echo "the restart did not read latticeState"; exit 1; }
 compare_passes ../straight 0.02 1e-4 log.compare "restart from latticeState" || exit 1
+# a state cut short (a run killed while it wrote): a warning, the nodes
+# from U and p
+rm -rf 5.01e-05
+head -c 1000000 5e-05/uniform/latticeState > latticeState.cut
+mv latticeState.cut 5e-05/uniform/latticeState
+rbcLbmFoam > log.restartCut 2>&1 || { tail log.restartCut; exit 1; }
+grep -q "latticeState\" cannot be read .*: the nodes start from U and p" log.restartCut \
+    || { echo "a cut latticeState was not warned about"; exit 1; }
+compare_passes ../straight 0.10 0.05 log.compareCut "restart from a cut latticeState" || exit 1
 rm -rf 5.01e-05 5e-05/uniform/latticeState
 rbcLbmFoam > log.restartFields 2>&1 || { tail log.restartFields; exit 1; }
 grep -q "no .*latticeState\": the nodes start from U and p, interpolated" log.restartFields \

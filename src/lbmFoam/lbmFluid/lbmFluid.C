@@ -2,6 +2,7 @@
 #include "interpolationCellPoint.H"
 #include "IOField.H"
 #include "laterThanFirstTime.H"
+#include "stringOps.H"
 #include "Time.H"
 #include "CollisionModel.H"
 #include "BoundaryCondition.H"
@@ -1052,7 +1053,23 @@ void Foam::lbmFluid::readNodeState()
         }
         return;
     }
-    IOField<scalar> values(io);
+    // (a file cut short, by a run killed while it wrote, is no reason to
+    // stop: the nodes start from U and p)
+    scalarField values;
+    try
+    {
+        values = IOField<scalar>(io);
+    }
+    catch (const Foam::error& e)
+    {
+        string why(e.message());
+        why.replaceAll("\n", " ");
+        WarningInFunction
+            << io.objectPath() << " cannot be read (" << stringOps::trim(why).c_str()
+            << "): the nodes start from U and p, interpolated (cellPoint)"
+            << " at them" << endl;
+        return;
+    }
     const label nFluid = lmesh_.nFluid();
     const Vector<label>& m = lmesh_.n();
     const bool same = values.size() == 4 + 4*nFluid
