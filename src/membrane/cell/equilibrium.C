@@ -85,6 +85,8 @@ EquilibriumResult relaxToEquilibrium
             x[i] += dt*v[i];
         }
     }
+    // (every iteration made: it had said one fewer)
+    r.iterations = maxIterations;
     return r;
 }
 
