@@ -107,7 +107,7 @@ fails() {   # name, dictionary, entry, value, message regex, utility...
   fails massRangeUnstable $d massRange "(1e-5 0.1)" \
       "massRange \(1e-05 0.1\): at a = 2 the point update is unstable below m_ib" rbcDragCalibrate
   fails radiusInMetres $d transverseRadius 4e-6 \
-      "transverseRadius 4e-06 must be at least a lattice spacing \\(1 um: the radius is in the cell type's length unit\\)" \
+      "transverseRadius 4e-06 must be at least a lattice spacing \\(1 um: in the cell type's length unit\\)" \
       rbcDragCalibrate
   fails rotationAcross $d rotation "(0 0 0)" \
       "90 deg from velocity .* the drag law \(Stokes factor K\) is that of motion along the axis" \

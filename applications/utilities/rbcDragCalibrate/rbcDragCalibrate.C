@@ -215,28 +215,18 @@ int main(int argc, char *argv[])
         const scalar toSI = fluid.units().dx()/dt;
         // (a radius typed in m with units micro, 4e-6 for 4, had made a
         // spheroid of 12 points and then failed on its elastic stability)
-        for (const scalar r : radii)
-        {
-            rbcFatal::require
-            (
-                calib, "axialRadii", radii, r*cu.length >= fluid.units().dx(),
-                std::string
-                (
-                    "at least a lattice spacing each (" + Foam::name(fluid.units().dx()/cu.length)
-                  + " " + cu.lengthName() + ": the radii are in the cell type's"
-                    " length unit)"
-                ).c_str()
-            );
-        }
+        const std::string spacing =
+            " (" + Foam::name(fluid.units().dx()/cu.length) + " "
+          + cu.lengthName() + ": in the cell type's length unit)";
+        rbcFatal::require
+        (
+            calib, "axialRadii", radii, min(radii)*cu.length >= fluid.units().dx(),
+            ("at least a lattice spacing each" + spacing).c_str()
+        );
         rbcFatal::require
         (
             calib, "transverseRadius", b, b*cu.length >= fluid.units().dx(),
-            std::string
-            (
-                "at least a lattice spacing (" + Foam::name(fluid.units().dx()/cu.length)
-              + " " + cu.lengthName() + ": the radius is in the cell type's"
-                " length unit)"
-            ).c_str()
+            ("at least a lattice spacing" + spacing).c_str()
         );
 
         std::vector<shapeResult> results;

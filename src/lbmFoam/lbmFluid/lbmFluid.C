@@ -251,16 +251,22 @@ void Foam::lbmFluid::initialise()
     // was 88% off the uninterrupted run's)
     lmesh_.lattice().initialise(1.0, {0, 0, 0});
     Block& B = lmesh_.lattice().blocks()[0];
-    auto setNode = [&](auto& f0, auto& f1, const std::size_t idx, const scalar p, const vector& U)
+    // (lattice units)
+    auto setEquilibrium = [](auto& f0, auto& f1, const std::size_t idx, const double rho, const double* u)
     {
-        const scalar rho = units_.pToRho(p);
-        const vector u = units_.uToLattice(U);
         for (int q = 0; q < D3Q19::Q; ++q)
         {
-            const double feq = D3Q19::equilibrium(q, rho, u.x(), u.y(), u.z());
+            const double feq = D3Q19::equilibrium(q, rho, u[0], u[1], u[2]);
             f0.set(q, idx, feq);
             f1.set(q, idx, feq);
         }
+    };
+    // (SI)
+    auto setNode = [&](auto& f0, auto& f1, const std::size_t idx, const scalar p, const vector& U)
+    {
+        const vector u = units_.uToLattice(U);
+        const double uu[3] = {u.x(), u.y(), u.z()};
+        setEquilibrium(f0, f1, idx, units_.pToRho(p), uu);
     };
     if (!lmesh_.voxelised())
     {
@@ -293,15 +299,7 @@ void Foam::lbmFluid::initialise()
                     const Vector<label> g(i, j, k);
                     if (lmesh_.nodeCell(g) < 0) continue;
                     const scalar* v = startNodes_.cdata() + 4 + 4*at++;
-                    const double rho = 1 + v[0];
-                    const std::size_t idx = lmesh_.nodeIndex(g);
-                    for (int q = 0; q < D3Q19::Q; ++q)
-                    {
-                        const double feq =
-                            D3Q19::equilibrium(q, rho, v[1], v[2], v[3]);
-                        f0.set(q, idx, feq);
-                        f1.set(q, idx, feq);
-                    }
+                    setEquilibrium(f0, f1, lmesh_.nodeIndex(g), 1 + v[0], v + 1);
                 }
             }
         );
