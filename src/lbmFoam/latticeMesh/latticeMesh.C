@@ -306,16 +306,22 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
     // The lattice must fit the memory (a spacing typed a thousand times
     // too fine had ended in a bare "new cannot satisfy memory request"):
     // populations, flags, the cells' force density and the cell of each
-    // node (nodeCell_), against the machine's physical memory
+    // node (nodeCell_), and on a restart the written node state that
+    // lbmFluid keeps (4 doubles a node), against the machine's physical
+    // memory
     {
         double nodes = 1;
         for (direction a = 0; a < 3; ++a)
         {
             nodes *= std::max(1.0, std::round(bb.span()[a]/dx_) + 2);
         }
+        const Time& t = mesh_.time();
+        const bool nodeState =
+            isFile(t.path()/t.timeName()/"uniform"/"latticeState");
         const double bytesPerNode =
             19*(storage(dict) == Storage::Single ? 4 : 8)
-           *(scheme(dict) == Scheme::AB ? 2 : 1) + 3 + 24 + sizeof(label);
+           *(scheme(dict) == Scheme::AB ? 2 : 1) + 3 + 24 + sizeof(label)
+          + (nodeState ? 4*sizeof(scalar) : 0);
         const double need = nodes*bytesPerNode;
         const double have =
             double(::sysconf(_SC_PHYS_PAGES))*double(::sysconf(_SC_PAGESIZE));
@@ -325,7 +331,9 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
                 << "latticeSpacing " << dx_ << " m makes about " << nodes
                 << " lattice nodes over the mesh's " << bb.span() << " m,"
                 << " some " << need/1e9 << " GB (" << bytesPerNode
-                << " bytes a node with this scheme and storage), more than"
+                << " bytes a node with this scheme and storage"
+                << (nodeState ? ", the restart's node state included" : "")
+                << "), more than"
                 << " this machine's " << have/1e9 << " GB of memory." << nl
                 << "    Allowed: latticeSpacing >= "
                 << dx_*std::cbrt(need/(0.9*have)) << " m, for 90% of the"
