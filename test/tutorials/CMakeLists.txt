@@ -126,7 +126,7 @@ rbc_case_test(tutorialSphereDrag tutorial 1200 sphereDrag.sh
     ${TUT}/sphereDrag ${W}/sphereDrag)
 
 foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
-        unknownForce unstableModuli badUnits overlap unstableContact
+        unknownForce unstableModuli unstableDrag badUnits overlap unstableContact
         nucleusOutside nucleusHostMissing nucleusWithoutContact nucleusReinsert
         passageUnknownCell cellTooFast outsidePeriodic emptyCellType
         emptyCellProperties duplicateName misspelledCellEntry misspelledTopEntry

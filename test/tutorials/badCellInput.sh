@@ -89,6 +89,10 @@ unknownForce)
     foamDictionary -entry forces/stretch -set "{ ks 1; }" $type > /dev/null
     expect="force term stretch unknown"
     ;;
+unstableDrag)     # friction 1000 times the tutorial's: 1.52 x its points per lattice area
+    set_entry $type friction 10
+    expect="points per lattice area = 1\.52.* \(allowed at most 1\.5\).*A deltaT below"
+    ;;
 unstableModuli)   # a stretching modulus 1e5 times the tutorial's
     set_entry $type forces/stretching/ks 5000
     expect="unstable at deltaT"

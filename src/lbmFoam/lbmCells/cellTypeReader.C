@@ -78,6 +78,11 @@ namespace
 
 using namespace Foam;
 
+//- Friction x points per lattice area (drag stability): refused above the
+//  first, warned about above the second
+constexpr double maxDragRate = 1.5;
+constexpr double safeDragRate = 0.9;
+
 rbc::membrane::TriMesh makeMesh
 (
     const dictionary& md,
@@ -339,13 +344,48 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
             << " s, lower the moduli or raise the mass."
             << exit(FatalIOError);
     }
-    if (frictionLat > 1)
+    // The drag's reaction relaxes the fluid nodes the membrane crosses
+    // towards its points' velocity, explicitly, at a rate of about the
+    // friction (lattice) times the points per lattice area. Measured with
+    // the red cell of rbcConstriction (4 um gap, deltaT changed): 0.69
+    // and 0.86 cross the gap, 1.03 to 1.38 diverge as the cell leaves it
+    // (its membrane crumpled), 1.55 and above within 100 to 1500 steps;
+    // a sphere in a periodic box diverged at 1.9, not at 1.5
     {
-        WarningInFunction
-            << "cell type " << name << ": friction " << friction << ' '
-            << cu.frictionName() << " is " << frictionLat << " in lattice"
-            << " units (above 1): the drag reaction may overshoot the fluid"
-            << " velocity in one step" << endl;
+        const scalar density =
+            mesh.nPoints()/(S*sqr(cu.length/units.dx()));
+        const scalar r = frictionLat*density;
+        if (verbose)
+        {
+            Info<< "    drag stability: friction x points per lattice area"
+                << " = " << r << " (refused above " << maxDragRate
+                << ", warned about above " << safeDragRate << ")" << nl;
+        }
+        if (!(r <= maxDragRate) || r > safeDragRate)
+        {
+            const bool fatal = !(r <= maxDragRate);
+            OStringStream why;
+            why << "cell type " << name << ": friction " << frictionLat
+                << " (lattice) x " << density << " points per lattice area"
+                << " = " << r << " at deltaT " << units.dt() << " s and"
+                << " latticeSpacing " << units.dx() << " m ("
+                << (fatal ? "allowed at most " : "above ")
+                << (fatal ? maxDragRate : safeDragRate)
+                << "): the drag's reaction overshoots the fluid's velocity"
+                << " at the membrane's nodes, and "
+                << (fatal ? "the coupling diverges (measured from 1.55)"
+                          : "a crumpled membrane diverges (measured from 1.03)")
+                << ". A deltaT below " << 0.8/r*units.dt() << " s gives"
+                << " 0.8; so would a finer latticeSpacing at the same tau"
+                << " (the product falls with the spacing), fewer mesh nodes"
+                << " or a lower friction";
+            if (fatal)
+            {
+                FatalIOErrorInFunction(dict)
+                    << why.str().c_str() << '.' << exit(FatalIOError);
+            }
+            WarningInFunction << why.str().c_str() << '.' << endl;
+        }
     }
     return type;
 }

@@ -1080,7 +1080,9 @@ void Foam::lbmCells::advance()
             << ", is kept." << nl
             << "    A point far outside or with a non-finite position:"
             << " the membrane diverged (moduli too stiff for its mass and"
-            << " deltaT), or a force or the flow carried it out of the"
+            << " deltaT, or a drag coupling near its limit: the log's"
+            << " 'drag stability' of the cell type), or a force or the flow"
+            << " carried it out of the"
             << " domain (a cell leaving through the outlet needs the"
             << " outlet entry of constant/cellProperties)."
             << walls.str().c_str()
