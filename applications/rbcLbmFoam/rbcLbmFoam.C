@@ -175,24 +175,25 @@ int main(int argc, char *argv[])
         // step: form them from the lattice every step for them. Asked
         // again every step: controlDict may be edited while the run goes
         // (runTimeModifiable), and the function objects with it
-        bool fieldsEveryStep = false;
+        bool actBetweenWrites = false;
+        label fieldsBetweenWrites = 0;
         auto checkFunctionObjects = [&]()
         {
             const bool every = fluid.functionObjectsBetweenWrites();
-            if (every && !fieldsEveryStep)
+            if (every && !actBetweenWrites)
             {
                 Info<< "Function objects act between write times: U and p"
-                    << " are formed from the lattice every step for them (a"
-                    << " pass over the lattice a step; their executeControl"
-                    << " and writeControl writeTime, or -noFunctionObjects,"
-                    << " spare it)" << nl;
+                    << " are formed from the lattice at the steps where they"
+                    << " execute or write (a pass over the lattice each;"
+                    << " their executeControl and writeControl writeTime, or"
+                    << " -noFunctionObjects, spare it)" << nl;
             }
-            else if (!every && fieldsEveryStep)
+            else if (!every && actBetweenWrites)
             {
                 Info<< "Function objects no longer act between write times:"
                     << " U and p are formed at write times only" << nl;
             }
-            fieldsEveryStep = every;
+            actBetweenWrites = every;
         };
         checkFunctionObjects();
 
@@ -210,9 +211,10 @@ int main(int argc, char *argv[])
                 fluid.updateFields();
                 cells.write();
             }
-            else if (fieldsEveryStep)
+            else if (actBetweenWrites && fluid.functionObjectsActNow())
             {
                 fluid.updateFields();
+                ++fieldsBetweenWrites;
             }
 
             runTime.write();
@@ -234,6 +236,11 @@ int main(int argc, char *argv[])
 
         cells.finish();
         fluid.report(true);
+        if (fieldsBetweenWrites)
+        {
+            Info<< "U and p formed for function objects at "
+                << fieldsBetweenWrites << " steps between write times" << nl;
+        }
 
         if (fluid.maxLatticeVelocitySeen() > 0)
         {

@@ -17,14 +17,53 @@ functions
         type            fieldMinMax;
         libs            (fieldFunctionObjects);
         fields          (p);
+        executeControl  timeStep;
+        executeInterval 500;
         writeControl    timeStep;
         writeInterval   500;
+    }
+    // the outlet's flux at write times, from phi and from U's patch values
+    phiOut
+    {
+        type            surfaceFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      patch;
+        name            outlet;
+        operation       sum;
+        fields          (phi);
+        writeFields     false;
+        executeControl  writeTime;
+        writeControl    writeTime;
+    }
+    uOut
+    {
+        $phiOut;
+        operation       areaNormalIntegrate;
+        fields          (U);
     }
 }
 FO
 run_case || exit 1
 grep -q "Function objects act between write times" log.rbcLbmFoam \
     || { echo "no note on the per-step fields"; exit 1; }
+# formed only at the steps where minMax acts between writes (500 and 1500
+# of 2000; every step before, 1998)
+grep -q "U and p formed for function objects at 2 steps between write times" \
+    log.rbcLbmFoam || { echo "the fields were not formed at 2 steps only"; \
+    grep "formed for function" log.rbcLbmFoam; exit 1; }
+# phi of the written times holds U's corrected patch values: the outlet's
+# sum(phi) equals its integral of U.Sf to rounding (1e-12 relative); phi
+# had been formed before U's patches were corrected and so held the flux
+# of the write before (0 at the first write)
+phiDat=postProcessing/phiOut/0/surfaceFieldValue.dat
+uDat=postProcessing/uOut/0/surfaceFieldValue.dat
+[ -f "$phiDat" ] && [ -f "$uDat" ] || { echo "no $phiDat or $uDat"; exit 1; }
+paste <(grep -v '^#' "$phiDat") <(grep -v '^#' "$uDat") | awk '
+    { n++; d = $2 - $4; if (d < 0) d = -d; s = $4 < 0 ? -$4 : $4
+      print "outlet flux at " $1 " s: phi " $2 ", U.Sf " $4
+      if (!(s > 0) || d > 1e-12*s) bad = 1 }
+    END { if (n != 2 || bad) { print "phi is not the flux of U (" n " rows)"; exit 1 } }' \
+    || exit 1
 dat=postProcessing/minMax/0/fieldMinMax.dat
 [ -f "$dat" ] || { echo "no $dat"; exit 1; }
 # the largest p at 5e-5, 1e-4, 1.5e-4, 2e-4 s (the inlet's, as the flow

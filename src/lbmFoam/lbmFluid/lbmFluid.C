@@ -976,12 +976,19 @@ void Foam::lbmFluid::updateFields(const bool written)
     // (the flux first: inletOutlet and its kind decide by its sign. It is
     // formed only where a patch condition or a function object may read
     // it: on the walled 96^3 duct it was a third of the update and the
-    // binary write, 75 of 210 ms)
-    if (phiRead_ || runTime_.functionObjects().size())
+    // binary write, 75 of 210 ms). Formed again once U's patches are
+    // corrected, for p's conditions and the function objects: the first
+    // flux holds the last correction's patch values (a surfaceFieldValue
+    // of phi on the outlet had read the previous write's flux)
+    if (phiRead_)
     {
         phi_ = fvc::flux(U_);
     }
     U_.correctBoundaryConditions();
+    if (phiRead_ || runTime_.functionObjects().size())
+    {
+        phi_ = fvc::flux(U_);
+    }
     p_.correctBoundaryConditions();
     // (formed every step for function objects too: only a write time is
     // a written one)
@@ -1101,6 +1108,46 @@ bool Foam::lbmFluid::functionObjectsBetweenWrites() const
         {
             const word v = e.dict().getOrDefault<word>(c, "timeStep");
             if (v != "writeTime" && v != "outputTime" && v != "onEnd" && v != "none")
+            {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+
+bool Foam::lbmFluid::functionObjectsActNow() const
+{
+    if (!runTime_.functionObjects().status()) return false;
+    const dictionary* fd = runTime_.controlDict().findDict("functions");
+    if (!fd) return false;
+    const label k = runTime_.timeIndex();
+    const scalar dt = runTime_.deltaTValue();
+    const scalar t = runTime_.value() - runTime_.startTime().value();
+    for (const entry& e : *fd)
+    {
+        if (!e.isDict()) continue;
+        const dictionary& d = e.dict();
+        for (const word c : {"execute", "write"})
+        {
+            const word v = d.getOrDefault<word>(c + "Control", "timeStep");
+            if (v == "writeTime" || v == "outputTime" || v == "onEnd" || v == "none")
+            {
+                continue;
+            }
+            if (v == "timeStep")
+            {
+                const label n = d.getOrDefault<label>(c + "Interval", 1);
+                if (n <= 1 || k % n == 0) return true;
+            }
+            else if (v == "runTime" || v == "adjustableRunTime")
+            {
+                const scalar T = d.getOrDefault<scalar>(c + "Interval", 0);
+                if (!(T > 0)) return true;
+                if (label((t + 0.5*dt)/T) > label((t - 0.5*dt)/T)) return true;
+            }
+            else
             {
                 return true;
             }

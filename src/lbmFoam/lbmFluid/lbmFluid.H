@@ -258,6 +258,13 @@ public:
     //  formed every step, or it reads the last write's
     bool functionObjectsBetweenWrites() const;
 
+    //- True where a function object of controlDict executes or writes at
+    //  this step, by its executeControl/writeControl and their intervals
+    //  as OpenFOAM's timeControl decides (timeStep: the time index a
+    //  multiple of the interval; runTime, adjustableRunTime: the step
+    //  that crosses a multiple of it; clockTime, cpuTime: any step)
+    bool functionObjectsActNow() const;
+
     //- Progress line every reportInterval seconds (force: now, at the end
     //  of the run, with a last look for edits of the constant files)
     void report(bool force = false);
