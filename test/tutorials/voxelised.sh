@@ -3,26 +3,37 @@
 # (30 x 10 x 10 cells, grading 2 along the flow) voxelised on
 # latticeSpacing 1 um gives the same lattice as the uniform 48 x 16 x 16
 # mesh: the same fluid nodes and boundary links, and its cells
-# (interpolated at their centres) the same bulk velocity within 1%.
+# (interpolated at their centres) the same bulk velocity within 1%. The
+# same channel meshed twice as fine as the lattice: the outlet's flux from
+# the written U within 2% of the inlet's (measured 1.3%: trilinear
+# interpolation of the lattice's profile; 51% short when the ghosts of the
+# inlet and outlet were taken as walls at rest).
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 src=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
-for v in uniform graded
+for v in uniform graded fine
 do
     ( variant_copy "$src" "$work" $v 4e-4
       if [ $v = graded ]
       then
           sed -i 's/(48 16 16) simpleGrading (1 1 1)/(30 10 10) simpleGrading (2 1 1)/' system/blockMeshDict
           foamDictionary -entry latticeSpacing -set "[0 1 0 0 0 0 0] 1e-6" constant/lbmProperties > /dev/null
+      elif [ $v = fine ]
+      then
+          sed -i 's/(48 16 16) simpleGrading (1 1 1)/(96 32 32) simpleGrading (1 1 1)/' system/blockMeshDict
+          foamDictionary -entry latticeSpacing -set "[0 1 0 0 0 0 0] 1e-6" constant/lbmProperties > /dev/null
       fi
       run_case
     ) || exit 1
 done
 lat() { grep -E "^Lattice:|boundary links" "$work/$1/log.rbcLbmFoam" | tr -s ' '; }
-if [ "$(lat uniform)" != "$(lat graded)" ]
-then
-    echo "lattices differ:"; lat uniform; lat graded; exit 1
-fi
+for v in graded fine
+do
+    if [ "$(lat uniform)" != "$(lat $v)" ]
+    then
+        echo "lattices differ:"; lat uniform; lat $v; exit 1
+    fi
+done
 # The same lattice flow seen through two meshes: the bulk velocity (the
 # volume-weighted mean of Ux over the cells; the graded cells are
 # interpolated at their centres, the uniform ones are the nodes)
@@ -46,4 +57,14 @@ echo "lattice: $(lat graded | tr '\n' ' ')"
 echo "bulk Ux uniform $a, graded (voxelised) $b"
 awk -v a="$a" -v b="$b" 'BEGIN { d = (a - b)/a; if (d < 0) d = -d; exit !(a > 0 && d < 0.01) }' \
     || { echo "bulk velocities differ by more than 1%"; exit 1; }
+flux() {
+    ( cd "$work/fine" && rbcLbmFoam -postProcess -func "flowRatePatch(name=$1)" \
+        -time 0.0004 > log.flowRate.$1 2>&1 ) || exit 1
+    awk '/sum\('"$1"'\) of phi/ { v = $NF } END { print (v < 0 ? -v : v) }' \
+        "$work/fine/log.flowRate.$1"
+}
+qi=$(flux inlet); qo=$(flux outlet)
+echo "mesh twice as fine: flux inlet $qi, outlet $qo m3/s"
+awk -v a="$qi" -v b="$qo" 'BEGIN { d = (a - b)/a; if (d < 0) d = -d; exit !(a > 0 && d < 0.02) }' \
+    || { echo "outlet and inlet fluxes differ by more than 2%"; exit 1; }
 echo "voxelised: passed"

@@ -194,6 +194,10 @@ void Foam::lbmFluid::setBoundaries()
             {
                 const vector u = units_.uToLattice(Up[facei]);
                 bc.setGhostValue(lmesh_.nodeIndex(g), {u.x(), u.y(), u.z()});
+                if (lmesh_.voxelised())
+                {
+                    ghostValue_[lmesh_.nodeIndex(g)] = {false, u};
+                }
             }
             else if (pk.latticeType == "pressureNonEquilibrium")
             {
@@ -206,6 +210,11 @@ void Foam::lbmFluid::setBoundaries()
                 (
                     lmesh_.nodeIndex(g), {units_.pToRho(pb), 0, 0}
                 );
+                if (lmesh_.voxelised())
+                {
+                    ghostValue_[lmesh_.nodeIndex(g)] =
+                        {true, vector(units_.pToRho(pb), 0, 0)};
+                }
             }
         }
         if (pk.latticeType == "pressureNonEquilibrium")
@@ -883,10 +892,16 @@ void Foam::lbmFluid::cellValue
     }
 
     // Trilinear interpolation of the 8 nodes around the cell centre. A
-    // solid corner takes minus the mean velocity of its fluid face
-    // neighbours in the stencil (the linear profile through the halfway
-    // wall) and their mean density; solid corners without one carry no
-    // weight. Without any fluid corner: the nearest fluid node.
+    // solid corner takes the linear profile through the halfway boundary
+    // from the mean of its fluid face neighbours in the stencil: where
+    // the velocity is set (walls, inlets) twice the boundary's velocity
+    // minus theirs and their density, where the pressure is set their
+    // velocity and twice the boundary's density minus theirs; solid
+    // corners without a fluid face neighbour carry no weight. Without any
+    // fluid corner: the nearest fluid node. (Every ghost had been a wall
+    // at rest: on a mesh twice as fine as the lattice the outlet's flux
+    // from the written U was half the inlet's, and a moving wall's
+    // cells held half its velocity.)
     const Lattice& lat = lmesh_.lattice();
     const vector r = (mesh_.C()[celli] - lmesh_.origin())/lmesh_.dx();
     const Vector<label> i0
@@ -897,17 +912,29 @@ void Foam::lbmFluid::cellValue
     bool fluid[8];
     double rc[8];
     vector uc[8];
+    const GhostValue* gv[8];
     for (int c = 0; c < 8; ++c)
     {
         std::array<int, 3> g
             {int(i0.x() + (c & 1)), int(i0.y() + ((c >> 1) & 1)), int(i0.z() + ((c >> 2) & 1))};
-        bool inside = true;
+        bool inside = true, inHalo = true;
         for (int a = 0; a < 3; ++a)
         {
             if (lat.periodic()[a]) g = lat.wrap(g);
-            else if (g[a] < 0 || g[a] >= lmesh_.n()[a]) inside = false;
+            else if (g[a] < 0 || g[a] >= lmesh_.n()[a])
+            {
+                inside = false;
+                inHalo = inHalo && g[a] >= -1 && g[a] <= lmesh_.n()[a];
+            }
         }
         fluid[c] = inside && lat.flag(g[0], g[1], g[2]) == FLUID;
+        gv[c] = nullptr;
+        if (!fluid[c] && inHalo && ghostValue_.size())
+        {
+            const auto it =
+                ghostValue_.find(lmesh_.nodeIndex(Vector<label>(g[0], g[1], g[2])));
+            if (it != ghostValue_.end()) gv[c] = &it->second;
+        }
         if (fluid[c])
         {
             std::array<double, 3> uu;
@@ -938,7 +965,24 @@ void Foam::lbmFluid::cellValue
         }
         if (nf)
         {
-            w += wc; rs += wc*rm/nf; us -= wc*um/nf;
+            rm /= nf;
+            um /= nf;
+            w += wc;
+            if (!gv[c])
+            {
+                rs += wc*rm;
+                us -= wc*um;
+            }
+            else if (gv[c]->pressure)
+            {
+                rs += wc*(2*gv[c]->value.x() - rm);
+                us += wc*um;
+            }
+            else
+            {
+                rs += wc*rm;
+                us += wc*(2*gv[c]->value - um);
+            }
         }
     }
     if (w > SMALL)

@@ -83,6 +83,7 @@ SourceFiles
 
 #include <chrono>
 #include <memory>
+#include <unordered_map>
 
 namespace Foam
 {
@@ -125,6 +126,17 @@ class lbmFluid
 
     //- Lattice boundary id of each patch (-1: periodic)
     labelList patchBoundary_;
+
+    //- Voxelised mesh: the boundary value behind each ghost node (solid
+    //  next to fluid), for the fields at cell centres: a velocity (walls,
+    //  moving walls, inlets; lattice units) or, where pressure is set, a
+    //  density. Ghosts without one are walls at rest
+    struct GhostValue
+    {
+        bool pressure;
+        vector value;   // u, or (rho 0 0)
+    };
+    std::unordered_map<std::size_t, GhostValue> ghostValue_;
 
     // Forces on patches (optional 'forces' sub-dictionary)
 
