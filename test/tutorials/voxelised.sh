@@ -7,7 +7,8 @@
 # same channel meshed twice as fine as the lattice: the outlet's flux from
 # the written U within 2% of the inlet's (measured 1.3%: trilinear
 # interpolation of the lattice's profile; 51% short when the ghosts of the
-# inlet and outlet were taken as walls at rest).
+# inlet and outlet were taken as walls at rest). The channel rotated by 30
+# degrees passes the narrow-gap check.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 src=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
@@ -63,6 +64,16 @@ flux() {
     awk '/sum\('"$1"'\) of phi/ { v = $NF } END { print (v < 0 ? -v : v) }' \
         "$work/fine/log.flowRate.$1"
 }
+# The channel rotated by 30 degrees about z is a lattice at 1 um: its
+# corners narrow to nothing along an axis and are the lattice's staircase
+# (they had been refused as gaps narrower than latticeSpacing)
+( variant_copy "$src" "$work" rotated 4e-4
+  foamDictionary -entry latticeSpacing -set "[0 1 0 0 0 0 0] 1e-6" constant/lbmProperties > /dev/null
+  blockMesh > log.blockMesh 2>&1 && transformPoints -rotate-angle '((0 0 1) 30)' > log.transformPoints 2>&1 \
+      || { echo "rotated mesh not made"; exit 1; }
+  rbcLbmFoam -dry-run > log.rbcLbmFoam 2>&1 || { tail -12 log.rbcLbmFoam; exit 1; }
+  grep "in corners of two walls" log.rbcLbmFoam
+) || { echo "the rotated channel is refused"; exit 1; }
 qi=$(flux inlet); qo=$(flux outlet)
 echo "mesh twice as fine: flux inlet $qi, outlet $qo m3/s"
 awk -v a="$qi" -v b="$qo" 'BEGIN { d = (a - b)/a; if (d < 0) d = -d; exit !(a > 0 && d < 0.02) }' \

@@ -240,11 +240,22 @@ void Foam::latticeMesh::checkNarrowGaps
     using namespace rbc::lbm;
     // A fluid node with solid on both sides along an axis is a passage one
     // node wide, which halfway bounce-back makes dx wide: measure the
-    // mesh's width there (boundary faces hit along the axis)
+    // mesh's width there (boundary faces hit along the axis). A node that
+    // also has a wall on one side only along another axis sits in a
+    // corner of two walls (a duct not aligned with the axes, a post's
+    // foot), where the wedge narrows to nothing whatever the spacing: its
+    // staircase is the lattice's wall, not a closed passage, and it is
+    // counted apart (a duct rotated by 30 degrees had been refused at
+    // every spacing down to a quarter of its walls' resolution)
     scalar worst = GREAT;
     point where(Zero);
     direction axis = 0;
-    label nNarrow = 0;
+    label nNarrow = 0, nCorner = 0;
+    const auto solid = [&](Vector<label> g, const direction b, const int s)
+    {
+        g[b] += s;
+        return lattice_->flag(g.x(), g.y(), g.z()) != FLUID;
+    };
     for (label k = 0; k < n_.z(); ++k)
     for (label j = 0; j < n_.y(); ++j)
     for (label i = 0; i < n_.x(); ++i)
@@ -265,12 +276,30 @@ void Foam::latticeMesh::checkNarrowGaps
             const pointIndexHit hm = ms.intersection(x, x - e);
             if (!hp.hit() || !hm.hit()) continue;
             const scalar w = mag(hp.hitPoint() - hm.hitPoint());
-            if (w < (1 - 1e-6)*dx_)
+            if (!(w < (1 - 1e-6)*dx_)) continue;
+            bool corner = false;
+            for (direction b = 0; b < 3; ++b)
             {
-                ++nNarrow;
-                if (w < worst) { worst = w; where = x; axis = a; }
+                const Vector<label> g(i, j, k);
+                corner =
+                    corner
+                 || (b != a && !lattice_->periodic()[b]
+                  && solid(g, b, -1) != solid(g, b, 1));
             }
+            if (corner)
+            {
+                ++nCorner;
+                continue;
+            }
+            ++nNarrow;
+            if (w < worst) { worst = w; where = x; axis = a; }
         }
+    }
+    if (nCorner)
+    {
+        Info<< "    " << nCorner << " fluid node(s) in corners of two walls"
+            << " narrower than latticeSpacing along an axis: the lattice's"
+            << " staircase wall there" << nl;
     }
     if (nNarrow)
     {
