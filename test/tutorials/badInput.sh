@@ -65,6 +65,12 @@ unsupportedPatch)
     set_entry 0/U boundaryField/walls/type slip
     expect="patch 'walls' has U condition 'slip'"
     ;;
+closedInflow)     # the outlet a wall: 2.56e-12 m3/s in, nothing out (pimpleFoam
+                  # refuses it; the lattice had filled until it diverged)
+    set_entry 0/U boundaryField/outlet "{ type fixedValue; value uniform (0 0 0); }"
+    set_entry 0/p boundaryField/outlet "{ type zeroGradient; }"
+    expect="No patch sets the pressure .* \\(inlet\\) let in 2.56e-12 m3/s net"
+    ;;
 nonUniformMesh)
     sed -i 's/simpleGrading (1 1 1)/simpleGrading (2 1 1)/' system/blockMeshDict
     expect="not a uniform hex mesh"

@@ -232,6 +232,8 @@ void Foam::lbmFluid::setBoundaries()
         }
     }
 
+    checkContinuity();
+
     lat.finaliseGeometry();
     try
     {
@@ -244,6 +246,48 @@ void Foam::lbmFluid::setBoundaries()
             << "Lattice boundary set-up failed: " << e.what() << nl
             << "    (every solid node next to fluid must be behind a"
             << " boundary face of the mesh)" << exit(FatalError);
+    }
+}
+
+
+void Foam::lbmFluid::checkContinuity() const
+{
+    // Where no patch sets the pressure, the velocity patches must let out
+    // what they let in (pimpleFoam stops there too: "continuity error
+    // cannot be removed by adjusting the outflow"); the lattice had run on
+    // with its density climbing until it diverged, advised to lower the
+    // velocity
+    scalar net = 0, through = 0;
+    forAll(patchKinds_, patchi)
+    {
+        const word& kind = patchKinds_[patchi].kind;
+        if (kind == "fixedPressure") return;
+        if (kind != "velocityInlet") continue;
+        const scalarField phip
+        (
+            U_.boundaryField()[patchi] & mesh_.Sf().boundaryField()[patchi]
+        );
+        net += gSum(phip);
+        through += gSum(mag(phip));
+    }
+    if (through > 0 && mag(net) > 1e-6*through)
+    {
+        string patches;
+        forAll(patchKinds_, patchi)
+        {
+            if (patchKinds_[patchi].kind != "velocityInlet") continue;
+            patches += (patches.empty() ? "" : " ") + mesh_.boundaryMesh()[patchi].name();
+        }
+        FatalIOErrorInField(U_)
+            << "No patch sets the pressure (U zeroGradient, inletOutlet or"
+            << " pressureInletOutletVelocity with p fixedValue or"
+            << " totalPressure), and the patches that set the velocity ("
+            << patches.c_str() << ") let in " << -net << " m3/s net of "
+            << through << " through them: the fluid cannot leave the"
+            << " closed domain (continuity)." << nl
+            << "    Allowed: a net flux of zero through the velocity"
+            << " patches, or an outlet that sets the pressure, in 0/U and"
+            << " 0/p" << exit(FatalIOError);
     }
 }
 

@@ -207,6 +207,10 @@ class lbmFluid
     void writeNodeState() const;
     void checkInitialFields() const;
 
+    //- Fatal error where no patch sets the pressure and the velocity
+    //  patches let in a net flux (the closed domain would fill)
+    void checkContinuity() const;
+
     //- The smallest tau allowed (lbmProperties minTau, default 0.501)
     scalar minTau() const;
 
