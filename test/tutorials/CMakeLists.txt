@@ -23,7 +23,7 @@ rbc_case_test(tutorialChannel tutorial 900 runTutorial.sh
     ${TUT}/channel ${W}/channel)
 
 # Bad input: each must stop with a clear fatal error (message checked)
-foreach(kind tauTooSmall machTooHigh unsupportedPatch closedInflow nonUniformMesh
+foreach(kind tauTooSmall machTooHigh unsupportedPatch cyclicAMIPatch closedInflow nonUniformMesh
         missingEntry unknownCollision unknownStorage unknownScheme
         unknownArithmetic arithmeticNeedsSingleStorage diverging
         overflowing magicNegative reportIntervalNegative misspelledEntry

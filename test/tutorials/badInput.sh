@@ -65,6 +65,16 @@ unsupportedPatch)
     set_entry 0/U boundaryField/walls/type slip
     expect="patch 'walls' has U condition 'slip'"
     ;;
+cyclicAMIPatch)   # inlet and outlet a cyclicAMI pair (had been told it was
+                  # cyclic for U but cyclicAMI for p)
+    sed -i 's/inlet  { type patch;/inlet  { type cyclicAMI; neighbourPatch outlet; transform translational; separationVector (48e-6 0 0);/; s/outlet { type patch;/outlet { type cyclicAMI; neighbourPatch inlet; transform translational; separationVector (-48e-6 0 0);/' system/blockMeshDict
+    for f in U p
+    do
+        set_entry 0/$f boundaryField/inlet "{ type cyclicAMI; }"
+        set_entry 0/$f boundaryField/outlet "{ type cyclicAMI; }"
+    done
+    expect="patch 'inlet' is coupled with U 'cyclicAMI', which rbcLbmFoam does not support. Supported coupled patches: cyclic"
+    ;;
 closedInflow)     # the outlet a wall: 2.56e-12 m3/s in, nothing out (pimpleFoam
                   # refuses it; the lattice had filled until it diverged)
     set_entry 0/U boundaryField/outlet "{ type fixedValue; value uniform (0 0 0); }"

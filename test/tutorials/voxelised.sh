@@ -8,7 +8,8 @@
 # the written U within 2% of the inlet's (measured 1.3%: trilinear
 # interpolation of the lattice's profile; 51% short when the ghosts of the
 # inlet and outlet were taken as walls at rest). The channel rotated by 30
-# degrees passes the narrow-gap check.
+# degrees passes the narrow-gap check; a periodic direction that is not a
+# whole number of spacings is warned about.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 src=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
@@ -74,6 +75,22 @@ flux() {
   rbcLbmFoam -dry-run > log.rbcLbmFoam 2>&1 || { tail -12 log.rbcLbmFoam; exit 1; }
   grep "in corners of two walls" log.rbcLbmFoam
 ) || { echo "the rotated channel is refused"; exit 1; }
+# The channel periodic along x (48 um) on a 0.7 um lattice: its period
+# becomes 69 spacings, 48.3 um, said in a warning with the spacing that
+# keeps it (it had changed silently)
+( variant_copy "$src" "$work" periodic 4e-4
+  sed -i 's/inlet  { type patch;/inlet  { type cyclic; neighbourPatch outlet;/; s/outlet { type patch;/outlet { type cyclic; neighbourPatch inlet;/' system/blockMeshDict
+  for f in U p
+  do
+      foamDictionary -entry boundaryField/inlet -set "{ type cyclic; }" 0/$f > /dev/null
+      foamDictionary -entry boundaryField/outlet -set "{ type cyclic; }" 0/$f > /dev/null
+  done
+  foamDictionary -entry latticeSpacing -set "[0 1 0 0 0 0 0] 0.7e-6" constant/lbmProperties > /dev/null
+  blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
+  rbcLbmFoam -dry-run > log.rbcLbmFoam 2>&1 || { tail -12 log.rbcLbmFoam; exit 1; }
+  grep -A1 "period along x 69 spacings" log.rbcLbmFoam | grep "keeps the period" \
+      || { echo "no warning of the changed period"; grep -A4 Warning log.rbcLbmFoam; exit 1; }
+) || exit 1
 qi=$(flux inlet); qo=$(flux outlet)
 echo "mesh twice as fine: flux inlet $qi, outlet $qo m3/s"
 awk -v a="$qi" -v b="$qo" 'BEGIN { d = (a - b)/a; if (d < 0) d = -d; exit !(a > 0 && d < 0.02) }' \

@@ -5,6 +5,7 @@
 #include "indexedOctree.H"
 #include "treeDataFace.H"
 
+#include <chrono>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -377,6 +378,22 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
     origin_ = bb.min() + 0.5*(bb.span() - dx_*vector(n_.x() - 1, n_.y() - 1, n_.z() - 1));
 
     const std::array<bool, 3> periodic = periodicDirections(dict);
+    // A periodic direction's period is n dx: where the span is not a
+    // multiple of the spacing, the period changes (it had, silently)
+    for (direction a = 0; a < 3; ++a)
+    {
+        const scalar L = bb.span()[a];
+        if (periodic[a] && mag(n_[a]*dx_ - L) > 1e-6*L)
+        {
+            WarningInFunction
+                << "latticeSpacing " << dx_ << " m makes the period along "
+                << "xyz"[a] << ' ' << n_[a] << " spacings, " << n_[a]*dx_
+                << " m, where the mesh's cyclic patches are " << L
+                << " m apart (" << 100*(n_[a]*dx_ - L)/L << "%)."
+                << " latticeSpacing " << L/n_[a] << " m keeps the period"
+                << " (in constant/lbmProperties)" << endl;
+        }
+    }
     lattice_.reset
     (
         new Lattice
@@ -391,16 +408,31 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
     label nFluid = 0;
     // (kept: the fields are set on every node from the cell holding it)
     nodeCell_.setSize(n_.x()*n_.y()*n_.z(), -1);
+    // (progress every 10 s: a spacing typed too fine had sat silent for
+    // minutes)
+    const auto start = std::chrono::steady_clock::now();
+    auto lastReport = start;
     for (label k = 0; k < n_.z(); ++k)
-    for (label j = 0; j < n_.y(); ++j)
-    for (label i = 0; i < n_.x(); ++i)
     {
-        const label c = ms.findCell(nodePosition(Vector<label>(i, j, k)));
-        if (c >= 0)
+        const auto now = std::chrono::steady_clock::now();
+        if (k && std::chrono::duration<double>(now - lastReport).count() > 10)
         {
-            lattice_->setFlag(i, j, k, FLUID);
-            nodeCell_[i + n_.x()*(j + n_.y()*k)] = c;
-            ++nFluid;
+            const double s = std::chrono::duration<double>(now - start).count();
+            Info<< "    voxelising: plane " << k << " of " << n_.z() << ", "
+                << label(s) << " s, ETA " << label(s*(n_.z() - k)/k) << " s"
+                << endl;
+            lastReport = now;
+        }
+        for (label j = 0; j < n_.y(); ++j)
+        for (label i = 0; i < n_.x(); ++i)
+        {
+            const label c = ms.findCell(nodePosition(Vector<label>(i, j, k)));
+            if (c >= 0)
+            {
+                lattice_->setFlag(i, j, k, FLUID);
+                nodeCell_[i + n_.x()*(j + n_.y()*k)] = c;
+                ++nFluid;
+            }
         }
     }
     nNodeCells_ = nFluid;

@@ -23,6 +23,16 @@ Foam::lbmPatchKind Foam::classifyPatch
 
     if (Up.patch().coupled() || Ut == "cyclic")
     {
+        // (a cyclicAMI pair had been told it was cyclic for U)
+        if (Ut != "cyclic")
+        {
+            FatalIOErrorInField(U)
+                << "boundaryField/" << name << ": patch '" << name << "' is"
+                << " coupled with U '" << Ut << "', which rbcLbmFoam does not"
+                << " support. Supported coupled patches: cyclic (a"
+                << " translational pair of matching faces: a periodic"
+                << " direction of the lattice)" << exit(FatalIOError);
+        }
         if (pt != "cyclic")
         {
             FatalIOErrorInField(p)
