@@ -385,3 +385,189 @@ TEST(MembraneForces, batchedAsOneByOne)
         }
     }
 }
+
+
+// The seed's own forms (MODEL.md section 4), offered by name beside the
+// balanced defaults: bendingSeed, localAreaSeed, globalAreaSeed. Each by
+// hand from positions alone (cross products and dihedralAngle, not the
+// Shape the terms read), zero at rest, and with the properties the seed's
+// forms have: bending has no net force (a torque where the mesh is
+// distorted), the area terms a net force unless the triangles are
+// equilateral, where they equal the balanced terms.
+namespace
+{
+
+//- Unit outward normal of triangle t of mesh m at x
+Vec3 unitNormal(const TriMesh& m, const Points& x, const int t)
+{
+    const Triangle& T = m.triangles()[std::size_t(t)];
+    return (x[T[1]] - x[T[0]]).cross(x[T[2]] - x[T[0]]).normalized();
+}
+
+Points seedBendingByHand(const TriMesh& m, const Points& x, const double kb)
+{
+    Points F(x.size(), Vec3::Zero());
+    for (const Hinge& h : m.hinges())
+    {
+        const double th0 = dihedralAngle(m.points(), h);
+        const double k = -kb*(dihedralAngle(x, h) - th0)/th0;
+        const Vec3 Fc = k*unitNormal(m, x, h.t1), Fd = k*unitNormal(m, x, h.t2);
+        F[h.c] += Fc;
+        F[h.d] += Fd;
+        F[h.a] -= 0.5*(Fc + Fd);
+        F[h.b] -= 0.5*(Fc + Fd);
+    }
+    return F;
+}
+
+double area(const TriMesh& m, const Points& x, const Triangle& T)
+{
+    return 0.5*(x[T[1]] - x[T[0]]).cross(x[T[2]] - x[T[0]]).norm();
+}
+
+//- The seed's area force: coefficient(t) along centroid -> vertex
+template<class C>
+Points seedAreaByHand(const TriMesh& m, const Points& x, const C& coefficient)
+{
+    Points F(x.size(), Vec3::Zero());
+    for (std::size_t t = 0; t < m.triangles().size(); ++t)
+    {
+        const Triangle& T = m.triangles()[t];
+        const Vec3 c = (x[T[0]] + x[T[1]] + x[T[2]])/3;
+        for (const int k : T) F[k] += coefficient(t)*(x[k] - c).normalized();
+    }
+    return F;
+}
+
+double maxDifference(const Points& a, const Points& b)
+{
+    double d = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, (a[i] - b[i]).norm());
+    return d;
+}
+
+double maxNorm(const Points& a)
+{
+    double d = 0;
+    for (const Vec3& v : a) d = std::max(d, v.norm());
+    return d;
+}
+
+Points forcesOf(const char* term, const TriMesh& m, const Points& x, const Moduli& k)
+{
+    Points F(x.size(), Vec3::Zero());
+    MembraneForce::New(term, m, k)->addForces(x, F);
+    return F;
+}
+
+} // namespace
+
+
+TEST(MembraneForces, seedFormsByHand)
+{
+    for (const TriMesh& m : testMeshes())
+    {
+        const Points x = deform(m.points(), 11, 0.1);
+        std::vector<double> S0;
+        double S0tot = 0, Stot = 0;
+        for (const Triangle& T : m.triangles())
+        {
+            S0.push_back(area(m, m.points(), T));
+            S0tot += S0.back();
+            Stot += area(m, x, T);
+        }
+        const double kb = 0.7, kal = 1.3, kag = 2.1;
+
+        const Points Fb = forcesOf("bendingSeed", m, x, {{"kb", kb}});
+        const Points Eb = seedBendingByHand(m, x, kb);
+        const Points Fl = forcesOf("localAreaSeed", m, x, {{"kal", kal}});
+        const Points El = seedAreaByHand(m, x, [&](std::size_t t)
+        {
+            const double S = area(m, x, m.triangles()[t]);
+            return -kal*(S - S0[t])/S;
+        });
+        const Points Fg = forcesOf("globalAreaSeed", m, x, {{"kag", kag}});
+        const Points Eg = seedAreaByHand(m, x, [&](std::size_t)
+        {
+            return -kag*(Stot - S0tot)/Stot;
+        });
+        // The same sums in another order: rounding, 1e-12 of the largest
+        for (const auto& [name, F, E] :
+             {std::tuple<const char*, const Points&, const Points&>{"bendingSeed", Fb, Eb},
+              {"localAreaSeed", Fl, El}, {"globalAreaSeed", Fg, Eg}})
+        {
+            ASSERT_GT(maxNorm(E), 1e-3) << name << ": the deformation must load it";
+            EXPECT_LT(maxDifference(F, E), 1e-12*maxNorm(E)) << name;
+            EXPECT_LT(maxNorm(forcesOf(name, m, m.points(), modulusFor(name))), 1e-12)
+                << name << " at rest";
+        }
+
+        // Net force: none for bending (each hinge's reaction is its
+        // action); the area terms' unit vectors do not sum to zero on a
+        // distorted triangle (measured 1e-3 to 1e-2 of sum|F| here)
+        const auto net = [](const Points& F)
+        {
+            Vec3 s = Vec3::Zero();
+            double a = 0;
+            for (const Vec3& f : F) { s += f; a += f.norm(); }
+            return s.norm()/a;
+        };
+        EXPECT_LT(net(Fb), 1e-13);
+        EXPECT_GT(net(Fl), 1e-5);
+        std::cout << m.nPoints() << " points: |sum F|/sum|F| bendingSeed "
+                  << net(Fb) << ", localAreaSeed " << net(Fl)
+                  << ", globalAreaSeed " << net(Fg) << '\n';
+    }
+}
+
+
+TEST(MembraneForces, seedAreaFormsAreTheBalancedOnEquilateralTriangles)
+{
+    // A regular tetrahedron scaled by 1.2: every triangle equilateral, so
+    // the seed's unit vectors are the balanced weights (A - T)/t_rms
+    const double s = 1/std::sqrt(2.0);
+    const Points p0 =
+        {Vec3(1, 0, -s), Vec3(-1, 0, -s), Vec3(0, 1, s), Vec3(0, -1, s)};
+    std::vector<Triangle> tri = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+    const TriMesh m(p0, tri);
+    Points x = p0;
+    for (Vec3& p : x) p *= 1.2;
+    for (const auto& [seed, balanced, k] :
+         {std::tuple<const char*, const char*, const char*>
+             {"localAreaSeed", "localArea", "kal"}, {"globalAreaSeed", "globalArea", "kag"}})
+    {
+        const Points a = forcesOf(seed, m, x, {{k, 1.0}});
+        const Points b = forcesOf(balanced, m, x, {{k, 1.0}});
+        ASSERT_GT(maxNorm(b), 0.1) << balanced;
+        EXPECT_LT(maxDifference(a, b), 1e-13*maxNorm(b)) << seed;
+    }
+}
+
+
+TEST(MembraneForces, seedBendingRestoresTheAngle)
+{
+    // The tetrahedron of bendingIsTheAngleGradient with its apex moved:
+    // each hinge's force on its off-edge vertices points along -dev times
+    // their outward normal, so that moving the points a little along the
+    // forces brings every dihedral angle towards rest
+    Points p0 =
+    {
+        Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.3, 1, 0), Vec3(0.4, 0.3, 1)
+    };
+    std::vector<Triangle> tri = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+    const TriMesh m(p0, tri);
+    Points x = p0;
+    x[3] += Vec3(0.1, -0.05, 0.3);
+    const Points F = forcesOf("bendingSeed", m, x, {{"kb", 1.0}});
+    double dev = 0, devAfter = 0;
+    Points y = x;
+    for (std::size_t i = 0; i < x.size(); ++i) y[i] += 1e-4*F[i];
+    for (const Hinge& h : m.hinges())
+    {
+        const double th0 = dihedralAngle(p0, h);
+        dev += std::pow(dihedralAngle(x, h) - th0, 2)/th0;
+        devAfter += std::pow(dihedralAngle(y, h) - th0, 2)/th0;
+    }
+    ASSERT_GT(dev, 1e-4);
+    EXPECT_LT(devAfter, dev);
+}

@@ -12,6 +12,13 @@ Description
         globalArea   total surface                     modulus kag (force)
         volume       enclosed volume                   modulus kv (pressure)
 
+    and the seed's own forms of three of them (MODEL.md section 4), whose
+    directions do not balance on a distorted mesh:
+
+        bendingSeed     off-edge normals, half the reaction on each edge vertex
+        localAreaSeed   unit vectors from each triangle's centroid
+        globalAreaSeed  the same, with the total surface
+
     Contract of a term:
       - constructed from the rest mesh (its rest lengths, angles, areas,
         volume are taken from TriMesh::points()) and its moduli, in the
@@ -24,10 +31,12 @@ Description
       - const and without mutable state: one object serves all cells of
         a type, and different cells may call it from different threads;
       - zero force on the rest shape, zero net force and zero net torque
-        on any shape (tested);
+        on any shape (tested), but for the seed's forms, kept as the seed
+        wrote them (their net force is tested as such);
       - optionally, addBatch(shapes, F): add() for a batch of cells of the
         type, one per vector lane, to the last bit as add() gives each
-        (tested); the five terms here offer it.
+        (tested); the five default terms offer it, the seed's forms do
+        not (their cell types compute their cells one by one).
 
     A new term: derive, implement type() and add(), and register
     with RBC_MEMBRANE_REGISTER_FORCE(Class, "name", {parameters}).
