@@ -127,6 +127,59 @@ TEST(Boundary, MovingLidDrivesFlowAndLinksAreComplete)
     EXPECT_NEAR(F[lid][0] + F[wall][0], 0, 0.01*std::abs(F[lid][0]));
 }
 
+TEST(Boundary, CouetteFlowIsLinear)
+{
+    // Plane Couette flow, periodic in x and z: a wall at rest below y = 0
+    // and one moving at U above y = ny, both halfway between nodes. The
+    // steady profile u(y) = U (j + 1/2)/ny is a solution of the lattice
+    // equations with bounce-back for any tau (linear: no second-order
+    // error), so the nodes hold it to round-off (1e-10 of U after the
+    // decay of the start, e^-t/T with T = ny^2/(pi^2 nu), some 26 T);
+    // the shear stress on the moving wall is nu U/ny (force per node of
+    // area, 1e-8 relative). TRT and BGK at two relaxation times.
+    const int ny = 12;
+    const double U = 0.02;
+    for (const auto& [model, tau] :
+         {std::pair<const char*, double>{"TRT", 0.8}, {"BGK", 1.7}})
+    {
+        Lattice lat({2, ny, 2}, {true, false, true});
+        LbmSolver s(lat, CollisionModel::New(model, {{"tau", tau}}));
+        const int wall = s.addBoundary(BoundaryCondition::New("bounceBack", "bottom"));
+        const int top = s.addBoundary(BoundaryCondition::New("velocityBounceBack", "top"));
+        s.boundary(top).setUniformValue({U, 0, 0});
+        for (int k = -1; k <= 2; ++k)
+        for (int j = -1; j <= ny; ++j)
+        for (int i = -1; i <= 2; ++i)
+        {
+            const bool fluid = j >= 0 && j < ny;
+            lat.setFlag(i, j, k, fluid ? FLUID : SOLID);
+            if (!fluid) lat.setBoundaryId(i, j, k, j < 0 ? wall : top);
+        }
+        lat.finaliseGeometry();
+        lat.initialise(1.0, {0, 0, 0});
+        s.buildLinks();
+        const double nu = (tau - 0.5)/3;
+        const int steps = int(26*ny*ny/(M_PI*M_PI*nu)) + 1;
+        std::vector<std::array<double, 3>> F;
+        for (int t = 0; t < steps; ++t) F = s.stepWithForces();
+        double err = 0;
+        for (int j = 0; j < ny; ++j)
+        {
+            double rho;
+            std::array<double, 3> u;
+            s.moments(1, j, 1, rho, u);
+            err = std::max(err, std::abs(u[0] - U*(j + 0.5)/ny));
+            EXPECT_NEAR(u[1], 0, 1e-12);
+        }
+        EXPECT_LT(err, 1e-10*U) << model;
+        // 4 nodes of the top layer, each one spacing square
+        const double stress = -F[top][0]/4;
+        EXPECT_NEAR(stress/(nu*U/ny), 1, 1e-8) << model;
+        std::printf("%s tau %.2f: Couette profile error %.2e of U, wall stress %.10f of nu U/ny\n",
+                    model, tau, err/U, stress/(nu*U/ny));
+    }
+}
+
 TEST(Boundary, WallForceIsGaugePressure)
 {
     // Fluid at rest at density 1 + d in a closed box: the momentum exchange

@@ -87,20 +87,25 @@ TEST(Duct, SeriesSolutionCheck)
     EXPECT_NEAR(ductU(0, 0, 1, 1, 1.0)/(W*W), 0.073671, 1e-6);
 }
 
-TEST(Duct, SquareCentrelineWithinOnePercent)
+// Bounds from the second-order convergence below: the L2 error is about
+// 0.26/W^2 for W nodes across the narrower side (4.0e-3 at 8 nodes), so
+// 6.4e-4 at 20 and 2.6e-3 at 10; the bounds allow three times that
+// (measured: square 5.5e-4, centreline 5.0e-4; 20 x 10 1.0e-3, 6.5e-4).
+// They had been 1%, ten times the error.
+TEST(Duct, SquareCentrelineAndProfile)
 {
     const DuctResult r = duct(20, 20);
     std::printf("square duct 20x20: centreline error %.3e, L2 %.3e\n", r.centreErr, r.l2);
-    EXPECT_LT(std::abs(r.centreErr), 0.01);
-    EXPECT_LT(r.l2, 0.01);
+    EXPECT_LT(std::abs(r.centreErr), 2e-3);
+    EXPECT_LT(r.l2, 2e-3);
 }
 
-TEST(Duct, RectangularCentrelineWithinOnePercent)
+TEST(Duct, RectangularCentrelineAndProfile)
 {
     const DuctResult r = duct(20, 10);
     std::printf("duct 20x10: centreline error %.3e, L2 %.3e\n", r.centreErr, r.l2);
-    EXPECT_LT(std::abs(r.centreErr), 0.01);
-    EXPECT_LT(r.l2, 0.01);
+    EXPECT_LT(std::abs(r.centreErr), 8e-3);
+    EXPECT_LT(r.l2, 8e-3);
 }
 
 TEST(Duct, ConvergenceOrder)
