@@ -1,7 +1,9 @@
 // Membrane force terms (MODEL.md section 4): identities to rounding.
 //  - zero force on the rest shape
 //  - zero net force and zero net torque on any deformed shape
-//  - stretching against kappa(lambda) by hand
+//  - stretching against kappa(lambda) by hand; the area and volume terms
+//    and the seed's forms (bendingSeed, localAreaSeed, globalAreaSeed) by
+//    hand from positions alone
 //  - bending along the exact gradient of the dihedral angle
 //  - the volume term (and all terms together) restore a compressed cell
 //  - the membrane-only equilibrium (FIRE) converges under a moderate
@@ -570,4 +572,76 @@ TEST(MembraneForces, seedBendingRestoresTheAngle)
     }
     ASSERT_GT(dev, 1e-4);
     EXPECT_LT(devAfter, dev);
+}
+
+
+// The default area and volume terms by hand, from positions alone: a
+// modulus off by a factor, or a weight off its length, fails here (the
+// identities above hold for any scale)
+TEST(MembraneForces, areaAndVolumeTermsByHand)
+{
+    for (const TriMesh& m : testMeshes())
+    {
+        const Points x = deform(m.points(), 13, 0.1);
+        std::vector<double> S0;
+        double S0tot = 0, Stot = 0, V0 = 0, V = 0;
+        const auto volumeOf = [&m](const Points& p)
+        {
+            double v = 0;
+            for (const Triangle& T : m.triangles())
+            {
+                v += p[T[0]].dot(p[T[1]].cross(p[T[2]]))/6;
+            }
+            return v;
+        };
+        for (const Triangle& T : m.triangles())
+        {
+            S0.push_back(area(m, m.points(), T));
+            S0tot += S0.back();
+            Stot += area(m, x, T);
+        }
+        V0 = volumeOf(m.points());
+        V = volumeOf(x);
+        const double kal = 1.3, kag = 2.1, kv = 0.9;
+
+        // balanced weights: w_k = (X_k - T)/t_rms, t_rms^2 the mean of the
+        // three squared centroid distances
+        const auto balanced = [&](const auto& coefficient)
+        {
+            Points F(x.size(), Vec3::Zero());
+            for (std::size_t t = 0; t < m.triangles().size(); ++t)
+            {
+                const Triangle& T = m.triangles()[t];
+                const Vec3 c = (x[T[0]] + x[T[1]] + x[T[2]])/3;
+                double t2 = 0;
+                for (const int k : T) t2 += (x[k] - c).squaredNorm()/3;
+                for (const int k : T) F[k] += coefficient(t)*(x[k] - c)/std::sqrt(t2);
+            }
+            return F;
+        };
+        const Points El = balanced([&](std::size_t t)
+        {
+            const double S = area(m, x, m.triangles()[t]);
+            return -kal*(S - S0[t])/S;
+        });
+        const Points Eg = balanced([&](std::size_t)
+        {
+            return -kag*(Stot - S0tot)/Stot;
+        });
+        Points Ev(x.size(), Vec3::Zero());
+        for (const Triangle& T : m.triangles())
+        {
+            // S n = (B - A) x (C - A)/2, a third on each vertex
+            const Vec3 Sn = 0.5*(x[T[1]] - x[T[0]]).cross(x[T[2]] - x[T[0]]);
+            for (const int k : T) Ev[k] += -kv*(V - V0)/V0*Sn/3;
+        }
+        for (const auto& [name, k, E] :
+             {std::tuple<const char*, Moduli, const Points&>{"localArea", {{"kal", kal}}, El},
+              {"globalArea", {{"kag", kag}}, Eg}, {"volume", {{"kv", kv}}, Ev}})
+        {
+            const Points F = forcesOf(name, m, x, k);
+            ASSERT_GT(maxNorm(E), 1e-3) << name << ": the deformation must load it";
+            EXPECT_LT(maxDifference(F, E), 1e-12*maxNorm(E)) << name;
+        }
+    }
 }
