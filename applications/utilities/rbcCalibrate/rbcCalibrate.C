@@ -179,6 +179,7 @@ int main(int argc, char *argv[])
 
         lbmFluid fluid(mesh, runTime);
         lbmCells cells(fluid, runTime, false);
+        cells.membraneOnly();   // (equilibria of the membrane alone)
         IOdictionary typeDict = readCellTypeDict(runTime, typeName);
         const scalar dx = fluid.units().dx();
         const scalar rho = fluid.rho();
@@ -267,7 +268,7 @@ int main(int argc, char *argv[])
         {
             if (nEval - roundStart >= maxEval) throw budgetSpent();
             setModuli(k);
-            auto t = buildCellType(typeName, work, runTime, fluid.units(), rho, false);
+            auto t = buildCellType(typeName, work, runTime, fluid.units(), rho, false, false);
             evaluation e;
             e.k = k;
             e.states = equilibria(*t, warm);
@@ -452,7 +453,7 @@ int main(int argc, char *argv[])
                             std::pow(10.0, lo[1] + (hi[1] - lo[1])*b/(pts - 1))
                         };
                         setModuli(k);
-                        T.push_back(buildCellType(typeName, work, runTime, fluid.units(), rho, false));
+                        T.push_back(buildCellType(typeName, work, runTime, fluid.units(), rho, false, false));
                         K.push_back(k);
                     }
                     std::vector<scalar> cost(K.size());
@@ -579,7 +580,7 @@ int main(int argc, char *argv[])
                     << ' ' << 100*dV << nl;
             }
         }
-        auto t = buildCellType(typeName, work, runTime, fluid.units(), rho, false);
+        auto t = buildCellType(typeName, work, runTime, fluid.units(), rho, false, false);
         std::vector<double> curveF;
         const scalar fMax = measured.last().x();
         for (label i = 0; i <= 10; ++i) curveF.push_back(fluid.units().forceToLattice(fMax*i/10, rho));

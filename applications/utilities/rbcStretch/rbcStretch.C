@@ -199,6 +199,7 @@ int main(int argc, char *argv[])
         );
         lbmFluid fluid(mesh, runTime);
         lbmCells cells(fluid, runTime, false);
+        if (mode == "membrane") cells.membraneOnly();
         const mb::CellType& type = cells.type(typeName);
         const scalar dx = fluid.units().dx();
         const scalar rho = fluid.rho();

@@ -188,7 +188,8 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
     const Time& runTime,
     const lbmUnits& units,
     const scalar rho,
-    const bool verbose
+    const bool verbose,
+    const bool coupled
 )
 {
     namespace mb = rbc::membrane;
@@ -350,7 +351,10 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
     // the red cell of rbcConstriction (4 um gap, deltaT changed): 0.69
     // and 0.86 cross the gap, 1.03 to 1.38 diverge as the cell leaves it
     // (its membrane crumpled), 1.55 and above within 100 to 1500 steps;
-    // a sphere in a periodic box diverged at 1.9, not at 1.5
+    // a sphere in a periodic box diverged at 1.9, not at 1.5. (Not where
+    // the membrane alone is relaxed: rbcStretch -mode membrane on a finer
+    // membrane mesh, rbcCalibrate)
+    if (coupled)
     {
         const scalar density =
             mesh.nPoints()/(S*sqr(cu.length/units.dx()));

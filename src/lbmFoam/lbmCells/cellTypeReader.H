@@ -95,6 +95,8 @@ IOdictionary readCellTypeDict(const Time& runTime, const word& name);
 
 //- Build the type in lattice units (fatal on bad input, naming the file
 //  and entry). dict may be an edited copy of the file's dictionary.
+//  coupled: its cells will feel the fluid (the drag's stability is
+//  checked); false for membrane-only equilibria
 std::unique_ptr<rbc::membrane::CellType> buildCellType
 (
     const word& name,
@@ -102,7 +104,8 @@ std::unique_ptr<rbc::membrane::CellType> buildCellType
     const Time& runTime,
     const lbmUnits& units,
     const scalar rho,
-    const bool verbose = true
+    const bool verbose = true,
+    const bool coupled = true
 );
 
 } // End namespace Foam

@@ -365,7 +365,7 @@ rbc::membrane::CellType& Foam::lbmCells::addType
 {
     auto t = buildCellType
     (
-        name, dict, runTime_, fluid_.units(), fluid_.rho(), verbose
+        name, dict, runTime_, fluid_.units(), fluid_.rho(), verbose, coupled_
     );
     mb::CellType& ref = *t;
     types_[name] = std::move(t);

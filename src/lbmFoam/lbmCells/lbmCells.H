@@ -138,6 +138,9 @@ class lbmCells
     label statisticsInterval_;
     label steps_;
 
+    //- The types' cells feel the fluid (membraneOnly)
+    bool coupled_ = true;
+
     std::unique_ptr<membraneVtkWriter> writer_;
     autoPtr<OFstream> statistics_;
 
@@ -276,6 +279,10 @@ public:
 
     //- Type by name, read from constant/cellTypes on first use
     const rbc::membrane::CellType& type(const word& name);
+
+    //- The types read from now on serve membrane-only equilibria, not
+    //  cells in the fluid (no drag-stability check)
+    void membraneOnly() { coupled_ = false; }
 
     //- Add (or replace) a type from an edited dictionary
     rbc::membrane::CellType& addType
