@@ -15,7 +15,9 @@
 # of the largest shear (3.4e-8 measured): the run's from the fields in
 # memory, -postProcess's from U as written (writePrecision 8 in the case,
 # whose rounding of 5e-9 the gradient magnifies by the cell's U over its
-# difference to the wall's, about 10)
+# difference to the wall's, about 10). With writePhi yes the written
+# phi serves OpenFOAM's own postProcess (flowRatePatch): the outlet's flux
+# within 1e-4 of the inlet's (2e-5 measured: the flow still developing)
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 case_copy "$1" "$2"
 rm -rf [0-9]*.[0-9]* [1-9]* postProcessing pimpleFoam log.*
@@ -32,6 +34,7 @@ functions
     }
 }
 FO
+foamDictionary -entry writePhi -add yes constant/lbmProperties > /dev/null
 run_case || exit 1
 grep -q "Selecting laminar stress model Stokes" log.rbcLbmFoam \
     || { echo "the run registered no laminar model"; exit 1; }
@@ -71,4 +74,14 @@ diff = max(abs(a - b) for r, t in zip(run, tau) for a, b in zip(r, t))/scale
 print("run-time function object against -postProcess: largest difference %.1e of the largest shear" % diff)
 sys.exit(0 if against and abs(mean/ref - 1) <= 0.08 and diff <= 1e-6 else 1)
 PY
+[ -f 0.0006/phi ] || { echo "writePhi yes wrote no 0.0006/phi"; exit 1; }
+q() {
+    postProcess -func "flowRatePatch(name=$1)" -latestTime > log.flowRate.$1 2>&1 \
+        || { tail log.flowRate.$1; exit 1; }
+    awk '/sum\('"$1"'\) of phi/ { v = $NF } END { print (v < 0 ? -v : v) }' log.flowRate.$1
+}
+qi=$(q inlet) && qo=$(q outlet) || { echo "postProcess flowRatePatch failed"; exit 1; }
+echo "written phi: flux inlet $qi, outlet $qo m3/s"
+awk -v a="$qi" -v b="$qo" 'BEGIN { d = (a - b)/a; if (d < 0) d = -d; exit !(a > 0 && d < 1e-4) }' \
+    || { echo "outlet flux from the written phi is not the inlet's"; exit 1; }
 echo "postProcess: wallShearStress during the run and by rbcLbmFoam -postProcess; the wall shear is the duct's"

@@ -46,7 +46,7 @@ const Foam::dictionary& knownEntries(const Foam::dictionary& dict)
             "collisionModel", "magic", "storage", "arithmetic", "scheme",
             "rho", "bodyForce", "checkInterval", "reportInterval",
             "maxLatticeVelocity", "minTau", "maxTau", "latticeSpacing",
-            "forces"
+            "forces", "writePhi"
         }
     );
     return dict;
@@ -628,6 +628,13 @@ Foam::lbmFluid::lbmFluid
     steps_(0),
     lastWritten_(runTime.timeName())
 {
+    // phi written with U and p, as pimpleFoam writes it, for the standard
+    // post-processing (postProcess -func flowRatePatch); off by default:
+    // forming it was a third of a write's update on the 96^3 duct
+    if (lbmProperties_.getOrDefault<bool>("writePhi", false))
+    {
+        phi_.writeOpt() = IOobject::AUTO_WRITE;
+    }
     // (pimpleFoam reads transportModel; the lattice is Newtonian: another
     // model had been ignored without a word)
     const word transportModel =
@@ -1073,7 +1080,11 @@ void Foam::lbmFluid::updateFields(const bool written)
         phi_ = fvc::flux(U_);
     }
     U_.correctBoundaryConditions();
-    if (phiRead_ || runTime_.functionObjects().size())
+    if
+    (
+        phiRead_ || runTime_.functionObjects().size()
+     || phi_.writeOpt() == IOobject::AUTO_WRITE
+    )
     {
         phi_ = fvc::flux(U_);
     }
