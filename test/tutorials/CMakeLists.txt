@@ -39,6 +39,8 @@ endforeach()
 # A gap of the mesh narrower than the lattice spacing (micropost case)
 rbc_case_test(badInput_narrowGap badInput 300 badInput.sh
     narrowGap ${TUT}/micropost ${W}/bad_narrowGap)
+rbc_case_test(badInput_narrowGapShallow badInput 300 badInput.sh
+    narrowGapShallow ${TUT}/micropost ${W}/bad_narrowGapShallow)
 
 # A function object acting between writes reads the fields of its own step
 rbc_case_test(functionObjectsBetweenWrites tutorial 300 functionObjects.sh

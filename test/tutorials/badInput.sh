@@ -188,6 +188,12 @@ narrowGap)        # micropost case: two posts 0.4 um apart (0.2 um at the
     ./makeMesh -posts 2 -pitch 10.4 -radius 5 -cells 8 > /dev/null || exit 1
     expect="gaps of the mesh narrower than latticeSpacing 5e-07 m; the narrowest is 2e-07 m wide"
     ;;
+narrowGapShallow) # the same posts in a channel 1 um deep (2 nodes): each
+                  # gap node has the floor or the ceiling beside it, which
+                  # had passed as a corner of two walls
+    ./makeMesh -posts 2 -pitch 10.4 -radius 5 -cells 8 -height 1 -zcells 2 > /dev/null || exit 1
+    expect="gaps of the mesh narrower than latticeSpacing 5e-07 m; the narrowest is 2e-07 m wide"
+    ;;
 *)
     echo "unknown kind $kind"; exit 2
     ;;

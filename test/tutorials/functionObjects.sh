@@ -78,3 +78,34 @@ awk '{ t[NR] = $1; p[NR] = $2 }
              if (p[i] == p[i - 1]) { print "p at " t[i] " s repeats " t[i - 1] " s"; exit 1 }
          print "functionObjects: the fields are those of each sample time"
      }' pmax.txt
+# A function object acting onEnd, where endTime (2.5e-4 s) is no write
+# time, reads that step's fields: they had been those of the last
+# formation (the initial fields with no other function object)
+rm -rf [0-9]*.[0-9]* [1-9]* postProcessing log.*
+foamDictionary -entry endTime -set 2.5e-4 system/controlDict > /dev/null
+foamDictionary -remove -entry functions system/controlDict > /dev/null
+cat >> system/controlDict <<'FO'
+functions
+{
+    minMaxEnd
+    {
+        type            fieldMinMax;
+        libs            (fieldFunctionObjects);
+        fields          (p);
+        executeControl  onEnd;
+        writeControl    onEnd;
+    }
+}
+FO
+run_case || exit 1
+dat=postProcessing/minMaxEnd/0/fieldMinMax.dat
+[ -f "$dat" ] || { echo "no $dat"; exit 1; }
+awk -F'\t' '$2 ~ /^p/ { print $1, $5 }' "$dat" > pend.txt
+cat pend.txt
+awk -v p2="$(awk '$1 == "0.0002" { print $2 }' pmax.txt)" '
+     { n++; t = $1; p = $2 }
+     END {
+         if (n != 1 || t != "0.00025") { print "expected one sample at 0.00025, got " n; exit 1 }
+         if (!(p > 0) || p == p2) { print "p at endTime is the initial or an earlier field (" p ")"; exit 1 }
+         print "functionObjects: onEnd reads the fields of endTime"
+     }' pend.txt

@@ -88,7 +88,7 @@ flux() {
   foamDictionary -entry latticeSpacing -set "[0 1 0 0 0 0 0] 0.7e-6" constant/lbmProperties > /dev/null
   blockMesh > log.blockMesh 2>&1 || { tail log.blockMesh; exit 1; }
   rbcLbmFoam -dry-run > log.rbcLbmFoam 2>&1 || { tail -12 log.rbcLbmFoam; exit 1; }
-  grep -A1 "period along x 69 spacings" log.rbcLbmFoam | grep "keeps the period" \
+  grep -A1 "period of the mesh.s cyclic patches along x: 69 spacings" log.rbcLbmFoam | grep "latticeSpacing 6.9565217e-07 m keeps every period" \
       || { echo "no warning of the changed period"; grep -A4 Warning log.rbcLbmFoam; exit 1; }
 ) || exit 1
 qi=$(flux inlet); qo=$(flux outlet)

@@ -242,12 +242,12 @@ void Foam::latticeMesh::checkNarrowGaps
     // A fluid node with solid on both sides along an axis is a passage one
     // node wide, which halfway bounce-back makes dx wide: measure the
     // mesh's width there (boundary faces hit along the axis). A node that
-    // also has a wall on one side only along another axis sits in a
-    // corner of two walls (a duct not aligned with the axes, a post's
-    // foot), where the wedge narrows to nothing whatever the spacing: its
-    // staircase is the lattice's wall, not a closed passage, and it is
-    // counted apart (a duct rotated by 30 degrees had been refused at
-    // every spacing down to a quarter of its walls' resolution)
+    // also has, along another axis, on one side only, one of the two
+    // walls that pinch it sits in the wedge of a corner (a duct not
+    // aligned with the axes), which narrows to nothing whatever the
+    // spacing: its staircase is the lattice's wall, not a closed passage,
+    // and it is counted apart (a duct rotated by 30 degrees had been
+    // refused at every spacing down to a quarter of its walls' resolution)
     scalar worst = GREAT;
     point where(Zero);
     direction axis = 0;
@@ -278,14 +278,28 @@ void Foam::latticeMesh::checkNarrowGaps
             if (!hp.hit() || !hm.hit()) continue;
             const scalar w = mag(hp.hitPoint() - hm.hitPoint());
             if (!(w < (1 - 1e-6)*dx_)) continue;
+            // (the wall beside it must be one of the two that pinch it,
+            // the same plane: a floor under a narrow gap is not, and a
+            // gap in a channel two nodes deep had passed as corners)
+            const vectorField& Sf = mesh_.faceAreas();
+            const auto samePlane = [&](const pointIndexHit& h, const pointIndexHit& w)
+            {
+                const vector n = Sf[w.index()]/mag(Sf[w.index()]);
+                const vector m = Sf[h.index()]/mag(Sf[h.index()]);
+                return mag(n & m) > 0.99
+                    && mag((h.hitPoint() - w.hitPoint()) & n) < 0.05*dx_;
+            };
             bool corner = false;
-            for (direction b = 0; b < 3; ++b)
+            for (direction b = 0; b < 3 && !corner; ++b)
             {
                 const Vector<label> g(i, j, k);
-                corner =
-                    corner
-                 || (b != a && !lattice_->periodic()[b]
-                  && solid(g, b, -1) != solid(g, b, 1));
+                if (b == a || lattice_->periodic()[b]) continue;
+                const bool lo = solid(g, b, -1), hi = solid(g, b, 1);
+                if (lo == hi) continue;
+                vector eb(Zero);
+                eb[b] = hi ? dx_ : -dx_;
+                const pointIndexHit hb = ms.intersection(x, x + eb);
+                corner = hb.hit() && (samePlane(hb, hp) || samePlane(hb, hm));
             }
             if (corner)
             {
@@ -336,9 +350,9 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
     // The lattice must fit the memory (a spacing typed a thousand times
     // too fine had ended in a bare "new cannot satisfy memory request"):
     // populations, flags, the cells' force density and the cell of each
-    // node (nodeCell_), and on a restart the written node state that
-    // lbmFluid keeps (4 doubles a node), against the machine's physical
-    // memory
+    // node (nodeCell_), the node state written at each write time (4
+    // doubles a node, formed in a buffer) and on a restart the one read
+    // that lbmFluid keeps (4 more), against the machine's physical memory
     {
         double nodes = 1;
         for (direction a = 0; a < 3; ++a)
@@ -351,7 +365,7 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
         const double bytesPerNode =
             19*(storage(dict) == Storage::Single ? 4 : 8)
            *(scheme(dict) == Scheme::AB ? 2 : 1) + 3 + 24 + sizeof(label)
-          + (nodeState ? 4*sizeof(scalar) : 0);
+          + 4*sizeof(scalar) + (nodeState ? 4*sizeof(scalar) : 0);
         const double need = nodes*bytesPerNode;
         const double have =
             double(::sysconf(_SC_PHYS_PAGES))*double(::sysconf(_SC_PAGESIZE));
@@ -362,7 +376,8 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
                 << " lattice nodes over the mesh's " << bb.span() << " m,"
                 << " some " << need/1e9 << " GB (" << bytesPerNode
                 << " bytes a node with this scheme and storage"
-                << (nodeState ? ", the restart's node state included" : "")
+                << ", the written node state"
+                << (nodeState ? " and the restart's" : "") << " included"
                 << "), more than"
                 << " this machine's " << have/1e9 << " GB of memory." << nl
                 << "    Allowed: latticeSpacing >= "
@@ -379,21 +394,59 @@ void Foam::latticeMesh::buildByVoxelising(const dictionary& dict)
 
     const std::array<bool, 3> periodic = periodicDirections(dict);
     // A periodic direction's period is n dx: where the span is not a
-    // multiple of the spacing, the period changes (it had, silently)
-    for (direction a = 0; a < 3; ++a)
+    // multiple of the spacing, the period changes (it had, silently). The
+    // advice is a spacing near dx that every periodic span is a multiple
+    // of (the spacing is shared by the axes), if there is one
     {
-        const scalar L = bb.span()[a];
-        if (periodic[a] && mag(n_[a]*dx_ - L) > 1e-6*L)
+        const auto fits = [&](const scalar h, const direction a)
         {
+            const scalar L = bb.span()[a];
+            return mag(std::round(L/h)*h - L) <= 1e-6*L;
+        };
+        OStringStream changed;
+        scalar best = -1;
+        for (direction a = 0; a < 3; ++a)
+        {
+            if (!periodic[a]) continue;
+            const scalar L = bb.span()[a];
+            if (!fits(dx_, a))
+            {
+                changed << ' ' << "xyz"[a] << ": " << n_[a] << " spacings, "
+                    << n_[a]*dx_ << " m for " << L << " m ("
+                    << 100*(n_[a]*dx_ - L)/L << "%)";
+            }
+            for (label m = max(label(1), n_[a] - 3); m <= n_[a] + 3; ++m)
+            {
+                const scalar h = L/m;
+                bool all = true;
+                for (direction b = 0; b < 3; ++b)
+                {
+                    all = all && (!periodic[b] || fits(h, b));
+                }
+                if (all && (best < 0 || mag(h - dx_) < mag(best - dx_))) best = h;
+            }
+        }
+        if (!changed.str().empty())
+        {
+            OStringStream advice;
+            if (best > 0)
+            {
+                advice << "latticeSpacing " << best << " m keeps every period";
+            }
+            else
+            {
+                advice << "no spacing within 3 nodes of it keeps every"
+                    << " period: make the periodic spans multiples of one"
+                    << " spacing";
+            }
             WarningInFunction
-                << "latticeSpacing " << dx_ << " m makes the period along "
-                << "xyz"[a] << ' ' << n_[a] << " spacings, " << n_[a]*dx_
-                << " m, where the mesh's cyclic patches are " << L
-                << " m apart (" << 100*(n_[a]*dx_ - L)/L << "%)."
-                << " latticeSpacing " << L/n_[a] << " m keeps the period"
-                << " (in constant/lbmProperties)" << endl;
+                << "latticeSpacing " << dx_ << " m changes the period of the"
+                << " mesh's cyclic patches along" << changed.str().c_str()
+                << ". " << advice.str().c_str() << " (constant/lbmProperties)"
+                << endl;
         }
     }
+
     lattice_.reset
     (
         new Lattice

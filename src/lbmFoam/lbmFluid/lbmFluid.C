@@ -282,9 +282,10 @@ void Foam::lbmFluid::checkContinuity() const
             << "No patch sets the pressure (U zeroGradient, inletOutlet or"
             << " pressureInletOutletVelocity with p fixedValue or"
             << " totalPressure), and the patches that set the velocity ("
-            << patches.c_str() << ") let in " << -net << " m3/s net of "
-            << through << " through them: the fluid cannot leave the"
-            << " closed domain (continuity)." << nl
+            << patches.c_str() << ") let " << (net < 0 ? "in " : "out ")
+            << mag(net) << " m3/s net of " << through << " through them:"
+            << " the fluid cannot " << (net < 0 ? "leave" : "enter")
+            << " the closed domain (continuity)." << nl
             << "    Allowed: a net flux of zero through the velocity"
             << " patches, or an outlet that sets the pressure, in 0/U and"
             << " 0/p" << exit(FatalIOError);
@@ -1162,7 +1163,8 @@ void Foam::lbmFluid::readNodeState()
     scalarField values;
     try
     {
-        values = IOField<scalar>(io);
+        IOField<scalar> f(io);
+        values.transfer(f);     // (not copied: the peak is one field)
     }
     catch (const Foam::error& e)
     {
@@ -1205,8 +1207,9 @@ bool Foam::lbmFluid::functionObjectsBetweenWrites() const
         if (!e.isDict()) continue;
         for (const word c : {"executeControl", "writeControl"})
         {
+            // (onEnd acts at endTime, which need not be a write time)
             const word v = e.dict().getOrDefault<word>(c, "timeStep");
-            if (v != "writeTime" && v != "outputTime" && v != "onEnd" && v != "none")
+            if (v != "writeTime" && v != "outputTime" && v != "none")
             {
                 return true;
             }
@@ -1224,14 +1227,33 @@ bool Foam::lbmFluid::functionObjectsActNow() const
     const label k = runTime_.timeIndex();
     const scalar dt = runTime_.deltaTValue();
     const scalar t = runTime_.value() - runTime_.startTime().value();
+    // (onEnd: the step that reaches endTime, which need not be a write
+    // time; a function object disabled or outside timeStart to timeEnd
+    // does not act)
+    const bool last =
+        runTime_.value() > runTime_.endTime().value() - 0.5*dt;
     for (const entry& e : *fd)
     {
         if (!e.isDict()) continue;
         const dictionary& d = e.dict();
+        if (!d.getOrDefault<bool>("enabled", true)) continue;
+        if
+        (
+            runTime_.value() < d.getOrDefault<scalar>("timeStart", -GREAT) - 0.5*dt
+         || runTime_.value() > d.getOrDefault<scalar>("timeEnd", GREAT) + 0.5*dt
+        )
+        {
+            continue;
+        }
         for (const word c : {"execute", "write"})
         {
             const word v = d.getOrDefault<word>(c + "Control", "timeStep");
-            if (v == "writeTime" || v == "outputTime" || v == "onEnd" || v == "none")
+            if (v == "onEnd")
+            {
+                if (last) return true;
+                continue;
+            }
+            if (v == "writeTime" || v == "outputTime" || v == "none")
             {
                 continue;
             }

@@ -278,7 +278,9 @@ public:
     //  this step, by its executeControl/writeControl and their intervals
     //  as OpenFOAM's timeControl decides (timeStep: the time index a
     //  multiple of the interval; runTime, adjustableRunTime: the step
-    //  that crosses a multiple of it; clockTime, cpuTime: any step)
+    //  that crosses a multiple of it; onEnd: the step reaching endTime;
+    //  clockTime, cpuTime: any step), unless disabled (enabled false) or
+    //  outside timeStart to timeEnd
     bool functionObjectsActNow() const;
 
     //- Progress line every reportInterval seconds (force: now, at the end
