@@ -69,6 +69,13 @@ check noBlockedTime "the runs of .*gapStudyDict fail rbcLbmFoam's checks" \
     rbcGapStudy -case noBlockedTime -parallel 1
 grep -q "blockedTime" log.noBlockedTime || { echo "noBlockedTime: the entry not named"; exit 1; }
 [ -z "$(ls noBlockedTime/gapStudy/runs 2>/dev/null)" ] || { echo "noBlockedTime: runs were made"; exit 1; }
+# a studied type without wall contact: its cells went through the walls,
+# and a 15 um CTC had "passed" a 2 um gap (status 0)
+cp -r negativeValues noWallContact
+foamDictionary -entry contact/walls/CTC -remove noWallContact/system/gapStudyDict > /dev/null
+check noWallContact "contact/walls in .*gapStudyDict has no entry for CTC: its cells would get no wall repulsion" \
+    rbcGapStudy -case noWallContact -parallel 1
+[ -z "$(ls noWallContact/gapStudy/runs 2>/dev/null)" ] || { echo "noWallContact: runs were made"; exit 1; }
 # parallel -1 had been taken as 0 (one run per core) without a word
 check parallelNegative "-parallel -1 must be >= 0" rbcGapStudy -case negativeValues -parallel -1
 foamDictionary -entry parallel -set -2 negativeValues/system/gapStudyDict > /dev/null
@@ -84,5 +91,8 @@ cat log.failingRuns
 [ $status -eq 1 ] || { echo "failingRuns: exit status $status, expected 1"; exit 1; }
 grep -q "design window: none found" log.failingRuns || { echo "failingRuns: a design window"; exit 1; }
 grep -q "4 run(s) failed" log.failingRuns || { echo "failingRuns: the failed runs not reported"; exit 1; }
+# the mesh command's own words in the reason (they had been in its log only)
+grep -q "failed (status 127; see .*log.meshCommand): .*noSuchScript" log.failingRuns \
+    || { echo "failingRuns: the mesh command's reason not given"; exit 1; }
 ! grep -q Traceback log.failingRuns || { echo "failingRuns: a traceback"; exit 1; }
 echo "gapStudyBadInput: passed"
