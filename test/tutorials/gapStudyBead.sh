@@ -67,4 +67,17 @@ mkdir flow && cp -r 0 constant system makeMesh flow/
     grep -q "passes already at the smallest gap 7 um" gapStudy/gapStudy.summary \
         || { cat gapStudy/gapStudy.summary; exit 1; }
 )
+# any gap (gapStep 0): makeMesh makes 4.5 um of 5 cells of 0.9 um, 7 um
+# of 7 of 1 um, so the two runs have other lattices (and tau): the summary
+# warns (it had been silent), and the table gives each run's spacing
+mkdir anyGap && cp -r 0 constant system makeMesh anyGap/
+(
+    cd anyGap
+    sed -i 's/^gaps .*/gaps          (4.5 7);/; s/^gapStep .*/gapStep       0;/; s/^resolution .*/resolution    2.5;/' system/gapStudyDict
+    rbcGapStudy > log.rbcGapStudy 2>&1 || { cat log.rbcGapStudy; exit 1; }
+    grep "warning: the runs differ in their lattice (dx 0.9 um tau .*, dx 1 um tau 1.4)" gapStudy/gapStudy.summary \
+        || { cat gapStudy/gapStudy.summary; echo "no warning of the runs' lattices"; exit 1; }
+    grep -q "^bead 4.5 .* 0.9 [0-9.]* 5 0 " gapStudy/gapStudy.dat \
+        || { cat gapStudy/gapStudy.dat; echo "the run's lattice not in the table"; exit 1; }
+)
 echo "gapStudyBead: critical gap between $b and $p um (diameter 6 um); resumed $r runs; repeated run identical ($again)"
