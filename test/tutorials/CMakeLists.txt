@@ -127,7 +127,7 @@ rbc_case_test(gapStudyResume tutorial 300 gapStudyResume.sh
 rbc_case_test(tutorialSphereDrag tutorial 1200 sphereDrag.sh
     ${TUT}/sphereDrag ${W}/sphereDrag)
 
-foreach(kind unknownCellType cellOutside openMesh inwardMesh nonManifold
+foreach(kind unknownCellType cellOutside cellTooLarge openMesh inwardMesh nonManifold
         unknownForce unstableModuli unstableDrag badUnits overlap unstableContact
         nucleusOutside nucleusHostMissing nucleusWithoutContact nucleusReinsert
         passageUnknownCell cellTooFast outsidePeriodic emptyCellType

@@ -67,6 +67,11 @@ cellOutside)      # centroid 2 um from a wall: the sphere (r = 4 um) cuts it
     set_entry constant/cellProperties cells/sphere/position "(20e-6 2e-6 12.5e-6)"
     expect="points outside the fluid"
     ;;
+cellTooLarge)     # a spheroid 30 um across in the 25 um box: no position
+                  # fits it (it had been told to move)
+    set_entry $type mesh "{ shape spheroid; axialRadius 4; transverseRadius 15; nodes 2000; }"
+    expect="The cell is larger than the domain \\(along y 2\\.99[0-9e.-]* m against 2\\.5e-05 m z 2\\.99[0-9e.-]* m against 2\\.5e-05 m\\): no position fits it"
+    ;;
 openMesh)         # a tetrahedron without its fourth face
     tet "0 2 1" "0 1 3" "1 2 3" > constant/open.stl
     file_mesh open.stl

@@ -488,13 +488,37 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
     const label out = pointsOutsideFluid(x, first);
     if (out)
     {
+        // (a cell wider than the domain had been told to move)
+        mb::Vec3 lo = x[0], hi = x[0];
+        for (const mb::Vec3& p : x)
+        {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        const boundBox domain = fluid_.lattice().domain();
+        OStringStream wider;
+        for (direction a = 0; a < 3; ++a)
+        {
+            const scalar size = (hi[a] - lo[a])*fluid_.units().dx();
+            if (size > domain.span()[a])
+            {
+                wider << ' ' << vector::componentNames[a] << ' ' << size
+                    << " m against " << domain.span()[a] << " m";
+            }
+        }
         FatalErrorInFunction
             << where << ": the cell of type " << typeName << " at " << position
             << " m has " << out << " of its " << label(x.size())
             << " points outside the fluid (in a wall or outside the domain),"
             << " the first at " << toSI(first) << " m." << nl
-            << "    Move it (entry position) so that the whole membrane lies"
-            << " in the fluid." << exit(FatalError);
+            << (wider.str().empty()
+              ? "    Move it (entry position) so that the whole membrane lies"
+                " in the fluid."
+              : "    The cell is larger than the domain (along")
+            << (wider.str().empty() ? "" : wider.str().c_str())
+            << (wider.str().empty() ? "" : "): no position fits it. Use a"
+                " smaller cell (its type's mesh radius) or a larger domain.")
+            << exit(FatalError);
     }
     checkOverlap(x, where, host);
     const vector vl = velocity/velocityToSI();
