@@ -64,6 +64,12 @@ do
     echo "pore $g um: points inside walls in $n of $m steps, at most $k at once"
     awk -v n="$n" -v m="$m" -v k="$k" 'BEGIN { exit !(k <= 8 && n < 0.02*m) }' \
         || { echo "the membrane crossed the walls at $g um"; exit 1; }
+    # the study's table and summary say it (they had not)
+    grep -q "^RBC $g .* $n \"" template-pore/gapStudy/gapStudy.dat \
+        || { echo "gapStudy.dat lacks the $n steps with points in walls at $g um"; exit 1; }
+    grep -q "warning: RBC at $g um [a-z]* with points inside walls in $n steps, at most $k at once" \
+        template-pore/gapStudy/gapStudy.summary \
+        || { echo "the summary does not warn of the points in walls at $g um"; exit 1; }
 done
 [ -s template-pore/gapStudy/gapStudy.dat ] || { echo "no table"; exit 1; }
 echo "rbcPore: critical gap in (2, 4] um, front of the blocked cell at $front m"
