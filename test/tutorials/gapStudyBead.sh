@@ -80,4 +80,22 @@ mkdir anyGap && cp -r 0 constant system makeMesh anyGap/
     grep -q "^bead 4.5 .* 0.9 [0-9.]* 5 0 " gapStudy/gapStudy.dat \
         || { cat gapStudy/gapStudy.dat; echo "the run's lattice not in the table"; exit 1; }
 )
+# the first type's run failing at the smallest gap (here its mesh command,
+# below 5 um) counts as not passing: the search goes on above it and finds
+# the critical gap (it had ended with "not bracketed"); the study still
+# ends with status 1 for the failed run
+mkdir failedLow && cp -r 0 constant system makeMesh failedLow/
+(
+    cd failedLow
+    sed -i 's/^meshCommand .*/meshCommand   "test $gap -ge 5 \&\& .\/makeMesh $gap";/' system/gapStudyDict
+    grep meshCommand system/gapStudyDict
+    set +e
+    rbcGapStudy > log.rbcGapStudy 2>&1
+    status=$?
+    set -e
+    cat gapStudy/gapStudy.summary
+    [ $status -eq 1 ] || { cat log.rbcGapStudy; echo "failedLow: status $status, expected 1"; exit 1; }
+    grep -q "critical gap bead: between 5 um (blocked) and 6 um (passed); undecided (failed or inconclusive, taken as not passing) at 4 um" \
+        gapStudy/gapStudy.summary || { echo "failedLow: the critical gap not found above the failed run"; exit 1; }
+)
 echo "gapStudyBead: critical gap between $b and $p um (diameter 6 um); resumed $r runs; repeated run identical ($again)"
