@@ -40,14 +40,18 @@ w=$(sed -n 's/design window: gaps from \([0-9.]*\) to \([0-9.]*\) um.*/\1 \2/p' 
 awk -v w="$w" 'BEGIN { split(w, a, " "); exit !(a[1] <= 8 && a[2] >= 8) }' \
     || { echo "window $w does not contain 8 um"; exit 1; }
 [ -s template/gapStudy/gapStudy.dat ] || { echo "no table"; exit 1; }
-# the runs that bound the window: RBC at its lower edge, CTC blocked at its
+# the runs that bound the window: RBC at its lower and upper edges, CTC blocked at its
 # upper edge and passing just above it; not CTC at the lower edge (it had
 # been listed for its gap alone)
 set -- $w
 p=$(sed -n 's/.*critical gap CTC: between [0-9.]* um (blocked) and \([0-9.]*\) um.*/\1/p' $s)
 bounds=$(sed -n 's/^runs that bound the window (membranes.pvd): //p' $s)
-for r in "RBC_$1" "CTC_$2" "CTC_$p"; do
+for r in "RBC_$1" "RBC_$2" "CTC_$2" "CTC_$p"; do
     echo " $bounds " | grep -q "/$r " || { echo "bounding run $r not listed: $bounds"; exit 1; }
 done
+# the RBC run at the window's upper edge too, and passed there (the window
+# had taken it for granted from the lower edge)
+grep -q "^RBC $2 passed " template/gapStudy/gapStudy.dat \
+    || { echo "RBC not run, or not passed, at the window's upper edge $2 um"; exit 1; }
 echo " $bounds " | grep -q "/CTC_$1 " && { echo "CTC_$1 listed as bounding the window"; exit 1; }
 echo "ctcFilter: window $w um (RBC passes, CTC blocked up to $b um)"
