@@ -98,4 +98,40 @@ mkdir failedLow && cp -r 0 constant system makeMesh failedLow/
     grep -q "critical gap bead: between 5 um (blocked) and 6 um (passed); undecided (failed or inconclusive, taken as not passing) at 4 um" \
         gapStudy/gapStudy.summary || { echo "failedLow: the critical gap not found above the failed run"; exit 1; }
 )
+# the window confirmed at its upper edge: with an 8 um bead to block, the
+# window of the 6 um bead is 6 to 7 um; where the 6 um bead's run at 7 um
+# fails (its mesh command, by the run's folder) the window is reported
+# as not confirmed, not as found
+mkdir unconfirmed && cp -r 0 constant system makeMesh unconfirmed/
+(
+    cd unconfirmed
+    mkdir -p constant/cellTypes
+    sed 's/object bead;/object big;/; s/^\( *radius *\)3;.*/\14;/; s/^mass .*/mass 40;/' \
+        "$RBC_PROJECT_DIR/etc/cellTypes/bead" > constant/cellTypes/big
+    grep -q "radius *4;" constant/cellTypes/big || { echo "big bead not made"; exit 1; }
+    cat > system/gapStudyDict <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; object gapStudyDict; }
+meshCommand   "[ $(basename $PWD) != bead_7 ] && ./makeMesh $gap";
+gapStep       1;
+types         (bead big);
+gaps          (6 10);
+resolution    1;
+position      (9e-6 6e-6 5e-6);
+passage       { gap (20e-6 30e-6); blockedSpeed 1e-4; blockedTime 5e-4; }
+contact       { walls { bead { strength 1e-12; cutoff 0.5e-6; exponent 2; }
+                        big { strength 1e-12; cutoff 0.5e-6; exponent 2; } } }
+endTime       0.006;
+parallel      1;
+DICT
+    set +e
+    rbcGapStudy > log.rbcGapStudy 2>&1
+    status=$?
+    set -e
+    cat gapStudy/gapStudy.summary
+    [ $status -eq 1 ] || { cat log.rbcGapStudy; echo "unconfirmed: status $status, expected 1"; exit 1; }
+    grep -q "critical gap big: between 7 um (blocked) and 8 um (passed)" gapStudy/gapStudy.summary \
+        || { echo "unconfirmed: the 8 um bead's critical gap is not 7-8 um"; exit 1; }
+    grep -q "design window: not confirmed: bead passes at 6 um but is failed at 7 um, where big are blocked" \
+        gapStudy/gapStudy.summary || { echo "unconfirmed: the window not reported as unconfirmed"; exit 1; }
+)
 echo "gapStudyBead: critical gap between $b and $p um (diameter 6 um); resumed $r runs; repeated run identical ($again)"
