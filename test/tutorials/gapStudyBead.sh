@@ -84,17 +84,20 @@ mkdir anyGap && cp -r 0 constant system makeMesh anyGap/
 # below 5 um) counts as not passing: the search goes on above it and finds
 # the critical gap (it had ended with "not bracketed"); the study still
 # ends with status 1 for the failed run
+# rbcGapStudy in the case entered, which must end with status 1 (a failed
+# run); its summary shown
+study_with_a_failed_run() {
+    local status=0
+    rbcGapStudy > log.rbcGapStudy 2>&1 || status=$?
+    cat gapStudy/gapStudy.summary
+    [ $status -eq 1 ] || { cat log.rbcGapStudy; echo "$1: status $status, expected 1"; exit 1; }
+}
 mkdir failedLow && cp -r 0 constant system makeMesh failedLow/
 (
     cd failedLow
     sed -i 's/^meshCommand .*/meshCommand   "test $gap -ge 5 \&\& .\/makeMesh $gap";/' system/gapStudyDict
     grep meshCommand system/gapStudyDict
-    set +e
-    rbcGapStudy > log.rbcGapStudy 2>&1
-    status=$?
-    set -e
-    cat gapStudy/gapStudy.summary
-    [ $status -eq 1 ] || { cat log.rbcGapStudy; echo "failedLow: status $status, expected 1"; exit 1; }
+    study_with_a_failed_run failedLow
     grep -q "critical gap bead: between 5 um (blocked) and 6 um (passed); undecided (failed or inconclusive, taken as not passing) at 4 um" \
         gapStudy/gapStudy.summary || { echo "failedLow: the critical gap not found above the failed run"; exit 1; }
 )
@@ -123,12 +126,7 @@ contact       { walls { bead { strength 1e-12; cutoff 0.5e-6; exponent 2; }
 endTime       0.006;
 parallel      1;
 DICT
-    set +e
-    rbcGapStudy > log.rbcGapStudy 2>&1
-    status=$?
-    set -e
-    cat gapStudy/gapStudy.summary
-    [ $status -eq 1 ] || { cat log.rbcGapStudy; echo "unconfirmed: status $status, expected 1"; exit 1; }
+    study_with_a_failed_run unconfirmed
     grep -q "critical gap big: between 7 um (blocked) and 8 um (passed)" gapStudy/gapStudy.summary \
         || { echo "unconfirmed: the 8 um bead's critical gap is not 7-8 um"; exit 1; }
     grep -q "design window: not confirmed: bead passes at 6 um but is failed at 7 um, where big are blocked" \
