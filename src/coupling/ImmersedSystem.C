@@ -787,6 +787,74 @@ Vec3 ImmersedSystem::velocity(const Vec3& X)
 }
 
 
+std::vector<Vec3> ImmersedSystem::wallForces
+(
+    const std::size_t nIds,
+    Vec3& unassigned
+) const
+{
+    std::vector<Vec3> R(nIds, Vec3::Zero());
+    unassigned.setZero();
+    const lbm::Lattice& L = fluid_.lattice();
+    const lbm::Block& B = L.blocks()[0];
+    auto add = [&](const int id, const Vec3& F)
+    {
+        if (id >= 0 && std::size_t(id) < nIds) R[std::size_t(id)] += F;
+        else unassigned += F;
+    };
+
+    // The drag reaction's share on nodes that are not fluid (only points
+    // with a full stencil have one)
+    for (std::size_t c = 0; c < cells_.size(); ++c)
+    {
+        const membrane::Cell& cell = cells_[c];
+        for (std::size_t j = 0; j < cell.size(); ++j)
+        {
+            if (stencils_[c][j].compact()) continue;
+            NodePairs p;
+            if (!nodePairs(L, cell.x[j], p)) continue;
+            const Vec3 F = -cell.drag[j];
+            for (int dk = 0; dk < 2; ++dk)
+            for (int dj = 0; dj < 2; ++dj)
+            for (int di = 0; di < 2; ++di)
+            {
+                const double w =
+                    (di ? p.f[0] : 1 - p.f[0])*(dj ? p.f[1] : 1 - p.f[1])
+                   *(dk ? p.f[2] : 1 - p.f[2]);
+                if (w == 0) continue;
+                int id = -1;
+                if (p.inside(di, dj, dk))
+                {
+                    const std::size_t n = p.node(di, dj, dk);
+                    if (B.flags()[n] == lbm::FLUID) continue;
+                    id = B.boundaryIds()[n];
+                }
+                if (id < 0)
+                {
+                    const Vec3 X
+                    (
+                        std::floor(cell.x[j][0]) + di,
+                        std::floor(cell.x[j][1]) + dj,
+                        std::floor(cell.x[j][2]) + dk
+                    );
+                    id = nearestBoundaryId(L, X, 1);
+                }
+                add(id, w*F);
+            }
+        }
+    }
+
+    // The walls' reaction to the contact
+    if (contact_)
+    {
+        Vec3 u = Vec3::Zero();
+        contact_->addWallReactions(cells_, R, u);
+        unassigned += u;
+    }
+    return R;
+}
+
+
 Vec3 ImmersedSystem::totalMomentum() const
 {
     const auto pf = fluid_.lattice().totalMomentum();

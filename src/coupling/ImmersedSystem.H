@@ -209,6 +209,17 @@ public:
     //- The conserved momentum P (see Description)
     Vec3 totalMomentum() const;
 
+    //- The force of the cells on the walls in the current step (lattice
+    //  units), by the walls' boundary id (nIds of them), beside the
+    //  fluid's: the reaction of their wall contact at X^n, and the share
+    //  of the drag reaction -F_d^n spread from X^n that falls on solid
+    //  nodes (their weights the trilinear ones: spreadForces gives those
+    //  nodes nothing, so the fluid does not carry that share to the
+    //  wall). Each share goes to the nearest node with a boundary id (the
+    //  solid node itself where it has one); what finds none within reach
+    //  goes to unassigned. Call between spreadForces and advance
+    std::vector<Vec3> wallForces(std::size_t nIds, Vec3& unassigned) const;
+
     std::size_t nPoints() const;
 };
 

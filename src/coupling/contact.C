@@ -31,6 +31,58 @@ const SoftRepulsion* ContactModel::pairFor
 }
 
 
+bool ContactModel::wallForce
+(
+    const Vec3& X,
+    const SoftRepulsion& s,
+    Vec3& F,
+    double& d
+) const
+{
+    // (most points are farther from the walls than the cutoff: no force
+    // there, and no crossing; the look-up costs less than the
+    // interpolation)
+    if (walls_->farther(X, s.cutoff)) return false;
+    Vec3 g;
+    d = walls_->at(X, g);
+    F.setZero();
+    if (d < s.cutoff && g.norm() > 0) F = s.force(d)*g.normalized();
+    return true;
+}
+
+
+void ContactModel::addWallReactions
+(
+    const std::deque<membrane::Cell>& cells,
+    std::vector<Vec3>& R,
+    Vec3& unassigned
+) const
+{
+    if (!walls_) return;
+    for (std::size_t c = 0; c < cells.size(); ++c)
+    {
+        const auto it = wall_.find(cells[c].type->name());
+        if (it == wall_.end()) continue;
+        const SoftRepulsion& s = it->second;
+        // (a point with a force is within the cutoff of a wall, whose
+        // nodes lie within half a spacing beyond it)
+        const int reach = 1 + int(std::ceil(s.cutoff + 0.5));
+        for (std::size_t j = 0; j < cells[c].size(); ++j)
+        {
+            Vec3 Fw;
+            double d;
+            if (!wallForce(cells[c].x[j], s, Fw, d) || Fw.squaredNorm() == 0)
+            {
+                continue;
+            }
+            const int id = nearestBoundaryId(walls_->lattice(), cells[c].x[j], reach);
+            if (id >= 0 && std::size_t(id) < R.size()) R[std::size_t(id)] -= Fw;
+            else unassigned -= Fw;
+        }
+    }
+}
+
+
 void ContactModel::addForces
 (
     const std::deque<membrane::Cell>& cells,
@@ -49,21 +101,15 @@ void ContactModel::addForces
             const SoftRepulsion& s = it->second;
             for (std::size_t j = 0; j < cells[c].size(); ++j)
             {
-                // (most points are farther from the walls than the
-                // cutoff: no force there, and no crossing; the look-up
-                // costs less than the interpolation)
-                if (walls_->farther(cells[c].x[j], s.cutoff)) continue;
-                Vec3 g;
-                const double d = walls_->at(cells[c].x[j], g);
+                Vec3 Fw;
+                double d;
+                if (!wallForce(cells[c].x[j], s, Fw, d)) continue;
                 if (d < 0)
                 {
                     if (!wallCrossings_) crossingCell_ = cells[c].id;
                     ++wallCrossings_;
                 }
-                if (d < s.cutoff && g.norm() > 0)
-                {
-                    F[c][j] += s.force(d)*g.normalized();
-                }
+                F[c][j] += Fw;
             }
         }
     }

@@ -74,6 +74,10 @@ class ContactModel
 
     const SoftRepulsion* pairFor(const std::string& a, const std::string& b) const;
 
+    //- The wall force on point X of a cell with repulsion s (false: none,
+    //  far from the walls); d: X's wall distance
+    bool wallForce(const Vec3& X, const SoftRepulsion& s, Vec3& F, double& d) const;
+
 public:
 
     ContactModel()
@@ -92,6 +96,18 @@ public:
         const std::deque<membrane::Cell>& cells,
         std::deque<membrane::Points>& F
     );
+
+    //- The walls' reactions to the cells' wall contact at their positions
+    //  (the forces addForces gives, taken back): -F of each point's wall
+    //  force added to R[id] for the boundary id of the wall node nearest
+    //  to the point (R sized by the caller for every id), or to unassigned
+    //  where no wall node with an id is within reach of the point
+    void addWallReactions
+    (
+        const std::deque<membrane::Cell>& cells,
+        std::vector<Vec3>& R,
+        Vec3& unassigned
+    ) const;
 
     long wallCrossings() const { return wallCrossings_; }
 

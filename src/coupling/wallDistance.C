@@ -133,5 +133,42 @@ double WallDistance::at(const Vec3& X, Vec3& gradient) const
     return d;
 }
 
+
+int nearestBoundaryId(const lbm::Lattice& lattice, const Vec3& X, const int reach)
+{
+    const auto& n = lattice.n();
+    const lbm::Block& B = lattice.blocks()[0];
+    int c[3];
+    for (int a = 0; a < 3; ++a)
+    {
+        const double r = std::round(X[a]);
+        if (!(std::abs(r) < 1e9)) return -1;
+        c[a] = int(r);
+    }
+    int best = -1;
+    double best2 = 1e300;
+    for (int dk = -reach; dk <= reach; ++dk)
+    for (int dj = -reach; dj <= reach; ++dj)
+    for (int di = -reach; di <= reach; ++di)
+    {
+        const int u[3] = {c[0] + di, c[1] + dj, c[2] + dk};
+        const auto g = lattice.wrap({u[0], u[1], u[2]});
+        bool inside = true;
+        for (int a = 0; a < 3; ++a) inside = inside && g[a] >= -1 && g[a] <= n[a];
+        if (!inside) continue;
+        const std::size_t idx = B.index(g[0], g[1], g[2]);
+        if (B.flags()[idx] == lbm::FLUID || B.boundaryIds()[idx] < 0) continue;
+        const double r2 =
+            (u[0] - X[0])*(u[0] - X[0]) + (u[1] - X[1])*(u[1] - X[1])
+          + (u[2] - X[2])*(u[2] - X[2]);
+        if (r2 < best2)
+        {
+            best2 = r2;
+            best = B.boundaryIds()[idx];
+        }
+    }
+    return best;
+}
+
 } // End namespace coupling
 } // End namespace rbc

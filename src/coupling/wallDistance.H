@@ -53,6 +53,8 @@ public:
 
     double range() const { return range_; }
 
+    const lbm::Lattice& lattice() const { return lattice_; }
+
     //- Distance of node (i, j, k) (global, ghost layer allowed)
     double node(int i, int j, int k) const;
 
@@ -64,6 +66,14 @@ public:
     //  cannot tell)
     bool farther(const Vec3& X, double c) const;
 };
+
+
+//- The boundary id of the solid node nearest to X (lattice units) among
+//  those with one, within reach spacings along each axis of the node
+//  nearest to X (periodic axes wrapped; the ghost layer included); -1 if
+//  there is none. Ties go to the first in x-fastest order. For the force
+//  a cell puts on a wall: which patch takes it
+int nearestBoundaryId(const lbm::Lattice& lattice, const Vec3& X, int reach);
 
 } // End namespace coupling
 } // End namespace rbc

@@ -180,6 +180,11 @@ rbc_case_test(tutorialPostRow tutorial 900 postRow.sh ${TUT} ${W}/postRow)
 # separate when released
 rbc_case_test(tutorialBeadBlocked tutorial 600 beadBlocked.sh
     ${TUT}/rbcConstriction ${W}/beadBlocked)
+# The forces on patches count the cells' own: a bead pushed onto a wall
+# of a closed box, the walls taking its force through the fluid while it
+# drifts and through its contact once it rests
+rbc_case_test(tutorialCellForceOnWall tutorial 300 cellForceOnWall.sh
+    ${TUT}/rbcConstriction ${W}/cellForceOnWall)
 rbc_case_test(tutorialCellPair tutorial 600 cellPair.sh
     ${TUT}/rbcConstriction ${W}/cellPair)
 # One gap of 8 um in a 20 x 20 um channel, cells of the library: the red

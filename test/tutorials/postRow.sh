@@ -15,7 +15,7 @@ tutorials_copy "$1" "$2" postRow micropost
 # A ghost node as near two patches' faces (below a post's foot) had taken
 # the octree's pick, which differed between mirror-image nodes: F_z of
 # the outer posts 6.3e-12 and -1.1e-12 N
-f() { grep -v '^#' postProcessing/forces/0/force_$1.dat | tail -1; }
+f() { grep -v '^#' postProcessing/forces/0/force_$1.dat | tail -1 | cut -d' ' -f1-4; }
 echo "$(f post0) $(f post1) $(f post2)" | awk '{
     s = $2 > 0 ? $2 : -$2; tol = 1e-9*s
     d = function_abs($2 - $10) + function_abs($3 + $11)

@@ -288,3 +288,115 @@ TEST(Contact, pairForcesEqualTheSumOverAllPairs)
         for (const Vec3& f : F[3]) EXPECT_EQ(f.norm(), 0.0);
     }
 }
+
+
+namespace
+{
+
+//- One coupled step taken apart as the solver's forces output takes it:
+//  the cells' force on the walls (after the spread), the fluid's momentum
+//  exchange (its step), then the points' update. Returns the change of
+//  the conserved momentum P less what the external force F put in, plus
+//  what the walls took: zero to rounding where the books balance
+Vec3 stepResidual
+(
+    coupling::ImmersedSystem& sys,
+    lbm::LbmSolver& solver,
+    const Vec3& Fext,
+    Vec3& W
+)
+{
+    const Vec3 P0 = sys.totalMomentum();
+    sys.spreadForces();
+    Vec3 unassigned;
+    W = sys.wallForces(solver.boundaries().size(), unassigned)[0];
+    EXPECT_EQ(unassigned.norm(), 0.0);
+    const auto Fm = solver.stepWithForces();
+    sys.advance();
+    return sys.totalMomentum() - P0 - Fext + Vec3(Fm[0][0], Fm[0][1], Fm[0][2]) + W;
+}
+
+} // namespace
+
+
+TEST(Contact, wallsTakeTheDragSpreadOntoThem)
+{
+    // A bead sliding along the lower wall of a channel (no contact
+    // model), its lowest points within half a spacing of the wall: their
+    // stencils reach the wall's ghost nodes, which get none of the spread
+    // force. The fluid's momentum exchange misses that share; with the
+    // cells' wallForces the momentum books of every step balance:
+    // Delta P = F_ext - (momentum exchange + cells' share), where the
+    // conserved P (fluid and points, ImmersedSystem.H) changes by exactly
+    // what enters and leaves. Tolerance 1e-11 of |F_ext| a step, 2e-14:
+    // the rounding of P, a sum over 3456 nodes' 19 populations and the
+    // points (measured 2.1e-12 of |F_ext|; the share itself is 0.9% of
+    // |F_ext| a step)
+    lbm::Lattice lat({24, 12, 12}, {true, false, true});
+    auto solver = rbcTest::channel(lat);
+    const membrane::TriMesh mesh = membrane::sphere(3, 250);
+    membrane::CellType type("bead", mesh, 1.0, 0.05);
+    rbcTest::addFiveTerms(type, {0.02, 0.004, 0.02, 0.2, 0.05});
+    coupling::ImmersedSystem sys(*solver);
+    auto& cell = sys.addCell(type, placed(mesh, Vec3(12, 2.7, 6)), Vec3::Zero());
+    const Vec3 F(2e-3, 0, 0);
+    cell.cellForce = F;
+    sys.refreshForces();
+
+    double worst = 0, share = 0;
+    const int steps = 300;
+    for (int t = 0; t < steps; ++t)
+    {
+        Vec3 W;
+        const Vec3 r = stepResidual(sys, *solver, F, W);
+        worst = std::max(worst, r.norm());
+        share += W.norm();
+    }
+    std::cout << "largest residual of a step " << worst/F.norm()
+              << " of |F|; the cells' share on the wall " << share/steps/F.norm()
+              << " of |F| a step\n";
+    EXPECT_LT(worst, 1e-11*F.norm());
+    // the share is there to be missed: without it the books would be off
+    // by that much
+    EXPECT_GT(share, 1e-3*steps*F.norm());
+}
+
+
+TEST(Contact, wallsTakeTheCellsContactReaction)
+{
+    // A bead pushed into the lower wall by F_ext until it rests on its
+    // contact: the walls then take F_ext through the contact's reaction.
+    // The contact force on the points is the mean of its values at X^n and
+    // X^{n+1} (velocity Verlet) while wallForces gives it at X^n, so over
+    // N steps the books balance to half a step's contact, |F_ext|/2 at
+    // most: 1e-3 of N |F_ext| for N = 3000 is six times that (measured
+    // 1.67e-4, the half step; the walls' share at rest within 2e-5 of F)
+    lbm::Lattice lat({20, 16, 20}, {true, false, true});
+    auto solver = rbcTest::channel(lat);
+    coupling::WallDistance wd(lat, 3.0);
+    const membrane::TriMesh mesh = membrane::sphere(3, 250);
+    membrane::CellType type("bead", mesh, 1.0, 0.05);
+    rbcTest::addFiveTerms(type, {0.02, 0.004, 0.02, 0.2, 0.05});
+    coupling::ContactModel contact;
+    contact.setWalls(wd);
+    contact.setWall("bead", {2e-4, 1.0, 2});
+    coupling::ImmersedSystem sys(*solver);
+    sys.setContact(contact);
+    auto& cell = sys.addCell(type, placed(mesh, Vec3(10, 5, 10)), Vec3::Zero());
+    const Vec3 F(0, -0.02, 0);
+    cell.cellForce = F;
+    sys.refreshForces();
+
+    Vec3 sum = Vec3::Zero(), W = Vec3::Zero();
+    const int steps = 3000;
+    for (int t = 0; t < steps; ++t) sum += stepResidual(sys, *solver, F, W);
+    std::cout << "books off by " << sum.norm()/(steps*F.norm())
+              << " of N |F|; the walls' share from the cell at rest "
+              << W.transpose() << " (F_ext " << F.transpose() << "), speed "
+              << cell.meanVelocity().norm() << '\n';
+    EXPECT_LT(cell.meanVelocity().norm(), 1e-4);
+    EXPECT_LT(sum.norm(), 1e-3*steps*F.norm());
+    // at rest the fluid carries nothing: the contact's reaction is F_ext
+    // (within 1%: the bead's last creep)
+    EXPECT_LT((W - F).norm(), 1e-2*F.norm());
+}

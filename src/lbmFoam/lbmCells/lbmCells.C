@@ -89,6 +89,36 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
             << " (empty, or without its FoamFile header); remove it for a"
             << " run without cells" << exit(FatalError);
     }
+
+    // The cells' own force on the walls joins the fluid's in the forces
+    // on patches (a cell held against a post pushes it through its
+    // contact, which no momentum exchange sees)
+    if (fluid_.forcesOn())
+    {
+        fluid_.setWallForceSource
+        (
+            [this](std::array<double, 3>& unassigned)
+            {
+                const std::size_t nIds = fluid_.solver().boundaries().size();
+                rbc::membrane::Vec3 u;
+                const std::vector<rbc::membrane::Vec3> R =
+                    system_->wallForces(nIds, u);
+                unassigned = {u[0], u[1], u[2]};
+                std::vector<std::array<double, 3>> F(nIds);
+                for (std::size_t i = 0; i < nIds; ++i)
+                {
+                    F[i] = {R[i][0], R[i][1], R[i][2]};
+                }
+                return F;
+            }
+        );
+    }
+}
+
+
+Foam::lbmCells::~lbmCells()
+{
+    fluid_.setWallForceSource(nullptr);
 }
 
 

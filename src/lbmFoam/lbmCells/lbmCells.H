@@ -262,6 +262,8 @@ public:
     //  empty, types and cells are added by the caller)
     lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase = true);
 
+    ~lbmCells();
+
     bool empty() const { return !system_ || system_->cells().empty(); }
 
     //- The passage monitors have all decided and ask the run to stop

@@ -420,13 +420,23 @@ void Foam::lbmFluid::setForces()
     const fileName dir =
         runTime_.path()/"postProcessing"/"forces"/runTime_.timeName();
     mkDir(dir);
+    const char* fluidNote =
+        "# fluid: the fluid's, by momentum exchange over the patch's links"
+        " (gauge pressure, as OpenFOAM's kinematic p)";
+    const char* cellsNote =
+        "# cells: the immersed cells' own (their wall contact's reaction,"
+        " and their force spread onto the patch's solid nodes)";
+    const char* columns =
+        "# Time total_x total_y total_z fluid_x fluid_y fluid_z"
+        " cells_x cells_y cells_z";
     forceFile_.reset(new OFstream(dir/"force.dat"));
     forceFile_()
-        << "# Force (N) of the fluid on " << forcePatches_.size()
+        << "# Force (N) on " << forcePatches_.size()
         << " patch(es) (" << rbcFatal::joined(forcePatches_).c_str()
-        << ") by momentum exchange" << nl
-        << "# Time total_x total_y total_z" << nl;
+        << "): total = fluid + cells" << nl
+        << fluidNote << nl << cellsNote << nl;
     forceFile_().precision(9);
+    forceFile_() << columns << nl;
     if (forcePatches_.size() > 1)
     {
         patchForceFiles_.setSize(forcePatches_.size());
@@ -437,12 +447,29 @@ void Foam::lbmFluid::setForces()
                 i, new OFstream(dir/("force_" + forcePatches_[i] + ".dat"))
             );
             patchForceFiles_[i]
-                << "# Force (N) of the fluid on patch " << forcePatches_[i]
-                << " by momentum exchange" << nl
-                << "# Time total_x total_y total_z" << nl;
+                << "# Force (N) on patch " << forcePatches_[i]
+                << ": total = fluid + cells" << nl
+                << fluidNote << nl << cellsNote << nl << columns << nl;
             patchForceFiles_[i].precision(9);
         }
     }
+}
+
+
+void Foam::lbmFluid::writeForce
+(
+    OFstream& os,
+    const vector& fluid,
+    const vector& cells
+) const
+{
+    const vector f = units_.forceToSI(fluid, rho_.value());
+    const vector c = units_.forceToSI(cells, rho_.value());
+    const vector t = f + c;
+    os  << runTime_.timeName()
+        << ' ' << t.x() << ' ' << t.y() << ' ' << t.z()
+        << ' ' << f.x() << ' ' << f.y() << ' ' << f.z()
+        << ' ' << c.x() << ' ' << c.y() << ' ' << c.z() << endl;
 }
 
 
@@ -803,25 +830,42 @@ void Foam::lbmFluid::evolve()
     if (forceInterval_ > 0 && (steps_ + 1) % forceInterval_ == 0)
     {
         // Momentum exchange over the links of this step (t -> t + dt)
+        // (the cells' share first: of the state that the fluid's step
+        // takes, X^n and the force spread from it)
+        std::vector<std::array<double, 3>> C;
+        if (wallForceSource_)
+        {
+            std::array<double, 3> u{0, 0, 0};
+            C = wallForceSource_(u);
+            if (!unassignedWarned_ && (u[0] != 0 || u[1] != 0 || u[2] != 0))
+            {
+                unassignedWarned_ = true;
+                WarningInFunction
+                    << "a part of the cells' force on the walls, "
+                    << units_.forceToSI(vector(u[0], u[1], u[2]), rho_.value())
+                    << " N at time " << runTime_.timeName() << ", found no"
+                    << " wall node with a patch within reach: it is in no"
+                    << " patch's force (warned once)" << endl;
+            }
+        }
         const auto F = solver_->stepWithForces();
-        vector sum(Zero);
+        vector sumFluid(Zero), sumCells(Zero);
         forAll(forceBoundaries_, i)
         {
             const label id = forceBoundaries_[i];
             const vector Fi(F[id][0], F[id][1], F[id][2]);
-            sum += Fi;
+            const vector Ci =
+                std::size_t(id) < C.size()
+              ? vector(C[id][0], C[id][1], C[id][2]) : vector(Zero);
+            sumFluid += Fi;
+            sumCells += Ci;
             if (patchForceFiles_.size())
             {
-                const vector f = units_.forceToSI(Fi, rho_.value());
-                patchForceFiles_[i]
-                    << runTime_.timeName() << ' ' << f.x() << ' ' << f.y()
-                    << ' ' << f.z() << endl;
+                writeForce(patchForceFiles_[i], Fi, Ci);
             }
         }
-        force_ = units_.forceToSI(sum, rho_.value());
-        forceFile_()
-            << runTime_.timeName() << ' ' << force_.x() << ' '
-            << force_.y() << ' ' << force_.z() << endl;
+        force_ = units_.forceToSI(sumFluid + sumCells, rho_.value());
+        writeForce(forceFile_(), sumFluid, sumCells);
     }
     else
     {

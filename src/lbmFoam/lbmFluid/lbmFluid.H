@@ -81,8 +81,11 @@ SourceFiles
 #include "LbmSolver.H"
 #include "lbmLaminar.H"
 
+#include <array>
 #include <chrono>
+#include <functional>
 #include <memory>
+#include <vector>
 #include <unordered_map>
 
 namespace Foam
@@ -155,7 +158,23 @@ class lbmFluid
         //- One file per patch when several are listed
         PtrList<OFstream> patchForceFiles_;
 
+        //- The force on the boundaries from outside the fluid (lattice
+        //  units, by boundary id; the immersed cells' wall contact and
+        //  their force spread onto solid nodes), with what found no
+        //  boundary; empty: none
+        std::function
+        <
+            std::vector<std::array<double, 3>>(std::array<double, 3>&)
+        > wallForceSource_;
+
+        //- The part found for no boundary was warned about
+        bool unassignedWarned_ = false;
+
     void setForces();
+
+    //- A line of a force file: time, total, fluid and cells (lattice
+    //  units in, N out)
+    void writeForce(OFstream& os, const vector& fluid, const vector& cells) const;
 
     label checkInterval_;
     scalar reportInterval_;
@@ -289,6 +308,24 @@ public:
 
     //- Force (N) on the 'forces' patches at the last sample
     const vector& force() const { return force_; }
+
+    //- Add the force of f on the boundaries (lattice units, by boundary
+    //  id; the second argument takes the part found for no boundary) to
+    //  the forces on patches from now on: the immersed cells' share,
+    //  which the fluid's momentum exchange does not carry
+    void setWallForceSource
+    (
+        std::function
+        <
+            std::vector<std::array<double, 3>>(std::array<double, 3>&)
+        > f
+    )
+    {
+        wallForceSource_ = std::move(f);
+    }
+
+    //- The forces on patches are sampled
+    bool forcesOn() const { return forceInterval_ > 0; }
 
     //- Lattice updates per second (millions) since the start
     scalar MLUPS() const;
