@@ -112,6 +112,9 @@ rbc_case_test(utilitiesBadInput badInput 300 utilitiesBadInput.sh
     ${TUT} ${W}/utilitiesBadInput)
 
 # rbcGapStudy on bad input: a fatal error, no traceback, no runs
+# A studied type with a second object inside (bead+core, as CTC+nucleus)
+rbc_case_test(tutorialGapStudyNucleus tutorial 600 gapStudyNucleus.sh
+    ${TUT}/rbcConstriction ${W}/gapStudyNucleus)
 rbc_case_test(gapStudyBadInput badInput 120 gapStudyBadInput.sh
     ${TUT} ${W}/gapStudyBadInput)
 

@@ -76,6 +76,25 @@ foamDictionary -entry contact/walls/CTC -remove noWallContact/system/gapStudyDic
 check noWallContact "contact/walls in .*gapStudyDict has no entry for CTC: its cells would get no wall repulsion" \
     rbcGapStudy -case noWallContact -parallel 1
 [ -z "$(ls noWallContact/gapStudy/runs 2>/dev/null)" ] || { echo "noWallContact: runs were made"; exit 1; }
+# a cell with a nucleus inside (CTC+nucleus): nothing but the pair
+# repulsion of the two keeps the nucleus in, and the walls' keeps it out
+# of them once pressed through the membrane; both are asked for, and the
+# inner type must exist as any type must
+cp -r negativeValues nucleus
+foamDictionary -entry types -set "(RBC CTC+nucleus)" nucleus/system/gapStudyDict > /dev/null
+foamDictionary -entry contact/walls/nucleus -set "{ strength 1e-12; cutoff 0.5e-6; exponent 2; }" \
+    nucleus/system/gapStudyDict > /dev/null
+check nucleusNoPair "types in .*gapStudyDict: CTC+nucleus places a nucleus inside each CTC, but contact/cells has no pair of the two" \
+    rbcGapStudy -case nucleus -parallel 1
+foamDictionary -entry contact/cells -set "{ CTC_nucleus { types (CTC nucleus); strength 1e-11; cutoff 1.5e-6; exponent 2; } }" \
+    nucleus/system/gapStudyDict > /dev/null
+foamDictionary -entry contact/walls/nucleus -remove nucleus/system/gapStudyDict > /dev/null
+check nucleusNoWalls "contact/walls in .*gapStudyDict has no entry for nucleus" \
+    rbcGapStudy -case nucleus -parallel 1
+foamDictionary -entry types -set "(RBC CTC+nucleas)" nucleus/system/gapStudyDict > /dev/null
+check nucleusUnknown "types in .*gapStudyDict: cell type nucleas not found" \
+    rbcGapStudy -case nucleus -parallel 1
+[ -z "$(ls nucleus/gapStudy/runs 2>/dev/null)" ] || { echo "nucleus: runs were made"; exit 1; }
 # parallel -1 had been taken as 0 (one run per core) without a word
 check parallelNegative "-parallel -1 must be >= 0" rbcGapStudy -case negativeValues -parallel -1
 foamDictionary -entry parallel -set -2 negativeValues/system/gapStudyDict > /dev/null
