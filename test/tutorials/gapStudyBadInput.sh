@@ -95,6 +95,10 @@ foamDictionary -entry types -set "(RBC CTC+nucleas)" nucleus/system/gapStudyDict
 check nucleusUnknown "types in .*gapStudyDict: cell type nucleas not found" \
     rbcGapStudy -case nucleus -parallel 1
 [ -z "$(ls nucleus/gapStudy/runs 2>/dev/null)" ] || { echo "nucleus: runs were made"; exit 1; }
+foamDictionary -entry reportInterval -add 0 negativeValues/system/gapStudyDict > /dev/null
+check reportIntervalZero "reportInterval in .*gapStudyDict must be > 0 (s between progress lines), got 0" \
+    rbcGapStudy -case negativeValues
+foamDictionary -entry reportInterval -remove negativeValues/system/gapStudyDict > /dev/null
 # parallel -1 had been taken as 0 (one run per core) without a word
 check parallelNegative "-parallel -1 must be >= 0" rbcGapStudy -case negativeValues -parallel -1
 foamDictionary -entry parallel -set -2 negativeValues/system/gapStudyDict > /dev/null
