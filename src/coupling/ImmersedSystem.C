@@ -847,8 +847,15 @@ std::vector<Vec3> ImmersedSystem::wallForces
     // The walls' reaction to the contact
     if (contact_)
     {
+        // (the cells whose contact forces acted in this step: one added
+        // since has none yet)
+        std::vector<bool> active(cells_.size());
+        for (std::size_t c = 0; c < cells_.size(); ++c)
+        {
+            active[c] = contactForceOf(c) != nullptr;
+        }
         Vec3 u = Vec3::Zero();
-        contact_->addWallReactions(cells_, R, u);
+        contact_->addWallReactions(cells_, active, R, u);
         unassigned += u;
     }
     return R;

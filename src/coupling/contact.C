@@ -54,6 +54,7 @@ bool ContactModel::wallForce
 void ContactModel::addWallReactions
 (
     const std::deque<membrane::Cell>& cells,
+    const std::vector<bool>& active,
     std::vector<Vec3>& R,
     Vec3& unassigned
 ) const
@@ -61,12 +62,15 @@ void ContactModel::addWallReactions
     if (!walls_) return;
     for (std::size_t c = 0; c < cells.size(); ++c)
     {
+        if (c >= active.size() || !active[c]) continue;
         const auto it = wall_.find(cells[c].type->name());
         if (it == wall_.end()) continue;
         const SoftRepulsion& s = it->second;
-        // (a point with a force is within the cutoff of a wall, whose
-        // nodes lie within half a spacing beyond it)
-        const int reach = 1 + int(std::ceil(s.cutoff + 0.5));
+        // (a point with a force is within the cutoff of a wall by the
+        // interpolated distance, which is within half a spacing of the
+        // true one and puts the wall half a spacing before its nodes, and
+        // the box is centred on the node nearest to the point)
+        const int reach = 2 + int(std::ceil(s.cutoff + 0.5));
         for (std::size_t j = 0; j < cells[c].size(); ++j)
         {
             Vec3 Fw;

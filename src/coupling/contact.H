@@ -102,9 +102,12 @@ public:
     //  force added to R[id] for the boundary id of the wall node nearest
     //  to the point (R sized by the caller for every id), or to unassigned
     //  where no wall node with an id is within reach of the point
+    //  (cells c with active[c] false skipped: a cell added since the
+    //  last addForces has had no contact force yet)
     void addWallReactions
     (
         const std::deque<membrane::Cell>& cells,
+        const std::vector<bool>& active,
         std::vector<Vec3>& R,
         Vec3& unassigned
     ) const;

@@ -94,9 +94,12 @@ check nucleusNoWalls "contact/walls in .*gapStudyDict has no entry for nucleus" 
 foamDictionary -entry types -set "(RBC CTC+nucleas)" nucleus/system/gapStudyDict > /dev/null
 check nucleusUnknown "types in .*gapStudyDict: cell type nucleas not found" \
     rbcGapStudy -case nucleus -parallel 1
+foamDictionary -entry types -set "(RBC CTC+nucleus+nucleus)" nucleus/system/gapStudyDict > /dev/null
+check nucleusTwo "types in .*gapStudyDict: CTC+nucleus+nucleus places more than one object inside a cell" \
+    rbcGapStudy -case nucleus -parallel 1
 [ -z "$(ls nucleus/gapStudy/runs 2>/dev/null)" ] || { echo "nucleus: runs were made"; exit 1; }
 foamDictionary -entry reportInterval -add 0 negativeValues/system/gapStudyDict > /dev/null
-check reportIntervalZero "reportInterval in .*gapStudyDict must be > 0 (s between progress lines), got 0" \
+check reportIntervalZero "reportInterval in .*gapStudyDict must be > 0 and at most 1e6 (s between progress lines), got 0" \
     rbcGapStudy -case negativeValues
 foamDictionary -entry reportInterval -remove negativeValues/system/gapStudyDict > /dev/null
 # parallel -1 had been taken as 0 (one run per core) without a word

@@ -53,11 +53,13 @@ endTime       0.006;
 parallel      2;
 reportInterval 1;
 DICT
+# (the solver's own progress lines every 0.5 s, for the study's)
+foamDictionary -entry reportInterval -set 0.5 constant/lbmProperties > /dev/null
 rbcGapStudy > log.rbcGapStudy 2>&1 || { cat log.rbcGapStudy; exit 1; }
 cat log.rbcGapStudy
 # progress of the runs going on, every reportInterval (1 s; a run takes 2-4)
-# (the solver's own progress lines come every 2 s: the bead+core runs,
-# of 4 s, have them while they go)
+# (the solver's own progress lines come every 0.5 s: the runs, of 2-4
+# s, have them while they go)
 grep -E -m1 "^rbcGapStudy: [0-9]+ of [0-9]+ runs of this round done; running: .*bead(\+core)? at [0-9]+ um: t = [0-9.e-]+ ms of 6 ms, step [0-9]+, [0-9.]+ steps/s, [0-9.]+ MLUPS, ETA at most" log.rbcGapStudy \
     || { echo "no progress line of the runs going on"; exit 1; }
 bracket() { sed -n "s/.*critical gap $1: between \([0-9.]*\) um (blocked) and \([0-9.]*\) um (passed).*/\1 \2/p" gapStudy/gapStudy.summary; }

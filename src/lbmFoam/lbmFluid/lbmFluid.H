@@ -52,9 +52,11 @@ Usage
     | minTau         | no       | 0.501   |        |
     | forces         | no       |         |        |
 
-    The forces go to postProcessing/forces/<startTime>/force.dat: time (s)
-    and the total force (N) the fluid exerts on the listed patches, as the
-    total of OpenFOAM's forces function object; with several patches also
+    The forces go to postProcessing/forces/<startTime>/force.dat: time (s),
+    the total force (N) on the listed patches (as the total of OpenFOAM's
+    forces function object), then its parts: the fluid's (momentum
+    exchange) and the immersed cells' own (their wall contact's reaction
+    and the drag share spread onto solid nodes); with several patches also
     force_<patch>.dat for each.
 
     constant/transportProperties: nu [0 2 -1 0 0 0 0] (m2/s).
