@@ -8,7 +8,9 @@
 # 2-14 um). Asserted: the red cell passes gaps well below its 7.8 um
 # diameter (here a slit: it passes the smallest, 2 um); the 15 um CTC is
 # blocked at gaps up to at least 8 um (8 um pore filters retain CTCs) and
-# passes the largest; a design window is reported and contains 8 um.
+# passes the largest; with its nucleus inside it is blocked at least up to
+# the CTC's own largest blocking gap, the nucleus staying inside; a design
+# window is reported and contains 8 um.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 set -e
 tutorials_copy "$1" "$2" ctcFilter rbcConstriction
@@ -35,6 +37,18 @@ grep -q "critical gap RBC: not bracketed (passes already at the smallest gap 2 u
 b=$(sed -n 's/.*critical gap CTC: between \([0-9.]*\) um (blocked).*/\1/p' $s)
 [ -n "$b" ] || { echo "CTC critical gap not bracketed"; cat $s; exit 1; }
 awk -v b="$b" 'BEGIN { exit !(b >= 8) }' || { echo "CTC passes below 8 um (blocked up to $b)"; exit 1; }
+# the CTC with its nucleus: a stiff inclusion cannot let it through a gap
+# the CTC alone is blocked by (its largest blocking gap at least the
+# CTC's), and the nucleus stays inside in every run of it
+bn=$(sed -n 's/.*critical gap CTC+nucleus: between \([0-9.]*\) um (blocked).*/\1/p' $s)
+[ -n "$bn" ] || { echo "CTC+nucleus critical gap not bracketed"; cat $s; exit 1; }
+awk -v b="$b" -v bn="$bn" 'BEGIN { exit !(bn >= b) }' \
+    || { echo "CTC+nucleus passes a gap the CTC alone is blocked by ($bn < $b um)"; exit 1; }
+for d in template/gapStudy/runs/CTC+nucleus_*; do
+    grep -q "c1 { type nucleus; .* inside c0; }" $d/constant/cellProperties \
+        || { echo "$d: no nucleus inside the CTC"; exit 1; }
+    ! grep -q "outside its cell" $d/log.rbcLbmFoam || { echo "$d: the nucleus left the CTC"; exit 1; }
+done
 w=$(sed -n 's/design window: gaps from \([0-9.]*\) to \([0-9.]*\) um.*/\1 \2/p' $s)
 [ -n "$w" ] || { echo "no design window"; cat $s; exit 1; }
 awk -v w="$w" 'BEGIN { split(w, a, " "); exit !(a[1] <= 8 && a[2] >= 8) }' \
