@@ -80,10 +80,15 @@ check noWallContact "contact/walls in .*gapStudyDict has no entry for CTC: its c
 # repulsion of the two keeps the nucleus in, and the walls' keeps it out
 # of them once pressed through the membrane; both are asked for, and the
 # inner type must exist as any type must
+# (the tutorial's dictionary has both: they are taken out, then put back
+# one by one)
 cp -r negativeValues nucleus
+foamDictionary -entry contact/cells -remove nucleus/system/gapStudyDict > /dev/null
 foamDictionary -entry types -set "(RBC CTC+nucleus)" nucleus/system/gapStudyDict > /dev/null
 foamDictionary -entry contact/walls/nucleus -set "{ strength 1e-12; cutoff 0.5e-6; exponent 2; }" \
     nucleus/system/gapStudyDict > /dev/null
+[ -z "$(foamDictionary -entry contact/cells nucleus/system/gapStudyDict 2>/dev/null)" ] \
+    || { echo "nucleus: contact/cells still there"; exit 1; }
 check nucleusNoPair "types in .*gapStudyDict: CTC+nucleus places a nucleus inside each CTC, but contact/cells has no pair of the two" \
     rbcGapStudy -case nucleus -parallel 1
 foamDictionary -entry contact/cells -set "{ CTC_nucleus { types (CTC nucleus); strength 1e-11; cutoff 1.5e-6; exponent 2; } }" \
