@@ -829,8 +829,40 @@ std::vector<Vec3> ImmersedSystem::wallForces
                     if (B.flags()[n] == lbm::FLUID) continue;
                     id = B.boundaryIds()[n];
                 }
+                if (id < 0 && p.inside(di, dj, dk))
+                {
+                    // a corner node (inside two walls): as the fluid's
+                    // links into it take their patch (LbmSolver::
+                    // buildLinks), the patch of its neighbour towards the
+                    // point along one axis, the boundary of highest
+                    // priority among them, the first axis on a tie
+                    const int c[3] = {di, dj, dk};
+                    for (int a = 0; a < 3; ++a)
+                    {
+                        int e[3] = {c[0], c[1], c[2]};
+                        e[a] = 1 - e[a];
+                        if (!p.inside(e[0], e[1], e[2])) continue;
+                        const std::size_t z = p.node(e[0], e[1], e[2]);
+                        const int iz = B.boundaryIds()[z];
+                        if (B.flags()[z] == lbm::FLUID || iz < 0 || std::size_t(iz) >= nIds)
+                        {
+                            continue;
+                        }
+                        if
+                        (
+                            id < 0
+                         || fluid_.boundaries()[std::size_t(iz)]->priority()
+                          < fluid_.boundaries()[std::size_t(id)]->priority()
+                        )
+                        {
+                            id = iz;
+                        }
+                    }
+                }
                 if (id < 0)
                 {
+                    // (beyond the ghost layer, or no neighbour with a
+                    // patch: the nearest node with one)
                     const Vec3 X
                     (
                         std::floor(cell.x[j][0]) + di,

@@ -400,3 +400,70 @@ TEST(Contact, wallsTakeTheCellsContactReaction)
     // (within 1%: the bead's last creep)
     EXPECT_LT((W - F).norm(), 1e-2*F.norm());
 }
+
+
+TEST(Contact, cornerShareGoesWhereTheLinksGo)
+{
+    // A duct, periodic in x, with walls of two kinds: y = -1 and ny a
+    // velocityBounceBack at rest (priority 0), z = -1 and nz a bounceBack
+    // (priority 1); the edge nodes where they meet have no patch, and the
+    // fluid's links into them take the patch of higher priority
+    // (LbmSolver::buildLinks). A small bead crowded into an edge spreads
+    // onto those edge nodes: their share must go where the links go. The
+    // same run with the edges given that patch is the reference (the same
+    // flow to the last bit: both walls are at rest), per patch and step;
+    // given the other patch, the shares differ (the edge share is there)
+    const int nx = 24, ny = 10, nz = 10;
+    auto run = [&](const int edgeId)
+    {
+        lbm::Lattice lat({nx, ny, nz}, {true, false, false});
+        lat.setAllFluid();
+        lbm::LbmSolver s(lat, lbm::CollisionModel::New("TRT", {{"tau", 0.8}}));
+        const int yWall = s.addBoundary(lbm::BoundaryCondition::New("velocityBounceBack", "yWalls"));
+        const int zWall = s.addBoundary(lbm::BoundaryCondition::New("bounceBack", "zWalls"));
+        s.boundary(yWall).setUniformValue({0, 0, 0});
+        for (int k = -1; k <= nz; ++k)
+        for (int j = -1; j <= ny; ++j)
+        for (int i = -1; i <= nx; ++i)
+        {
+            const bool yOut = j < 0 || j >= ny, zOut = k < 0 || k >= nz;
+            if (!yOut && !zOut) continue;
+            lat.setFlag(i, j, k, lbm::SOLID);
+            lat.setBoundaryId(i, j, k, yOut && zOut ? edgeId : (yOut ? yWall : zWall));
+        }
+        lat.finaliseGeometry();
+        lat.initialise(1.0, {0, 0, 0});
+        s.buildLinks();
+        const membrane::TriMesh mesh = membrane::sphere(1.5, 100);
+        membrane::CellType type("bead", mesh, 1.0, 0.05);
+        rbcTest::addFiveTerms(type, {0.02, 0.004, 0.02, 0.2, 0.05});
+        coupling::ImmersedSystem sys(s);
+        auto& cell = sys.addCell(type, placed(mesh, Vec3(12, 0.9, 0.9)), Vec3::Zero());
+        cell.cellForce = Vec3(2e-3, 0, 0);
+        sys.refreshForces();
+        std::vector<Vec3> W;
+        for (int t = 0; t < 40; ++t)
+        {
+            sys.spreadForces();
+            Vec3 u;
+            const auto R = sys.wallForces(2, u);
+            EXPECT_EQ(u.norm(), 0.0);
+            W.insert(W.end(), R.begin(), R.end());
+            s.step();
+            sys.advance();
+        }
+        return W;
+    };
+    const auto none = run(-1), winner = run(0), other = run(1);
+    double same = 0, apart = 0, size = 0;
+    for (std::size_t m = 0; m < none.size(); ++m)
+    {
+        same = std::max(same, (none[m] - winner[m]).norm());
+        apart = std::max(apart, (none[m] - other[m]).norm());
+        size = std::max(size, none[m].norm());
+    }
+    std::cout << "edge share as its patch's: " << same << "; as the other's: " << apart
+              << " (largest wall force " << size << ")\n";
+    EXPECT_EQ(same, 0.0);
+    EXPECT_GT(apart, 1e-3*size);
+}
