@@ -898,12 +898,15 @@ Vec3 ImmersedSystem::totalMomentum() const
 {
     const auto pf = fluid_.lattice().totalMomentum();
     Vec3 P(pf[0], pf[1], pf[2]);
-    for (const membrane::Cell& cell : cells_)
+    for (std::size_t c = 0; c < cells_.size(); ++c)
     {
+        const membrane::Cell& cell = cells_[c];
         const double m = cell.type->mass();
+        const Vec3* Fc = contactForceOf(c);
         for (std::size_t j = 0; j < cell.size(); ++j)
         {
             P += m*cell.v[j] - 0.5*cell.drag[j];
+            if (Fc) P -= 0.5*Fc[j];
         }
     }
     return P;

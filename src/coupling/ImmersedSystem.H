@@ -33,9 +33,14 @@ Description
 
     Momentum: the fluid gains exactly -sum F_d^n in step n, the points
     sum (F_d^n + F_d^{n+1})/2, so
-        P = sum_nodes sum_i e_i f_i + sum_points (m v - F_d/2)
+        P = sum_nodes sum_i e_i f_i + sum_points (m v - F_d/2 - F_c/2)
     is conserved to rounding in a periodic box without body force
-    (elastic forces sum to zero).
+    (elastic forces sum to zero). F_c is a point's contact force at X^n:
+    the pair forces sum to zero, and a wall contact acts on the points
+    as (F_c^n + F_c^{n+1})/2 in step n, so P changes by exactly sum
+    F_c^n, what wallForces gives the walls (their reaction) at step n:
+    with the half of F_c in P the books balance in every step, also while
+    the contact changes.
 
     Threads: forces and updates in parallel over cells; spreading in
     parallel over slabs of z-planes, each thread adding all contributions

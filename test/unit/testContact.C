@@ -366,11 +366,15 @@ TEST(Contact, wallsTakeTheCellsContactReaction)
 {
     // A bead pushed into the lower wall by F_ext until it rests on its
     // contact: the walls then take F_ext through the contact's reaction.
-    // The contact force on the points is the mean of its values at X^n and
-    // X^{n+1} (velocity Verlet) while wallForces gives it at X^n, so over
-    // N steps the books balance to half a step's contact, |F_ext|/2 at
-    // most: 1e-3 of N |F_ext| for N = 3000 is six times that (measured
-    // 1.67e-4, the half step; the walls' share at rest within 2e-5 of F)
+    // The contact force acts on the points as the mean of its values at
+    // X^n and X^{n+1} (velocity Verlet), and wallForces gives the walls
+    // its value at X^n; the conserved P holds the other half
+    // (-F_c/2, ImmersedSystem.H), so the books balance in every step,
+    // the contact's approach included. Tolerance 1e-11 of |F_ext| a
+    // step, as for the drag share (wallsTakeTheDragSpreadOntoThem): the
+    // rounding of P over 6400 nodes and the points. Without the half in
+    // P the sum over the run was off by half a step's contact, 1.67e-4 of
+    // N |F_ext|: the residual's sum must stay far below that
     lbm::Lattice lat({20, 16, 20}, {true, false, true});
     auto solver = rbcTest::channel(lat);
     coupling::WallDistance wd(lat, 3.0);
@@ -388,14 +392,24 @@ TEST(Contact, wallsTakeTheCellsContactReaction)
     sys.refreshForces();
 
     Vec3 sum = Vec3::Zero(), W = Vec3::Zero();
+    double worst = 0, largestWall = 0;
     const int steps = 3000;
-    for (int t = 0; t < steps; ++t) sum += stepResidual(sys, *solver, F, W);
-    std::cout << "books off by " << sum.norm()/(steps*F.norm())
-              << " of N |F|; the walls' share from the cell at rest "
-              << W.transpose() << " (F_ext " << F.transpose() << "), speed "
-              << cell.meanVelocity().norm() << '\n';
+    for (int t = 0; t < steps; ++t)
+    {
+        const Vec3 r = stepResidual(sys, *solver, F, W);
+        sum += r;
+        worst = std::max(worst, r.norm());
+        largestWall = std::max(largestWall, W.norm());
+    }
+    std::cout << "largest residual of a step " << worst/F.norm() << " of |F|, over the"
+              << " run " << sum.norm()/(steps*F.norm()) << " of N |F|; the walls' share"
+              << " from the cell at rest " << W.transpose() << " (F_ext " << F.transpose()
+              << "), speed " << cell.meanVelocity().norm() << '\n';
     EXPECT_LT(cell.meanVelocity().norm(), 1e-4);
-    EXPECT_LT(sum.norm(), 1e-3*steps*F.norm());
+    // the contact is there: the walls took the push
+    EXPECT_GT(largestWall, 0.5*F.norm());
+    EXPECT_LT(worst, 1e-11*F.norm());
+    EXPECT_LT(sum.norm(), 1e-9*steps*F.norm());
     // at rest the fluid carries nothing: the contact's reaction is F_ext
     // (within 1%: the bead's last creep)
     EXPECT_LT((W - F).norm(), 1e-2*F.norm());
