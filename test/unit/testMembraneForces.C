@@ -4,7 +4,10 @@
 //  - stretching against kappa(lambda) by hand; the area and volume terms
 //    and the seed's forms (bendingSeed, localAreaSeed, globalAreaSeed) by
 //    hand from positions alone
-//  - bending along the exact gradient of the dihedral angle
+//  - bending along the exact gradient of the dihedral angle;
+//    bendingEnergy the exact gradient of its energy
+//  - stretchingTension by hand, and its isotropic tension the same on
+//    meshes of 300 to 4800 points (the seed's stretching's grows)
 //  - the volume term (and all terms together) restore a compressed cell
 //  - the membrane-only equilibrium (FIRE) converges under a moderate
 //    pull and stops as diverged, not converged, under an absurd one
@@ -22,7 +25,11 @@ using namespace rbc::membrane;
 namespace
 {
 
-const char* terms[] = {"stretching", "bending", "localArea", "globalArea", "volume"};
+const char* terms[] =
+{
+    "stretching", "bending", "localArea", "globalArea", "volume",
+    "stretchingTension", "bendingEnergy"
+};
 
 Moduli modulusFor(const std::string& t)
 {
@@ -135,7 +142,78 @@ TEST(MembraneForces, stretchingAgainstKappaByHand)
         }
         EXPECT_LT((F[0] - expect).norm(), 1e-12*std::max(1.0, expect.norm()))
             << "lambda " << lambda;
+
+        // the tension form: ks kappa (L - L0) on each edge, no 1/L0
+        Points FT(x.size(), Vec3::Zero());
+        MembraneForce::New("stretchingTension", m, {{"ks", ks}})->addForces(x, FT);
+        Vec3 expectT = Vec3::Zero();
+        for (const auto& e : m.edges())
+        {
+            if (e[0] != 0 && e[1] != 0) continue;
+            const int o = e[0] == 0 ? e[1] : e[0];
+            const double L0 = (m.points()[o] - m.points()[0]).norm();
+            const Vec3 d = x[o] - x[0];
+            expectT += ks*kappa(lambda)*(lambda - 1)*L0*d.normalized();
+        }
+        EXPECT_LT((FT[0] - expectT).norm(), 1e-12*std::max(1.0, expectT.norm()))
+            << "tension form, lambda " << lambda;
     }
+}
+
+
+TEST(MembraneForces, stretchingTensionIsTheSameOnAnyMesh)
+{
+    // A sphere of radius R stretched uniformly by lambda. A network of
+    // springs of stiffness k (the tension form's ks) on a regular
+    // triangular mesh of edge a = lambda L0 carries the isotropic tension
+    // tau = sqrt(3) f/a, f = ks kappa(lambda) (lambda - 1) L0 (the virial
+    // of 3 bonds per vertex of area sqrt(3)/2 a^2), whatever L0: the
+    // membrane pulls inwards with a total of
+    //     sum_i F_i . (-x_i/|x_i|) = 2 tau/(lambda R) 4 pi (lambda R)^2
+    //                              = 8 sqrt(3) pi R ks kappa (lambda - 1).
+    // The sphere meshes have 12 five-fold vertices and uneven edges:
+    // measured 1.010, 1.036 and 1.036 times that on 300, 1200 and 4800
+    // points (asserted within 5%, and within 4% of each other). The
+    // seed's form (ks/L0 per spring), given ks times the mean edge of the
+    // 300-point mesh so that both agree there, grows as 1/L0: 1.00, 2.03
+    // and 4.07 times (asserted: 3.5 to 4.5 from 300 to 4800 points)
+    const double R = 4, lambda = 1.05, ks = 0.01;
+    const double kappa =
+        (std::sqrt(lambda) + 1/(lambda*lambda*std::sqrt(lambda)))
+       /(lambda + 1/(lambda*lambda*lambda));
+    const double expect = 8*std::sqrt(3.0)*M_PI*R*ks*kappa*(lambda - 1);
+    auto inward = [&](const char* term, const TriMesh& m, const double k)
+    {
+        Points x = m.points();
+        for (Vec3& p : x) p *= lambda;
+        Points F(x.size(), Vec3::Zero());
+        MembraneForce::New(term, m, {{"ks", k}})->addForces(x, F);
+        double sum = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) sum -= F[i].dot(x[i].normalized());
+        return sum;
+    };
+    auto meanEdge = [](const TriMesh& m)
+    {
+        double s = 0;
+        for (const auto& e : m.edges()) s += (m.points()[e[1]] - m.points()[e[0]]).norm();
+        return s/double(m.edges().size());
+    };
+    const double L300 = meanEdge(sphere(R, 300));
+    std::vector<double> tension, seed;
+    for (const int n : {300, 1200, 4800})
+    {
+        const TriMesh m = sphere(R, n);
+        tension.push_back(inward("stretchingTension", m, ks));
+        seed.push_back(inward("stretching", m, ks*L300));
+        std::cout << n << " points (mean edge " << meanEdge(m) << "): tension form "
+                  << tension.back()/expect << " of the regular network's, seed's form "
+                  << seed.back()/expect << '\n';
+        EXPECT_NEAR(tension.back()/expect, 1.0, 0.05) << n << " points";
+    }
+    const auto range = std::minmax_element(tension.begin(), tension.end());
+    EXPECT_LT(*range.second/ *range.first - 1, 0.04);
+    EXPECT_GT(seed.back()/seed.front(), 3.5);
+    EXPECT_LT(seed.back()/seed.front(), 4.5);
 }
 
 
@@ -182,6 +260,56 @@ TEST(MembraneForces, bendingIsTheAngleGradient)
     {
         // central differences: error O(eps^2) ~ 1e-12, rounding 1e-10
         EXPECT_LT((F[i] - expect[i]).norm(), 1e-9) << "point " << i;
+    }
+}
+
+
+TEST(MembraneForces, bendingEnergyIsTheEnergyGradient)
+{
+    // bendingEnergy: F = -grad E with E = (kb/2) sum (theta - theta0)^2
+    // over the hinges, by central differences of E (dihedralAngle, not
+    // the term's arithmetic) on a strongly deformed red cell and sphere.
+    // Central differences with step eps have an error of order eps^2 and
+    // a rounding of order 1e-16 E/eps: with eps = 4e-5 (1e-5 of the
+    // size), 1e-7 of the largest force covers both (measured below)
+    for (const TriMesh& m : {evansFung(3.91, 400), sphere(4, 300)})
+    {
+        const double kb = 0.7;
+        auto f = MembraneForce::New("bendingEnergy", m, {{"kb", kb}});
+        const Points x = deform(m.points(), 11, 0.15);
+        Points F(x.size(), Vec3::Zero());
+        f->addForces(x, F);
+        std::vector<double> th0;
+        for (const Hinge& h : m.hinges()) th0.push_back(dihedralAngle(m.points(), h));
+        auto energy = [&](const Points& y)
+        {
+            double E = 0;
+            for (std::size_t i = 0; i < m.hinges().size(); ++i)
+            {
+                const double d = dihedralAngle(y, m.hinges()[i]) - th0[i];
+                E += 0.5*kb*d*d;
+            }
+            return E;
+        };
+        const double eps = 4e-5;
+        double worst = 0, largest = 0;
+        for (std::size_t i = 0; i < x.size(); i += 7)
+        {
+            Vec3 g;
+            for (int a = 0; a < 3; ++a)
+            {
+                Points xp = x, xm = x;
+                xp[i][a] += eps;
+                xm[i][a] -= eps;
+                g[a] = -(energy(xp) - energy(xm))/(2*eps);
+            }
+            worst = std::max(worst, (F[i] - g).norm());
+            largest = std::max(largest, F[i].norm());
+        }
+        std::cout << m.nPoints() << " points: largest difference from -grad E "
+                  << worst/largest << " of the largest force " << largest << '\n';
+        ASSERT_GT(largest, 1e-2*kb);
+        EXPECT_LT(worst, 1e-7*largest);
     }
 }
 
@@ -331,7 +459,8 @@ TEST(MembraneForces, unknownTermNamesTheValidOnes)
 // the scalar ends of the one-cell loops, so 1e-13 of the largest force
 // (rounding is 1e-16 of it). The batches hold cells of different
 // deformation, one bent past the bending series' range (atan2 in some
-// lanes), and 8, 5 and 3 cells (the lanes past them unused).
+// lanes), and 8, 5 and 3 cells (the lanes past them unused); with the
+// seed's stretching and bending and with their later forms.
 TEST(MembraneForces, batchedAsOneByOne)
 {
 #if defined(__AVX512F__)
@@ -339,11 +468,13 @@ TEST(MembraneForces, batchedAsOneByOne)
 #else
     constexpr double sameBits = 1e-13;
 #endif
+    for (const bool later : {false, true})
     for (const TriMesh& m : testMeshes())
     {
+        // (later: the later forms of stretching and bending)
         CellType type("cell", m, 1.0, 1.0);
-        type.addForce("stretching", {{"ks", 1.0}});
-        type.addForce("bending", {{"kb", 0.3}});
+        type.addForce(later ? "stretchingTension" : "stretching", {{"ks", 1.0}});
+        type.addForce(later ? "bendingEnergy" : "bending", {{"kb", 0.3}});
         type.addForce("localArea", {{"kal", 2.0}});
         type.addForce("globalArea", {{"kag", 5.0}});
         type.addForce("volume", {{"kv", 7.0}});
@@ -383,7 +514,8 @@ TEST(MembraneForces, batchedAsOneByOne)
                     d = std::max(d, (batched[std::size_t(c)][j] - alone[std::size_t(c)][j]).norm());
                 }
             }
-            EXPECT_LE(d, sameBits*scale) << m.nPoints() << " points, " << n << " cells";
+            EXPECT_LE(d, sameBits*scale)
+                << m.nPoints() << " points, " << n << " cells" << (later ? ", later forms" : "");
         }
     }
 }

@@ -309,18 +309,41 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
                     << info.name << ' ' << v << " must not be negative"
                     << exit(FatalIOError);
             }
-            const bool isForce =
-                info.dimension == mb::ModulusDimension::force;
-            const scalar si = v*(isForce ? cu.force() : cu.pressure());
-            const scalar lat = isForce
-                ? units.forceToLattice(si, rho)
-                : units.pressureToLattice(si, rho);
+            // the modulus in SI and in lattice units, by its dimension
+            scalar si = 0, lat = 0;
+            word unit, siUnit;
+            switch (info.dimension)
+            {
+                case mb::ModulusDimension::force:
+                    si = v*cu.force();
+                    lat = units.forceToLattice(si, rho);
+                    unit = cu.forceName();
+                    siUnit = "N";
+                    break;
+                case mb::ModulusDimension::pressure:
+                    si = v*cu.pressure();
+                    lat = units.pressureToLattice(si, rho);
+                    unit = cu.pressureName();
+                    siUnit = "N/m2";
+                    break;
+                case mb::ModulusDimension::tension:
+                    si = v*cu.tension();
+                    lat = units.tensionToLattice(si, rho);
+                    unit = cu.tensionName();
+                    siUnit = "N/m";
+                    break;
+                case mb::ModulusDimension::energy:
+                    si = v*cu.energy();
+                    lat = units.energyToLattice(si, rho);
+                    unit = cu.energyName();
+                    siUnit = "J";
+                    break;
+            }
             k[info.name] = lat;
             if (verbose)
             {
                 Info<< "    " << term << ' ' << info.name.c_str() << ' ' << v << ' '
-                    << (isForce ? cu.forceName() : cu.pressureName()) << " = "
-                    << si << (isForce ? " N" : " N/m2") << " = " << lat
+                    << unit << " = " << si << ' ' << siUnit << " = " << lat
                     << " (lattice)" << nl;
             }
         }

@@ -10,7 +10,8 @@ Usage
     constant/cellTypes/RBC:
     \verbatim
     units       micro;      // micro: um, us, pg (force nN, pressure nN/um2,
-                            // friction pg/us); or SI (m, s, kg, N, N/m2)
+                            // tension nN/um, energy nN um, friction pg/us);
+                            // or SI (m, s, kg, N, N/m2, N/m, J)
     mesh
     {
         shape       evansFung;   // sphere | spheroid | evansFung | file
@@ -29,6 +30,9 @@ Usage
         localArea   { kal 0.01; }    // force
         globalArea  { kag 1.0; }     // force
         volume      { kv  10.0; }    // pressure
+        // the later object-in-fluid forms, moduli independent of the mesh:
+        // stretchingTension { ks 0.002; }   // tension, instead of stretching
+        // bendingEnergy     { kb 4e-7; }    // energy, instead of bending
     }
     \endverbatim
 
@@ -73,11 +77,15 @@ struct cellUnits
     scalar volume() const { return length*length*length; }
     scalar force() const { return mass*length/(time*time); }
     scalar pressure() const { return force()/area(); }
+    scalar tension() const { return force()/length; }
+    scalar energy() const { return force()*length; }
     scalar friction() const { return mass/time; }
 
     word lengthName() const { return name == "micro" ? "um" : "m"; }
     word forceName() const { return name == "micro" ? "nN" : "N"; }
     word pressureName() const { return name == "micro" ? "nN/um2" : "N/m2"; }
+    word tensionName() const { return name == "micro" ? "nN/um" : "N/m"; }
+    word energyName() const { return name == "micro" ? "nN*um" : "J"; }
     word massName() const { return name == "micro" ? "pg" : "kg"; }
     word frictionName() const { return name == "micro" ? "pg/us" : "kg/s"; }
 

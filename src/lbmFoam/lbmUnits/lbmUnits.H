@@ -79,6 +79,18 @@ public:
             return p*dt_*dt_/(rho*dx_*dx_);
         }
 
+        //- Tension, force per length (N/m)
+        scalar tensionToLattice(const scalar T, const scalar rho) const
+        {
+            return T*dt_*dt_/(rho*dx_*dx_*dx_);
+        }
+
+        //- Energy, force times length (J)
+        scalar energyToLattice(const scalar E, const scalar rho) const
+        {
+            return E*dt_*dt_/(rho*dx_*dx_*dx_*dx_*dx_);
+        }
+
         //- Friction coefficient (N s/m = kg/s)
         scalar frictionToLattice(const scalar xi, const scalar rho) const
         {

@@ -12,6 +12,13 @@ Description
         globalArea   total surface                     modulus kag (force)
         volume       enclosed volume                   modulus kv (pressure)
 
+    the later object-in-fluid forms (MODEL.md section 4), whose moduli do
+    not scale with the mesh's edge lengths:
+
+        stretchingTension  the neo-Hookean springs without 1/L0   ks (tension, N/m)
+        bendingEnergy      the exact gradient of (kb/2) sum (theta - theta0)^2
+                                                                  kb (energy, J)
+
     and the seed's own forms of three of them (MODEL.md section 4), whose
     directions do not balance on a distorted mesh:
 
@@ -65,8 +72,9 @@ namespace membrane
 //- Named moduli of one term
 using Moduli = std::map<std::string, double>;
 
-//- Physical dimension of a modulus (for unit conversion by the caller)
-enum class ModulusDimension { force, pressure };
+//- Physical dimension of a modulus (for unit conversion by the caller):
+//  force (N), pressure (N/m2), tension (N/m) or energy (J)
+enum class ModulusDimension { force, pressure, tension, energy };
 
 struct ModulusInfo
 {

@@ -1,5 +1,5 @@
 /*---------------------------------------------------------------------------*\
-    rbcLbmFoam: membrane force term "bending"
+    rbcLbmFoam: membrane force terms "bending" and "bendingEnergy"
 
 Description
     Bending of each pair of triangles sharing an edge (Cimrak et al. 2012,
@@ -19,8 +19,20 @@ Description
     and d on the edge, which makes net force and net torque vanish on any
     shape (the seed's half-and-half split leaves a torque).
 
+    bendingEnergy is the later object-in-fluid form (MODEL.md section 4):
+    the exact gradient of the energy (kb/2) sum (theta - theta0)^2,
+        F_i = -kb (theta - theta0) grad_i theta
+    without 1/theta0 and hbar; kb is then an energy (J). The bending
+    rigidity of a surface bent uniformly is about sqrt(3)/2 kb for
+    theta0 near pi on a regular mesh (Gompper and Kroll 1996), whatever the
+    mesh's size; with the form above kb hbar/theta0 plays that part, and
+    hbar shrinks as the mesh is refined. For the same stiffness on a mesh
+    of mean hinge height hbar and rest angle near pi,
+    kb (energy) = kb (force) hbar/pi.
+
 Usage
     bending { kb 0.0016; }       // force (N, or nN in micro units)
+    bendingEnergy { kb 4e-19; }  // energy (J, or nN um)
 
 \*---------------------------------------------------------------------------*/
 #include "MembraneForce.H"
@@ -38,9 +50,12 @@ namespace rbc
 namespace membrane
 {
 
-class bending : public MembraneForce
+//- Energy: the later form (kb an energy, the exact gradient of
+//  (kb/2) sum (theta - theta0)^2)
+template<bool Energy>
+class bendingForm : public MembraneForce
 {
-    //- Modulus (force)
+    //- Modulus (force, or energy)
     double kb_;
 
     //- Vertices (a, b common edge; c, d off it) and triangles of each hinge
@@ -54,7 +69,7 @@ class bending : public MembraneForce
     //  its normal angle phi0 = pi - theta0
     std::vector<double> theta0_, cos0_, sin0_;
 
-    //- kb/theta0 of each hinge
+    //- kb/theta0 of each hinge (kb for the energy form)
     std::vector<double> kbOverTheta0_;
 
     //- atan(t): the odd series to t^13, for |t| <= 0.2 (error below
@@ -116,7 +131,8 @@ class bending : public MembraneForce
 
         // h_k = a_k/le, grad_c theta = n1/h1 = m1 le/q1: the force on c
         // kb/theta0 dev hbar grad_c theta = kb/theta0 dev (a1 + a2)/2 m1/q1
-        const double k = k0*0.5*(a1 + a2);
+        // (the energy form: kb dev grad_c theta = kb dev le m1/q1)
+        const double k = Energy ? k0*le : k0*0.5*(a1 + a2);
         gcx = k*invQ1*m1x;
         gcy = k*invQ1*m1y;
         gcz = k*invQ1*m1z;
@@ -132,7 +148,7 @@ class bending : public MembraneForce
 
 public:
 
-    bending(const TriMesh& m, const Moduli& k)
+    bendingForm(const TriMesh& m, const Moduli& k)
     :
         MembraneForce(m),
         kb_(modulus(k, "kb"))
@@ -166,11 +182,14 @@ public:
             theta0_.push_back(dihedralAngle(m.points(), h));
             cos0_.push_back(std::cos(M_PI - theta0_.back()));
             sin0_.push_back(std::sin(M_PI - theta0_.back()));
-            kbOverTheta0_.push_back(kb_/theta0_.back());
+            kbOverTheta0_.push_back(Energy ? kb_ : kb_/theta0_.back());
         }
     }
 
-    std::string type() const override { return "bending"; }
+    std::string type() const override
+    {
+        return Energy ? "bendingEnergy" : "bending";
+    }
 
     void add(const Shape& s, ForceSum& sum) const override
     {
@@ -313,6 +332,9 @@ public:
     }
 };
 
+using bending = bendingForm<false>;
+using bendingEnergy = bendingForm<true>;
+
 } // End namespace membrane
 } // End namespace rbc
 
@@ -320,4 +342,11 @@ RBC_MEMBRANE_REGISTER_FORCE
 (
     bending, "bending",
     {{"kb", rbc::membrane::ModulusDimension::force, "bending modulus"}}
+)
+
+RBC_MEMBRANE_REGISTER_FORCE
+(
+    bendingEnergy, "bendingEnergy",
+    {{"kb", rbc::membrane::ModulusDimension::energy,
+      "bending modulus (an energy)"}}
 )

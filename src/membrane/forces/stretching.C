@@ -1,5 +1,5 @@
 /*---------------------------------------------------------------------------*\
-    rbcLbmFoam: membrane force term "stretching"
+    rbcLbmFoam: membrane force terms "stretching" and "stretchingTension"
 
 Description
     Neo-Hookean edge springs (Cimrak et al. 2012, Sect. 3; Dupin et al.
@@ -9,8 +9,20 @@ Description
     n_AB the unit vector from A to B. kappa(1) = 1: small strains give a
     linear spring of stiffness ks/L0.
 
+    stretchingTension is the later object-in-fluid form (MODEL.md
+    section 4), without the 1/L0:
+        F_A = ks kappa(lambda) (L - L0) n_AB
+    ks is then a tension (N/m), the stiffness of every spring, whatever its
+    rest length. A triangulated membrane of springs of stiffness k has a
+    shear modulus of about sqrt(3)/4 k on a regular mesh, so with this
+    form the membrane's stiffness does not change when its mesh is
+    refined; with the seed's form (ks/L0) it grows as 1/L0, about as the
+    square root of the number of points. For the same springs on a mesh
+    of mean edge length Lm, ks (tension) = ks (force)/Lm.
+
 Usage
-    stretching { ks 0.008; }     // force (N, or nN in micro units)
+    stretching { ks 0.008; }            // force (N, or nN in micro units)
+    stretchingTension { ks 0.008; }     // tension (N/m, or nN/um)
 
 \*---------------------------------------------------------------------------*/
 #include "MembraneForce.H"
@@ -23,9 +35,11 @@ namespace rbc
 namespace membrane
 {
 
-class stretching : public MembraneForce
+//- Tension: the later form (ks a tension, no 1/L0)
+template<bool Tension>
+class stretchingForm : public MembraneForce
 {
-    //- Modulus (force)
+    //- Modulus (force, or tension)
     double ks_;
 
     //- End points of each edge, and its inverse rest length
@@ -44,15 +58,17 @@ class stretching : public MembraneForce
         // kappa = sqrt(lambda) (lambda^3 + 1)/(lambda^4 + 1) (the form
         // above times lambda^3/lambda^3), in one division:
         // ks/L0 (lambda^3 + 1)(lambda - 1)/((lambda^4 + 1) sqrt(lambda))
+        // (the tension form: ks (lambda^3 + 1)(lambda - 1)/(...))
         const double l2 = lambda*lambda;
+        const double k = Tension ? ks_ : ks_*invL0;
         return
-            ks_*invL0*(l2*lambda + 1)*(lambda - 1)
+            k*(l2*lambda + 1)*(lambda - 1)
            /((l2*l2 + 1)*std::sqrt(lambda));
     }
 
 public:
 
-    stretching(const TriMesh& m, const Moduli& k)
+    stretchingForm(const TriMesh& m, const Moduli& k)
     :
         MembraneForce(m),
         ks_(modulus(k, "ks"))
@@ -65,7 +81,10 @@ public:
         }
     }
 
-    std::string type() const override { return "stretching"; }
+    std::string type() const override
+    {
+        return Tension ? "stretchingTension" : "stretching";
+    }
 
     void add(const Shape& s, ForceSum& sum) const override
     {
@@ -144,6 +163,9 @@ public:
     }
 };
 
+using stretching = stretchingForm<false>;
+using stretchingTension = stretchingForm<true>;
+
 } // End namespace membrane
 } // End namespace rbc
 
@@ -151,4 +173,11 @@ RBC_MEMBRANE_REGISTER_FORCE
 (
     stretching, "stretching",
     {{"ks", rbc::membrane::ModulusDimension::force, "stretching modulus"}}
+)
+
+RBC_MEMBRANE_REGISTER_FORCE
+(
+    stretchingTension, "stretchingTension",
+    {{"ks", rbc::membrane::ModulusDimension::tension,
+      "stretching modulus (the spring stiffness, a tension)"}}
 )
