@@ -25,6 +25,35 @@ grep -q DataSet membranes.pvd || { echo "no membranes written"; exit 1; }
 grep -q "^Stretching RBCcalibrated1000: 1000 points" log.rbcStretch.fine \
     || { echo "the finer mesh's run did not stretch RBCcalibrated1000"; exit 1; }
 
+# Mesh dependence (README): the later forms (stretchingTension,
+# bendingEnergy) with the moduli of RBClaterForms give the same axial
+# diameter at 193 pN on 400 and 2000 points (measured 16.41 and 16.35 um,
+# 0.4%; asserted 2%), where the seed's forms of RBC lose 16% from 400 to
+# 1000 points (16.49 to 13.92 um; asserted: more than 8%). On 400 points
+# the later forms are Table 3's moduli: within 1% of RBC (16.41 against
+# 16.49). Each table in its type's folder, the dictionary's type's left
+# as it was
+d193() {   # axial diameter at 193 pN of a membrane.dat
+    awk '!/^#/ && $1 + 0 == 193 { print $2; found = 1 } END { exit !found }' "$1"
+}
+for t in RBClaterForms RBClaterForms2000 RBC1000; do
+    [ -s postProcessing/stretching/$t/membrane.dat ] || { echo "no table of $t"; exit 1; }
+done
+seed400=$(d193 postProcessing/stretching/membrane.dat)
+grep -q "^Stretching RBC: 400 points" log.rbcStretch || { echo "not the Table 3 run"; exit 1; }
+later400=$(d193 postProcessing/stretching/RBClaterForms/membrane.dat)
+later2000=$(d193 postProcessing/stretching/RBClaterForms2000/membrane.dat)
+seed1000=$(d193 postProcessing/stretching/RBC1000/membrane.dat)
+grep -q "^Stretching RBClaterForms2000: 2000 points" log.rbcStretch.RBClaterForms2000 \
+    || { echo "RBClaterForms2000 is not the 2000-point cell"; exit 1; }
+echo "axial diameter at 193 pN: later forms $later400 (400 points), $later2000 (2000);" \
+     "seed's forms $seed400 (400), $seed1000 (1000) um"
+awk -v a="$later400" -v b="$later2000" -v s="$seed400" -v f="$seed1000" 'BEGIN {
+    d = (b - a)/a; if (d < 0) d = -d
+    e = (a - s)/s; if (e < 0) e = -e
+    exit !(d <= 0.02 && e <= 0.01 && (s - f)/s > 0.08) }' \
+    || { echo "the later forms do not carry across meshes"; exit 1; }
+
 # The library's RBCfitted is this calibration: its ks and kb within 1% of
 # the fresh fit (a change of the membrane code that moves the fit fails
 # here until etc/cellTypes/RBCfitted is refreshed), and, read from the
@@ -63,4 +92,5 @@ echo "rms diameter error against Mills et al.: RBC (Table 3) $rbc um," \
      "RBCfitted (library) $fitted um"
 awk -v r="$rbc" -v f="$fitted" 'BEGIN { exit !(f <= 0.3 && f < r) }' \
     || { echo "RBCfitted does not reproduce Table 2"; exit 1; }
+
 echo "rbcStretching: Table 3 run, fluid = membrane-only within 1%, calibration within bounds"

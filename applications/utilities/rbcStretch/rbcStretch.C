@@ -47,7 +47,8 @@ Description
     Output in postProcessing/stretching/: <mode>.dat (force in pN, axial
     and transverse diameter in um, volume and surface change in %, time
     or iterations), stretching.png (both diameters against force with the
-    measured points).
+    measured points); for a type given by -cellType other than the
+    dictionary's, in postProcessing/stretching/<type>/.
 
 \*---------------------------------------------------------------------------*/
 
@@ -215,7 +216,11 @@ int main(int argc, char *argv[])
             << " points, rest diameters " << mb::extent(x0, ax)*dx*1e6 << " and "
             << mb::extent(x0, tr)*dx*1e6 << " um" << nl << endl;
 
-        const fileName dir = runTime.globalPath()/"postProcessing"/"stretching";
+        // (a type given by -cellType other than the dictionary's writes
+        // to its own folder: the tables and plot of the dictionary's type
+        // stay)
+        fileName dir = runTime.globalPath()/"postProcessing"/"stretching";
+        if (typeName != sd.get<word>("cellType")) dir = dir/typeName;
         mkDir(dir);
         std::vector<row> membraneRows, fluidRows;
 
