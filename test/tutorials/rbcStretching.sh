@@ -36,7 +36,7 @@ grep -q "^Stretching RBCcalibrated1000: 1000 points" log.rbcStretch.fine \
 d193() {   # axial diameter at 193 pN of a membrane.dat
     awk '!/^#/ && $1 + 0 == 193 { print $2; found = 1 } END { exit !found }' "$1"
 }
-for t in RBClaterForms RBClaterForms2000 RBC1000; do
+for t in RBClaterForms RBClaterForms2000 RBCskalak RBCskalak2000 RBC1000; do
     [ -s postProcessing/stretching/$t/membrane.dat ] || { echo "no table of $t"; exit 1; }
 done
 seed400=$(d193 postProcessing/stretching/membrane.dat)
@@ -53,6 +53,22 @@ awk -v a="$later400" -v b="$later2000" -v s="$seed400" -v f="$seed1000" 'BEGIN {
     e = (a - s)/s; if (e < 0) e = -e
     exit !(d <= 0.02 && e <= 0.01 && (s - f)/s > 0.08) }' \
     || { echo "the later forms do not carry across meshes"; exit 1; }
+# The Skalak law (RBCskalak) on 400 and 2000 points: both diameters at
+# 193 pN within 1% (measured 16.126 and 16.123 um axial, 5.091 and 5.094
+# transverse: 0.02% and 0.06%), its surface within 2% (1.4-1.6%, C = 10)
+t193() {   # transverse diameter and surface change (%) at 193 pN
+    awk '!/^#/ && $1 + 0 == 193 { print $3, $5; found = 1 } END { exit !found }' "$1"
+}
+sk400=$(d193 postProcessing/stretching/RBCskalak/membrane.dat)
+sk2000=$(d193 postProcessing/stretching/RBCskalak2000/membrane.dat)
+read tr400 dS400 < <(t193 postProcessing/stretching/RBCskalak/membrane.dat)
+read tr2000 dS2000 < <(t193 postProcessing/stretching/RBCskalak2000/membrane.dat)
+echo "Skalak law at 193 pN: axial $sk400 / $sk2000 um, transverse $tr400 / $tr2000 um," \
+     "surface $dS400 / $dS2000 % (400 / 2000 points)"
+awk -v a="$sk400" -v b="$sk2000" -v s="$tr400" -v t="$tr2000" -v p="$dS400" -v q="$dS2000" '
+    function rel(x, y) { d = (y - x)/x; return d < 0 ? -d : d }
+    BEGIN { exit !(rel(a, b) <= 0.01 && rel(s, t) <= 0.01 && p < 2 && q < 2 && p > -2 && q > -2) }' \
+    || { echo "the Skalak cell depends on its mesh"; exit 1; }
 
 # The library's RBCfitted is this calibration: its ks and kb within 1% of
 # the fresh fit (a change of the membrane code that moves the fit fails

@@ -8,6 +8,8 @@
 //    bendingEnergy the exact gradient of its energy
 //  - stretchingTension by hand, and its isotropic tension the same on
 //    meshes of 300 to 4800 points (the seed's stretching's grows)
+//  - skalak the exact gradient of its strain energy (from edge lengths
+//    and areas), and the law itself under a uniform stretch
 //  - the volume term (and all terms together) restore a compressed cell
 //  - the membrane-only equilibrium (FIRE) converges under a moderate
 //    pull and stops as diverged, not converged, under an absurd one
@@ -28,13 +30,14 @@ namespace
 const char* terms[] =
 {
     "stretching", "bending", "localArea", "globalArea", "volume",
-    "stretchingTension", "bendingEnergy"
+    "stretchingTension", "bendingEnergy", "skalak"
 };
 
 Moduli modulusFor(const std::string& t)
 {
-    const auto& info = MembraneForce::moduli(t);
-    return {{info.at(0).name, 1.0}};
+    Moduli k;
+    for (const ModulusInfo& info : MembraneForce::moduli(t)) k[info.name] = 1.0;
+    return k;
 }
 
 //- A strongly deformed, randomly perturbed copy of the rest shape
@@ -52,6 +55,22 @@ Points deform(const Points& x0, unsigned seed, double amplitude)
         x[i] = A*x0[i] + Vec3(U(gen), U(gen), U(gen)) + Vec3(3, -2, 1);
     }
     return x;
+}
+
+//- Minus the gradient of energy at point i of x, by central differences
+//  with step eps
+template<class E>
+Vec3 minusGradient(const E& energy, const Points& x, const std::size_t i, const double eps)
+{
+    Vec3 g;
+    for (int a = 0; a < 3; ++a)
+    {
+        Points xp = x, xm = x;
+        xp[i][a] += eps;
+        xm[i][a] -= eps;
+        g[a] = -(energy(xp) - energy(xm))/(2*eps);
+    }
+    return g;
 }
 
 std::vector<TriMesh> testMeshes()
@@ -295,14 +314,7 @@ TEST(MembraneForces, bendingEnergyIsTheEnergyGradient)
         double worst = 0, largest = 0;
         for (std::size_t i = 0; i < x.size(); i += 7)
         {
-            Vec3 g;
-            for (int a = 0; a < 3; ++a)
-            {
-                Points xp = x, xm = x;
-                xp[i][a] += eps;
-                xm[i][a] -= eps;
-                g[a] = -(energy(xp) - energy(xm))/(2*eps);
-            }
+            const Vec3 g = minusGradient(energy, x, i, eps);
             worst = std::max(worst, (F[i] - g).norm());
             largest = std::max(largest, F[i].norm());
         }
@@ -310,6 +322,120 @@ TEST(MembraneForces, bendingEnergyIsTheEnergyGradient)
                   << worst/largest << " of the largest force " << largest << '\n';
         ASSERT_GT(largest, 1e-2*kb);
         EXPECT_LT(worst, 1e-7*largest);
+    }
+}
+
+
+namespace
+{
+
+//- The Skalak energy of x from the triangles' edge lengths and areas
+//  alone (not the term's frames): tr Cg = sum_i l_i^2 (L_j^2 + L_k^2 -
+//  L_i^2)/(8 A0^2) over the edges opposite each vertex (l current, L
+//  rest), det Cg = (A/A0)^2
+double skalakEnergyByHand
+(
+    const TriMesh& m, const Points& x, const double Gs, const double C
+)
+{
+    double E = 0;
+    for (const Triangle& T : m.triangles())
+    {
+        double L2[3], l2[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            const int j = T[(i + 1) % 3], k = T[(i + 2) % 3];
+            L2[i] = (m.points()[k] - m.points()[j]).squaredNorm();
+            l2[i] = (x[k] - x[j]).squaredNorm();
+        }
+        const auto area = [&](const Points& p)
+        {
+            return 0.5*(p[T[1]] - p[T[0]]).cross(p[T[2]] - p[T[0]]).norm();
+        };
+        const double A0 = area(m.points()), A = area(x);
+        double tr = 0;
+        for (int i = 0; i < 3; ++i)
+        {
+            tr += l2[i]*(L2[(i + 1) % 3] + L2[(i + 2) % 3] - L2[i]);
+        }
+        tr /= 8*A0*A0;
+        const double I1 = tr - 2, I2 = (A/A0)*(A/A0) - 1;
+        E += A0*(0.25*Gs*(I1*I1 + 2*I1 - 2*I2) + 0.25*C*Gs*I2*I2);
+    }
+    return E;
+}
+
+} // namespace
+
+
+TEST(MembraneForces, skalakIsTheEnergyGradient)
+{
+    // skalak: F = -grad E of its strain energy, E computed here from edge
+    // lengths and areas alone, by central differences on strongly
+    // deformed meshes (with a stretch of 1.3 and shears, where the law is
+    // far from linear); the term's own energy() is that E to rounding.
+    // Central differences with eps = 1e-5 of the size: error of order
+    // eps^2, rounding of order 1e-16 E/eps; 1e-7 of the largest force
+    // covers both (measured below)
+    const double Gs = 0.8, C = 10;
+    for (const TriMesh& m : testMeshes())
+    {
+        auto f = MembraneForce::New("skalak", m, {{"Gs", Gs}, {"C", C}});
+        const Points x = deform(m.points(), 23, 0.1);
+        Points F(x.size(), Vec3::Zero());
+        f->addForces(x, F);
+        const double E = skalakEnergyByHand(m, x, Gs, C);
+        EXPECT_NEAR(f->energy(x), E, 1e-12*E);
+        const double eps = 4e-5;
+        double worst = 0, largest = 0;
+        const auto energy = [&](const Points& y) { return skalakEnergyByHand(m, y, Gs, C); };
+        for (std::size_t i = 0; i < x.size(); i += 11)
+        {
+            const Vec3 g = minusGradient(energy, x, i, eps);
+            worst = std::max(worst, (F[i] - g).norm());
+            largest = std::max(largest, F[i].norm());
+        }
+        std::cout << m.nPoints() << " points: energy " << E << ", largest difference from"
+                  << " -grad E " << worst/largest << " of the largest force " << largest << '\n';
+        ASSERT_GT(largest, 1e-2*Gs);
+        EXPECT_LT(worst, 1e-7*largest);
+    }
+}
+
+
+TEST(MembraneForces, skalakUniformStretchIsTheLaw)
+{
+    // Every point scaled by lambda: every triangle's metric is lambda^2 I,
+    // so E(lambda) = S0 W(lambda) exactly (S0 the rest mesh's surface) and
+    // the inward pull sum_i F_i . (-X_i) = dE/dlambda = S0 W'(lambda), with
+    // I1 = 2 lambda^2 - 2, I2 = lambda^4 - 1; on any mesh, to rounding.
+    // At small stretch the law is linear with the area modulus
+    // K = Gs (1 + 2 C): W = 2 K (lambda - 1)^2 to first order, so
+    // W' = 4 K (lambda - 1); at large stretch it stiffens beyond that
+    const double Gs = 0.5, C = 3;
+    for (const TriMesh& m : testMeshes())
+    {
+        auto f = MembraneForce::New("skalak", m, {{"Gs", Gs}, {"C", C}});
+        const double S0 = m.surface(m.points());
+        for (const double lambda : {1.0 + 1e-4, 1.1, 1.5})
+        {
+            Points x = m.points();
+            for (Vec3& p : x) p *= lambda;
+            Points F(x.size(), Vec3::Zero());
+            f->addForces(x, F);
+            double pull = 0;
+            for (std::size_t i = 0; i < x.size(); ++i) pull -= F[i].dot(m.points()[i]);
+            const double I1 = 2*lambda*lambda - 2, I2 = std::pow(lambda, 4) - 1;
+            const double dI1 = 4*lambda, dI2 = 4*lambda*lambda*lambda;
+            const double Wp =
+                0.25*Gs*(2*I1*dI1 + 2*dI1 - 2*dI2) + 0.25*C*Gs*2*I2*dI2;
+            EXPECT_NEAR(pull, S0*Wp, 1e-12*S0*std::abs(Wp)) << "lambda " << lambda;
+            const double linear = S0*4*Gs*(1 + 2*C)*(lambda - 1);
+            std::cout << m.nPoints() << " points, lambda " << lambda << ": pull "
+                      << pull/linear << " of the linear law's\n";
+            if (lambda < 1.001) EXPECT_NEAR(pull/linear, 1.0, 1e-3);
+            else EXPECT_GT(pull/linear, 1.0);
+        }
     }
 }
 

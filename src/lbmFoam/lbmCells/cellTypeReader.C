@@ -338,6 +338,10 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
                     unit = cu.energyName();
                     siUnit = "J";
                     break;
+                case mb::ModulusDimension::ratio:
+                    si = lat = v;
+                    unit = siUnit = "(ratio)";
+                    break;
             }
             k[info.name] = lat;
             if (verbose)

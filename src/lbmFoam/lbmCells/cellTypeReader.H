@@ -33,6 +33,8 @@ Usage
         // the later object-in-fluid forms, moduli independent of the mesh:
         // stretchingTension { ks 0.002; }   // tension, instead of stretching
         // bendingEnergy     { kb 4e-7; }    // energy, instead of bending
+        // skalak { Gs 0.0055; C 10; }       // tension and ratio, instead of
+        //                                   // stretching and the area terms
     }
     \endverbatim
 

@@ -19,6 +19,11 @@ Description
         bendingEnergy      the exact gradient of (kb/2) sum (theta - theta0)^2
                                                                   kb (energy, J)
 
+    and, in place of the edge springs, a continuum strain energy of each
+    triangle that stiffens under large stretch:
+
+        skalak       the Skalak law            Gs (tension, N/m), C (ratio)
+
     and the seed's own forms of three of them (MODEL.md section 4), whose
     directions do not balance on a distorted mesh:
 
@@ -73,8 +78,9 @@ namespace membrane
 using Moduli = std::map<std::string, double>;
 
 //- Physical dimension of a modulus (for unit conversion by the caller):
-//  force (N), pressure (N/m2), tension (N/m) or energy (J)
-enum class ModulusDimension { force, pressure, tension, energy };
+//  force (N), pressure (N/m2), tension (N/m), energy (J) or a ratio
+//  (dimensionless)
+enum class ModulusDimension { force, pressure, tension, energy, ratio };
 
 struct ModulusInfo
 {
