@@ -206,3 +206,7 @@ rbc_case_test(tutorialCtcFilter tutorial 600 ctcFilter.sh
 # runs of 1 and 3 minutes side by side (longer while other tests share
 # the cores)
 rbc_case_test(tutorialRbcPore tutorial 1500 rbcPore.sh ${TUT} ${W}/rbcPore)
+# The library's RBCskalak (a membrane that keeps its area) through 2.5 and
+# 3 um pores at 600 Pa: two runs of about a minute side by side
+rbc_case_test(tutorialRbcPoreSkalak tutorial 900 rbcPoreSkalak.sh ${TUT}
+    ${W}/rbcPoreSkalak)

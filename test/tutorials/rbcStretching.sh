@@ -36,16 +36,16 @@ grep -q "^Stretching RBCcalibrated1000: 1000 points" log.rbcStretch.fine \
 d193() {   # axial diameter at 193 pN of a membrane.dat
     awk '!/^#/ && $1 + 0 == 193 { print $2; found = 1 } END { exit !found }' "$1"
 }
-for t in RBClaterForms RBClaterForms2000 RBCskalak RBCskalak2000 RBC1000; do
+for t in RBClaterForms RBClaterForms_2000 RBCskalakC10 RBCskalakC10_2000 RBC1000; do
     [ -s postProcessing/stretching/$t/membrane.dat ] || { echo "no table of $t"; exit 1; }
 done
 seed400=$(d193 postProcessing/stretching/membrane.dat)
 grep -q "^Stretching RBC: 400 points" log.rbcStretch || { echo "not the Table 3 run"; exit 1; }
 later400=$(d193 postProcessing/stretching/RBClaterForms/membrane.dat)
-later2000=$(d193 postProcessing/stretching/RBClaterForms2000/membrane.dat)
+later2000=$(d193 postProcessing/stretching/RBClaterForms_2000/membrane.dat)
 seed1000=$(d193 postProcessing/stretching/RBC1000/membrane.dat)
-grep -q "^Stretching RBClaterForms2000: 2000 points" log.rbcStretch.RBClaterForms2000 \
-    || { echo "RBClaterForms2000 is not the 2000-point cell"; exit 1; }
+grep -q "^Stretching RBClaterForms_2000: 2000 points" log.rbcStretch.RBClaterForms_2000 \
+    || { echo "RBClaterForms_2000 is not the 2000-point cell"; exit 1; }
 echo "axial diameter at 193 pN: later forms $later400 (400 points), $later2000 (2000);" \
      "seed's forms $seed400 (400), $seed1000 (1000) um"
 awk -v a="$later400" -v b="$later2000" -v s="$seed400" -v f="$seed1000" 'BEGIN {
@@ -53,16 +53,16 @@ awk -v a="$later400" -v b="$later2000" -v s="$seed400" -v f="$seed1000" 'BEGIN {
     e = (a - s)/s; if (e < 0) e = -e
     exit !(d <= 0.02 && e <= 0.01 && (s - f)/s > 0.08) }' \
     || { echo "the later forms do not carry across meshes"; exit 1; }
-# The Skalak law (RBCskalak) on 400 and 2000 points: both diameters at
+# The Skalak law (RBCskalakC10) on 400 and 2000 points: both diameters at
 # 193 pN within 1% (measured 16.126 and 16.123 um axial, 5.091 and 5.094
 # transverse: 0.02% and 0.06%), its surface within 2% (1.4-1.6%, C = 10)
 t193() {   # transverse diameter and surface change (%) at 193 pN
     awk '!/^#/ && $1 + 0 == 193 { print $3, $5; found = 1 } END { exit !found }' "$1"
 }
-sk400=$(d193 postProcessing/stretching/RBCskalak/membrane.dat)
-sk2000=$(d193 postProcessing/stretching/RBCskalak2000/membrane.dat)
-read tr400 dS400 < <(t193 postProcessing/stretching/RBCskalak/membrane.dat)
-read tr2000 dS2000 < <(t193 postProcessing/stretching/RBCskalak2000/membrane.dat)
+sk400=$(d193 postProcessing/stretching/RBCskalakC10/membrane.dat)
+sk2000=$(d193 postProcessing/stretching/RBCskalakC10_2000/membrane.dat)
+read tr400 dS400 < <(t193 postProcessing/stretching/RBCskalakC10/membrane.dat)
+read tr2000 dS2000 < <(t193 postProcessing/stretching/RBCskalakC10_2000/membrane.dat)
 echo "Skalak law at 193 pN: axial $sk400 / $sk2000 um, transverse $tr400 / $tr2000 um," \
      "surface $dS400 / $dS2000 % (400 / 2000 points)"
 awk -v a="$sk400" -v b="$sk2000" -v s="$tr400" -v t="$tr2000" -v p="$dS400" -v q="$dS2000" '
