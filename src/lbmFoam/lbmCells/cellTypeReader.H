@@ -30,10 +30,12 @@ Usage
         localArea   { kal 0.01; }    // force
         globalArea  { kag 1.0; }     // force
         volume      { kv  10.0; }    // pressure
-        // the later object-in-fluid forms, moduli independent of the mesh:
-        // stretchingTension { ks 0.002; }   // tension, instead of stretching
-        // bendingEnergy     { kb 4e-7; }    // energy, instead of bending
-        // skalak { Gs 0.0055; C 10; }       // tension and ratio, instead of
+        // the later object-in-fluid forms, moduli per spring and hinge
+        // whatever their size (RBClaterForms of tutorials/rbcStretching):
+        // stretchingTension { ks 0.01276; } // tension, instead of stretching
+        // bendingEnergy     { kb 2.82e-4; } // energy, instead of bending
+        // the Skalak law (etc/cellTypes/RBCskalak):
+        // skalak { Gs 0.0055; C 400; }      // tension and ratio, instead of
         //                                   // stretching and the area terms
     }
     \endverbatim
