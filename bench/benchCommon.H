@@ -50,9 +50,8 @@ inline std::vector<int> threadCounts()
 //  second: the core's clock as the benchmark saw it (one addition a cycle
 //  on x86-64), printed beside timings that have no bandwidth of their own
 //  to compare with, so that a slow moment of a shared machine shows
-inline double clockReference()
+inline double clockReference(const long n = 200000000)
 {
-    const long n = 200000000;
     unsigned long x = 0;
     const auto a = Clock::now();
     for (long i = 0; i < n; ++i)

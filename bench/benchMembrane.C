@@ -99,7 +99,7 @@ int main(int argc, char* argv[])
             // is one cold pass over 150 MB, and its time scatters)
             const int steps = std::max(5, int(2e5/points));
 
-            std::vector<double> tf, ti, ts, tc, tl;
+            std::vector<double> tf, ti, ts, tc, tl, tk, tg;
             membrane::Points F(np);
             for (int r = 0; r < reps; ++r)
             {
@@ -152,6 +152,10 @@ int main(int argc, char* argv[])
                 // timed: the cells move with the fluid as in a run (timing
                 // each part over many calls of its own would step the
                 // fluid with a stale force and the cells in a frozen flow)
+                // The clock (dependent adds, about 15 ms) right before and
+                // right after these steps: their mean turns the update's
+                // nanoseconds into the cycles the VM gave it
+                const double clock0 = clockReference(50000000);
                 double spread = 0, coupled = 0, lattice = 0;
                 for (int t = 0; t < steps; ++t)
                 {
@@ -173,14 +177,17 @@ int main(int argc, char* argv[])
                 ts.push_back(1e9*spread/(steps*points));
                 tc.push_back(1e9*coupled/(steps*points));
                 tl.push_back(1e9*lattice/(steps*points));
+                const double clock1 = clockReference(50000000);
+                tk.push_back((ts.back() + tc.back())*0.5*(clock0 + clock1));
+                tg.push_back(0.5*(clock0 + clock1));
             }
             std::printf
             (
                 "membrane threads %d cells %d points %.0f lattice %d forcesNs %.1f"
                 " interpolateNs %.1f spreadNs %.1f coupledNs %.1f fluidNsPerPoint %.1f"
-                " clockGHz %.2f\n",
+                " clockGHz %.2f updateCycles %.0f updateClockGHz %.2f\n",
                 nt, nc, points, n, median(tf), median(ti), median(ts), median(tc), median(tl),
-                clockReference()
+                clockReference(), median(tk), median(tg)
             );
             std::fflush(stdout);
         }

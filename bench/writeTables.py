@@ -102,12 +102,13 @@ if ratio:
                  f"{float(r['singleOverDouble']):.2f} ({float(r['min']):.2f}–{float(r['max']):.2f}) | {arith} | {r['pairs']} |")
 mem = rows("membrane.txt")
 t += ["", "### Membranes (`rbcBenchMembrane`, ns per point and step)", "",
-      "| threads | cells | points | forces | interpolation | spreading | coupled update | update + spreading (goal: 100 on 1 thread) | fluid step of the same lattice, per point | clock (GHz, dependent adds, after the timings) |",
-      "|---|---|---|---|---|---|---|---|---|---|"]
+      "| threads | cells | points | forces | interpolation | spreading | coupled update | update + spreading (goal: 100 on 1 thread) | update + spreading in cycles (goal: 350, 100 ns at 3.5 GHz) | clock of those steps (GHz: before and after) | fluid step of the same lattice, per point | clock (GHz, dependent adds, after the timings) |",
+      "|---|---|---|---|---|---|---|---|---|---|---|---|"]
 for r in mem:
     both = float(r['spreadNs']) + float(r['coupledNs'])
     t.append(f"| {r['threads']} | {r['cells']} | {r['points']} | {r['forcesNs']} | {r['interpolateNs']} | "
-             f"{r['spreadNs']} | {r['coupledNs']} | {both:.1f} | {r['fluidNsPerPoint']} | {r.get('clockGHz', '—')} |")
+             f"{r['spreadNs']} | {r['coupledNs']} | {both:.1f} | {r.get('updateCycles', '—')} | {r.get('updateClockGHz', '—')} | "
+             f"{r['fluidNsPerPoint']} | {r.get('clockGHz', '—')} |")
 case = rows("case.txt")
 t += ["", "### Cases (`rbcLbmFoam`)", "",
       "| case | threads | result |", "|---|---|---|"]
