@@ -221,14 +221,20 @@ void storageRatio(int n, int rounds, int nt)
     Cube f(n, "TRT", Storage::Single, Scheme::AA);
     Cube a(n, "TRT", Storage::Single, Scheme::AA, Arithmetic::Single);
     Cube* cubes[3] = {&d, &f, &a};
-    std::vector<double> m[3], rf, ra;
+    // and the cycles each kernel takes per vector of 8 nodes on each core:
+    // the clock (dependent adds, about 6 ms) right before and right after
+    // each kernel's timing (about 0.4 s), the mean of the two
+    std::vector<double> m[3], cy[3], rf, ra;
     for (int r = 0; r < rounds; ++r)
     {
         double v[3];
         for (int k = 0; k < 3; ++k)
         {
             const int c = (k + r) % 3;
+            const double g0 = clockReference(20000000);
             v[c] = cubes[c]->kernel();
+            const double g1 = clockReference(20000000);
+            cy[c].push_back(8*1e3*0.5*(g0 + g1)*nt/v[c]);
         }
         for (int c = 0; c < 3; ++c) m[c].push_back(v[c]);
         rf.push_back(v[1]/v[0]);
@@ -247,9 +253,10 @@ void storageRatio(int n, int rounds, int nt)
         "ratio threads %d n %d doubleMLUPS %.1f singleMLUPS %.1f"
         " singleOverDouble %.3f min %.3f max %.3f"
         " singleArithMLUPS %.1f singleArithOverDouble %.3f minArith %.3f maxArith %.3f"
-        " pairs %d\n",
+        " pairs %d doubleCycles8 %.0f singleCycles8 %.0f singleArithCycles8 %.0f\n",
         nt, n, median(m[0]), median(m[1]), median(rf), range(rf).first, range(rf).second,
-        median(m[2]), median(ra), range(ra).first, range(ra).second, rounds
+        median(m[2]), median(ra), range(ra).first, range(ra).second, rounds,
+        median(cy[0]), median(cy[1]), median(cy[2])
     );
     std::fflush(stdout);
 }

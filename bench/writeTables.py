@@ -92,14 +92,18 @@ if ratio:
           "The kernels timed in turn (double, single storage with double arithmetic,",
           "single storage with single arithmetic; the order rotated each round), so",
           "that each round sees the same phase of the shared machine; a ratio is the",
-          "median of the rounds' ratios, its range in brackets.", "",
-          "| threads | n³ | double MLUPS | single MLUPS | single / double (range) | single arithmetic MLUPS | single arithmetic / double (range) | rounds |",
-          "|---|---|---|---|---|---|---|---|"]
+          "median of the rounds' ratios, its range in brackets. The cycles are per",
+          "vector of 8 nodes on each core, from the clock (dependent adds) measured",
+          "right before and after each timing: doubling double's speed takes half",
+          "its cycles.", "",
+          "| threads | n³ | double MLUPS | single MLUPS | single / double (range) | single arithmetic MLUPS | single arithmetic / double (range) | rounds | cycles per 8 nodes: double / single / single arithmetic |",
+          "|---|---|---|---|---|---|---|---|---|"]
     for r in ratio:
         arith = (f"{r['singleArithMLUPS']} | {float(r['singleArithOverDouble']):.2f} "
                  f"({float(r['minArith']):.2f}–{float(r['maxArith']):.2f})") if 'singleArithMLUPS' in r else "— | —"
         t.append(f"| {r['threads']} | {r['n']} | {r['doubleMLUPS']} | {r['singleMLUPS']} | "
-                 f"{float(r['singleOverDouble']):.2f} ({float(r['min']):.2f}–{float(r['max']):.2f}) | {arith} | {r['pairs']} |")
+                 f"{float(r['singleOverDouble']):.2f} ({float(r['min']):.2f}–{float(r['max']):.2f}) | {arith} | {r['pairs']} | "
+                 f"{r.get('doubleCycles8', '—')} / {r.get('singleCycles8', '—')} / {r.get('singleArithCycles8', '—')} |")
 mem = rows("membrane.txt")
 t += ["", "### Membranes (`rbcBenchMembrane`, ns per point and step)", "",
       "| threads | cells | points | forces | interpolation | spreading | coupled update | update + spreading (goal: 100 on 1 thread) | update + spreading in cycles (goal: 350, 100 ns at 3.5 GHz) | clock of those steps (GHz: before and after) | fluid step of the same lattice, per point | clock (GHz, dependent adds, after the timings) |",
