@@ -31,7 +31,8 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch cyclicAMIPatch closedInflo
         negativeDensity latticeVelocityLimit velocityDimensions
         pressureInPascal pressureValueInPascal writeIntervalZero viscosityDimensions tauTooLarge
         latticeSpacingTooFine latticeSpacingTooCoarse emptyPatch turbulenceModel laminarModel
-        misspelledForcesEntry transportModel)
+        misspelledForcesEntry transportModel magicTooLarge minTauBelowHalf
+        maxTauBelowMinTau totalPressureTooHigh)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
         ${kind} ${TUT}/channel ${W}/bad_${kind})
 endforeach()
@@ -138,7 +139,9 @@ foreach(kind unknownCellType cellOutside cellTooLarge openMesh inwardMesh nonMan
         misspelledTypeEntry tooFewNodes misspelledContactEntry
         misspelledPassageEntry misspelledOutletEntry misspelledModulus
         outletUpstream outletOutside passageGapBehind passageGapOutside
-        bothNodeCounts wallCutoffInMicrons pairCutoffInMetres)
+        bothNodeCounts wallCutoffInMicrons pairCutoffInMetres
+        scaleToVolumeNegative tooManyNodes pointForcesEmpty forceTooStrong
+        rotationHuge contactStrengthNegative contactUnknownType)
     rbc_case_test(badCellInput_${kind} badInput 300 badCellInput.sh
         ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
 endforeach()

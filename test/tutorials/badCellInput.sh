@@ -227,6 +227,40 @@ bothNodeCounts)     # nodes beside surfacePerNode: one had been ignored
     foamDictionary -entry mesh/nodes -add 200 $type > /dev/null || exit 1
     expect="nodes and surfacePerNode both given: give one"
     ;;
+scaleToVolumeNegative)   # it had aborted with the mesh library's exception
+    foamDictionary -entry mesh/scaleToVolume -add -5 $type > /dev/null || exit 1
+    expect="scaleToVolume -5 must be > 0 \\(the rest volume"
+    ;;
+tooManyNodes)     # 200 000 nodes had run on for minutes without a word
+    foamDictionary -entry mesh/surfacePerNode -remove $type > /dev/null || exit 1
+    foamDictionary -entry mesh/nodes -add 200000 $type > /dev/null || exit 1
+    expect="nodes 200000 out of range: allowed 12 to 20000 for a generated membrane"
+    ;;
+pointForcesEmpty)   # an empty list had been skipped without a word
+    set_entry constant/cellProperties cells/sphere/pointForces \
+        "{ left { points (); force (-1e-10 0 0); } }"
+    expect="points \\(\\): no point to apply the force \\(-1e-10 0 0\\) N to"
+    ;;
+forceTooStrong)   # 1 N had thrown a point 1e6 spacings out in the first step
+    set_entry constant/cellProperties cells/sphere/force "(1 0 0)"
+    expect="force of 1 N on a cell of type ellipsoid would drive it at about .* lattice spacings per step"
+    ;;
+rotationHuge)     # 1e30 degrees had been taken
+    set_entry constant/cellProperties cells/sphere/rotation "(1e30 0 0)"
+    expect="rotation \\(1e\\+30 0 0\\) \\(degrees about x, y and z\\): each angle must lie in \\[-360, 360\\]"
+    ;;
+contactStrengthNegative)   # one message for the three entries had named none
+    foamDictionary -entry contact -set \
+        "{ walls { ellipsoid { strength -1e-12; cutoff 0.5e-6; } } }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="strength -1e-12 must be > 0 \\(N: the force scale"
+    ;;
+contactUnknownType)   # the message had not said where the type was named
+    foamDictionary -entry contact -set \
+        "{ walls { blob { strength 1e-12; cutoff 0.5e-6; } } }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="cell type blob \\(named in contact/walls of .*constant/cellProperties\\) not found"
+    ;;
 passageUnknownCell)   # several cells followed, one of them not placed
     foamDictionary -entry passage -set \
         "{ cells (sphere ghost); gap (20e-6 30e-6); blockedSpeed 1e-4; blockedTime 1e-4; }" \

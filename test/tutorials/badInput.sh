@@ -146,7 +146,24 @@ misspelledEntry)  # it was ignored, and TRT (the default) ran
     ;;
 magicNegative)    # it had been refused with the collision model's own words
     set_entry constant/lbmProperties magic -1
-    expect="magic -1 must be > 0 \\(TRT's magic parameter"
+    expect="magic -1 must be in \\(0, 1\\] \\(TRT's magic parameter"
+    ;;
+magicTooLarge)    # 1e6 had run without a word, the walls slipping
+    set_entry constant/lbmProperties magic 1e6
+    expect="magic 1000000 must be in \\(0, 1\\] \\(TRT's magic parameter"
+    ;;
+minTauBelowHalf)  # minTau 0 had let tau = 0.500045 run with a warning
+    foamDictionary -entry minTau -add 0.4 constant/lbmProperties > /dev/null || exit 1
+    expect="minTau 0.4 must be > 0.5 \\(the smallest tau accepted"
+    ;;
+maxTauBelowMinTau)   # it had said that tau 0.95 is too close to 0.5
+    foamDictionary -entry minTau -add 5 constant/lbmProperties > /dev/null || exit 1
+    foamDictionary -entry maxTau -add 1 constant/lbmProperties > /dev/null || exit 1
+    expect="maxTau 1 must be above minTau"
+    ;;
+totalPressureTooHigh)   # its p0 had passed and diverged at the first check
+    set_entry 0/p boundaryField/outlet "{ type totalPressure; p0 uniform 1e4; value uniform 0; }"
+    expect="\\|p\\| = 10000 m2/s2 \\(patch outlet, p0\\) is a lattice density"
     ;;
 reportIntervalNegative)   # it had been taken as a progress line every step
     set_entry constant/lbmProperties reportInterval -1

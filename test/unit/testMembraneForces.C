@@ -558,6 +558,25 @@ TEST(MembraneForces, stiffnessEstimate)
 }
 
 
+TEST(MembraneForces, zeroModuliHaveZeroStiffness)
+{
+    // A term whose modulus is zero has no stiffness: the power iteration
+    // finds K v = 0 and must return 0 (it had normalised the zero vector
+    // and returned not-a-number, which the solver then printed as its
+    // stability number); with a nonzero term beside it, that term's value
+    const TriMesh m = sphere(4, 300);
+    CellType zero("z", m, 1.0, 0.0);
+    zero.addForce("stretching", {{"ks", 0.0}});
+    EXPECT_EQ(zero.maxStiffness(), 0.0);
+    CellType both("b", m, 1.0, 0.0), one("o", m, 1.0, 0.0);
+    both.addForce("stretching", {{"ks", 0.0}});
+    both.addForce("bending", {{"kb", 0.01}});
+    one.addForce("bending", {{"kb", 0.01}});
+    EXPECT_TRUE(std::isfinite(both.maxStiffness()));
+    EXPECT_NEAR(both.maxStiffness(), one.maxStiffness(), 1e-9*one.maxStiffness());
+}
+
+
 TEST(MembraneForces, unknownTermNamesTheValidOnes)
 {
     const TriMesh m = sphere(4, 100);

@@ -6,6 +6,7 @@
 #include "IFstream.H"
 #include "OSspecific.H"
 
+#include <algorithm>
 #include <cmath>
 
 Foam::cellUnits Foam::cellUnits::New(const dictionary& dict)
@@ -28,7 +29,12 @@ Foam::fileName Foam::cellTypeLibrary()
 }
 
 
-Foam::IOdictionary Foam::readCellTypeDict(const Time& runTime, const word& name)
+Foam::IOdictionary Foam::readCellTypeDict
+(
+    const Time& runTime,
+    const word& name,
+    const dictionary* namedIn
+)
 {
     IOobject io
     (
@@ -64,8 +70,19 @@ Foam::IOdictionary Foam::readCellTypeDict(const Time& runTime, const word& name)
     }
     fileNameList ready;
     if (!lib.empty()) ready = readDir(lib, fileName::FILE);
+    // where the name was given: " (named in contact/walls of <file>)"
+    std::string where;
+    if (namedIn)
+    {
+        const std::string top = namedIn->topDict().name();
+        std::string scope = namedIn->name();
+        if (scope.compare(0, top.size(), top) == 0) scope.erase(0, top.size() + 1);
+        std::replace(scope.begin(), scope.end(), '.', '/');
+        where = " (named in " + scope + " of " + top + ")";
+    }
     FatalErrorInFunction
-        << "cell type " << name << " not found: expected the dictionary "
+        << "cell type " << name << where.c_str()
+        << " not found: expected the dictionary "
         << io.objectPath() << " or a ready type of the library "
         << lib << " (there: " << rbcFatal::joined(ready).c_str() << ')'
         << exit(FatalError);
@@ -95,6 +112,9 @@ rbc::membrane::TriMesh makeMesh
     const scalar ratio =
         md.getOrDefault<scalar>("surfacePerNode", 0.322e-12/cu.area());
 
+    // (200 000 nodes had run on for minutes without a word; 20 000 take
+    // about 6 s to generate)
+    constexpr label maxNodes = 20000;
     auto nodes = [&](const scalar surface)
     {
         if (md.found("nodes") && md.found("surfacePerNode"))
@@ -116,12 +136,31 @@ rbc::membrane::TriMesh makeMesh
                     << " needs at least 12 nodes (about 400 for a red cell)"
                     << exit(FatalIOError);
             }
+            if (n > maxNodes)
+            {
+                FatalIOErrorInFunction(md)
+                    << "nodes " << n << " out of range: allowed 12 to "
+                    << maxNodes << " for a generated membrane (about 400 for"
+                    << " a red cell; a finer one can be read from a file,"
+                    << " shape file)" << exit(FatalIOError);
+            }
             return n;
         }
         if (ratio <= 0)
         {
             FatalIOErrorInFunction(md)
                 << "surfacePerNode " << ratio << " must be positive"
+                << exit(FatalIOError);
+        }
+        const double n = surface/ratio;
+        if (!(n <= maxNodes))
+        {
+            FatalIOErrorInFunction(md)
+                << "surfacePerNode " << ratio << " gives " << std::lround(n) << " nodes"
+                << " on a surface of " << surface << ' ' << cu.lengthName()
+                << "2: allowed up to " << maxNodes << " for a generated"
+                << " membrane, surfacePerNode >= " << surface/maxNodes
+                << " here (a finer one can be read from a file, shape file)"
                 << exit(FatalIOError);
         }
         return label(mb::nodesForRatio(surface, ratio));
@@ -209,6 +248,12 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
     if (md.found("scaleToVolume"))
     {
         const scalar V = md.get<scalar>("scaleToVolume");
+        rbcFatal::require
+        (
+            md, "scaleToVolume", V, V > 0 && std::isfinite(V),
+            "> 0 (the rest volume the mesh is scaled to, in the type's"
+            " units cubed)"
+        );
         const scalar V0 = mesh.volume();
         const scalar s = mb::scaleToVolume(mesh, V);
         if (verbose)

@@ -103,7 +103,12 @@ fileName cellTypeLibrary();
 
 //- constant/cellTypes/<name> of the case or, if the case has none, the
 //  library's ready type of that name
-IOdictionary readCellTypeDict(const Time& runTime, const word& name);
+IOdictionary readCellTypeDict
+(
+    const Time& runTime,
+    const word& name,
+    const dictionary* namedIn = nullptr
+);
 
 //- Build the type in lattice units (fatal on bad input, naming the file
 //  and entry). dict may be an edited copy of the file's dictionary.

@@ -255,9 +255,20 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
         placed[e.keyword()] = {cell.id, c.get<word>("type")};
         const vector F = c.getOrDefault<vector>("force", Zero);
         cell.cellForce = mb::Vec3(F.x(), F.y(), F.z())/forceToSI();
+        checkDrivingForce(c, "force", mag(F), cell);
         if (c.found("forceUntil"))
         {
-            forceUntil_[cell.id] = c.get<scalar>("forceUntil");
+            const scalar until = c.get<scalar>("forceUntil");
+            forceUntil_[cell.id] = until;
+            // (a force that ends before the run starts had been taken
+            // without a word)
+            if (!(until > runTime_.value()))
+            {
+                WarningInFunction
+                    << c.name() << ": forceUntil " << until << " s is not"
+                    << " after the start time " << runTime_.value() << " s:"
+                    << " the cell's force is never applied" << endl;
+            }
         }
 
         // Forces on chosen points: { points (i j ...); force (N); }
@@ -270,6 +281,17 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
                 rbcFatal::onlyEntries(d, {"points", "force"});
                 const labelList idx = d.get<labelList>("points");
                 const vector f = d.get<vector>("force");
+                // (an empty list had been skipped without a word)
+                if (idx.empty())
+                {
+                    FatalIOErrorInFunction(d)
+                        << "points (): no point to apply the force " << f
+                        << " N to; give the points' indices (0.."
+                        << label(cell.size()) - 1 << " of cell type "
+                        << cell.type->name().c_str() << ')'
+                        << exit(FatalIOError);
+                }
+                checkDrivingForce(d, "force", mag(f), cell);
                 std::vector<int> pts;
                 for (const label i : idx)
                 {
@@ -377,11 +399,15 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
 }
 
 
-const rbc::membrane::CellType& Foam::lbmCells::type(const word& name)
+const rbc::membrane::CellType& Foam::lbmCells::type
+(
+    const word& name,
+    const dictionary* namedIn
+)
 {
     const auto it = types_.find(name);
     if (it != types_.end()) return *it->second;
-    const IOdictionary dict = readCellTypeDict(runTime_, name);
+    const IOdictionary dict = readCellTypeDict(runTime_, name, namedIn);
     return addType(name, dict);
 }
 
@@ -464,6 +490,54 @@ Foam::label Foam::lbmCells::pointsOutsideFluid
 }
 
 
+void Foam::lbmCells::checkDrivingForce
+(
+    const dictionary& d,
+    const word& key,
+    const scalar F,
+    const mb::Cell& cell
+) const
+{
+    // The speed the force gives the cell in free fluid (Stokes, the sphere
+    // of the cell's volume): a force of 1 N had passed the start and thrown
+    // a point 1e6 spacings out in the first step. Above the speed at which
+    // the run stops (0.4 spacings per step) it is refused, above
+    // maxLatticeVelocity warned about (walls and other cells slow it).
+    if (!(F > 0)) return;
+    const scalar dx = fluid_.units().dx();
+    const scalar V = std::abs(cell.type->mesh().volume())*pow3(dx);
+    const scalar R = std::cbrt(3*V/(4*M_PI));
+    const scalar drag = 6*M_PI*fluid_.rho()*fluid_.nu()*R;     // N per m/s
+    const scalar u = F/drag/velocityToSI();
+    constexpr scalar stopVelocity = 0.4;
+    if (!(u <= stopVelocity))
+    {
+        FatalIOErrorInFunction(d)
+            << key << " of " << F << " N on a cell of type "
+            << cell.type->name().c_str() << " would drive it at about "
+            << u << " lattice spacings per step (6 pi rho nu R, R = " << R
+            << " m the radius of its volume), where the run stops as"
+            << " diverged at " << stopVelocity << '.' << nl
+            << "    Allowed: |" << key << "| below "
+            << stopVelocity*drag*velocityToSI() << " N, and below "
+            << fluid_.maxLatticeVelocity()*drag*velocityToSI()
+            << " N to stay under maxLatticeVelocity "
+            << fluid_.maxLatticeVelocity() << " (constant/lbmProperties)"
+            << exit(FatalIOError);
+    }
+    if (u > fluid_.maxLatticeVelocity())
+    {
+        WarningInFunction
+            << d.name() << ": " << key << " of " << F << " N would drive the"
+            << " cell at about " << u << " lattice spacings per step in free"
+            << " fluid, above maxLatticeVelocity "
+            << fluid_.maxLatticeVelocity() << " (|" << key << "| below "
+            << fluid_.maxLatticeVelocity()*drag*velocityToSI()
+            << " N keeps it under)" << endl;
+    }
+}
+
+
 Eigen::Matrix3d Foam::lbmCells::rotationMatrix(const vector& degrees)
 {
     const vector r = degrees*M_PI/180;
@@ -507,6 +581,17 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
                     << ": allowed " << lo << " to " << hi << " m."
                     << exit(FatalError);
             }
+        }
+    }
+    // (1e30 degrees had been taken, every digit of the angle lost)
+    for (direction a = 0; a < 3; ++a)
+    {
+        if (!(mag(rotationDeg[a]) <= 360))
+        {
+            FatalErrorInFunction
+                << where << ": rotation " << rotationDeg << " (degrees about"
+                << " x, y and z): each angle must lie in [-360, 360]"
+                << exit(FatalError);
         }
     }
     const Eigen::Matrix3d R = rotationMatrix(rotationDeg);
@@ -847,12 +932,18 @@ void Foam::lbmCells::readContact(const dictionary& cd)
         s.cutoff = d.get<scalar>("cutoff")/dx;
         s.exponent = d.getOrDefault<scalar>("exponent", 2);
         s.floor = d.getOrDefault<scalar>("floor", 0.01);
-        if (!(s.F0 > 0) || !(s.cutoff > 0) || !(s.exponent > 0))
-        {
-            FatalIOErrorInFunction(d)
-                << "strength, cutoff and exponent must be positive"
-                << exit(FatalIOError);
-        }
+        // (one message for the three had named none of them)
+        rbcFatal::require
+        (
+            d, "strength", d.get<scalar>("strength"), s.F0 > 0,
+            "> 0 (N: the force scale F0 of F0 ((cutoff/d)^exponent - 1))"
+        );
+        rbcFatal::require
+        (
+            d, "cutoff", d.get<scalar>("cutoff"), s.cutoff > 0,
+            "> 0 (m: the distance within which the repulsion acts)"
+        );
+        rbcFatal::require(d, "exponent", s.exponent, s.exponent > 0, "> 0");
         if (!(s.floor > 0) || !(s.floor < 1))
         {
             FatalIOErrorInFunction(d)
@@ -906,7 +997,9 @@ void Foam::lbmCells::readContact(const dictionary& cd)
         for (const entry& e : cd.subDict("walls"))
         {
             const cp::SoftRepulsion s = repulsion(e.dict(), false);
-            type(e.keyword());
+            // (an unknown type here had been reported without saying
+            // where it was named)
+            type(e.keyword(), &cd.subDict("walls"));
             checkStable(e.dict(), s, e.keyword());
             contact_.setWall(e.keyword(), s);
             maxCut = max(maxCut, s.cutoff);
@@ -954,6 +1047,7 @@ void Foam::lbmCells::readContact(const dictionary& cd)
                 FatalIOErrorInFunction(e.dict()) << "types needs two cell types"
                     << exit(FatalIOError);
             }
+            for (const word& ti : t) type(ti, &e.dict());
             checkStable(e.dict(), s, t[0]);
             checkStable(e.dict(), s, t[1]);
             // Point-to-point repulsion holds a membrane only where its

@@ -256,6 +256,17 @@ class lbmCells
         const bool deepOnly = false
     ) const;
 
+    //- Refuse a force (key of d, N) that would drive cell faster than
+    //  the run's stop speed in free fluid; warn above maxLatticeVelocity
+    void checkDrivingForce
+    (
+        const dictionary& d,
+        const word& key,
+        const scalar F,
+        const rbc::membrane::Cell& cell
+    ) const;
+
+
 public:
 
     //- Read constant/cellProperties if present (readCase = false: start
@@ -280,7 +291,11 @@ public:
     rbc::coupling::ImmersedSystem& system() { return *system_; }
 
     //- Type by name, read from constant/cellTypes on first use
-    const rbc::membrane::CellType& type(const word& name);
+    const rbc::membrane::CellType& type
+    (
+        const word& name,
+        const dictionary* namedIn = nullptr
+    );
 
     //- The types read from now on serve membrane-only equilibria, not
     //  cells in the fluid (no drag-stability check)

@@ -74,7 +74,15 @@ void Foam::lbmFluid::checkControlDict(const fileName& caseDir)
 
 Foam::scalar Foam::lbmFluid::minTau() const
 {
-    return lbmProperties_.getOrDefault<scalar>("minTau", 0.501);
+    const scalar minTau = lbmProperties_.getOrDefault<scalar>("minTau", 0.501);
+    // (minTau 0 had let tau = 0.500045 run with only a warning)
+    rbcFatal::require
+    (
+        lbmProperties_, "minTau", minTau, minTau > 0.5 && std::isfinite(minTau),
+        "> 0.5 (the smallest tau accepted; default 0.501: the scheme is"
+        " unstable as tau -> 0.5)"
+    );
+    return minTau;
 }
 
 
@@ -92,6 +100,17 @@ void Foam::lbmFluid::checkRelaxation() const
             << exit(FatalIOError);
     }
     const scalar minTau = this->minTau();
+    // A tau of hundreds is a unit slip more often than a choice (a dynamic
+    // viscosity typed for nu, or nu in mm2/s): it had run on with density
+    // errors of 50% until the divergence check. (maxTau checked against
+    // minTau first: minTau 5 with maxTau 1 had said tau 0.95 is too close
+    // to 0.5)
+    const scalar maxTau = lbmProperties_.getOrDefault<scalar>("maxTau", 10);
+    rbcFatal::require
+    (
+        lbmProperties_, "maxTau", maxTau, maxTau > minTau,
+        "above minTau (the largest tau accepted; default 10)"
+    );
     if (!(tau >= minTau) || !std::isfinite(tau))
     {
         FatalIOErrorInFunction(controlDict)
@@ -113,15 +132,6 @@ void Foam::lbmFluid::checkRelaxation() const
             << " deltaT >= " << units_.dtForTau(0.55, nu_.value())
             << " s gives tau >= 0.55." << endl;
     }
-    // A tau of hundreds is a unit slip more often than a choice (a dynamic
-    // viscosity typed for nu, or nu in mm2/s): it had run on with density
-    // errors of 50% until the divergence check
-    const scalar maxTau = lbmProperties_.getOrDefault<scalar>("maxTau", 10);
-    rbcFatal::require
-    (
-        lbmProperties_, "maxTau", maxTau, maxTau > minTau,
-        "above minTau (the largest tau accepted; default 10)"
-    );
     if (!(tau <= maxTau))
     {
         FatalIOErrorInFunction(controlDict)
@@ -546,7 +556,21 @@ void Foam::lbmFluid::checkInitialFields() const
     // which the divergence checks hold within [0.5, 1.5] (a value typed in
     // Pa, or as an absolute pressure, had run on to "lattice density
     // -5.9e+93" or thrown the cells out, with advice about the velocity)
-    const scalar pMax = largestMagnitude(p_, where);
+    scalar pMax = largestMagnitude(p_, where);
+    // (a totalPressure patch's value is not what the lattice holds, its p0
+    // is: a p0 of 1e4 m2/s2 had passed and diverged at the first check)
+    forAll(p_.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& pp = p_.boundaryField()[patchi];
+        if (!isA<totalPressureFvPatchScalarField>(pp) || !pp.size()) continue;
+        const scalar p0 =
+            gMax(mag(refCast<const totalPressureFvPatchScalarField>(pp).p0()));
+        if (!(p0 <= pMax))
+        {
+            pMax = p0;
+            where = "patch " + pp.patch().name() + ", p0";
+        }
+    }
     const scalar dRho = units_.pToRho(pMax) - 1;
     if (!(dRho < maxDensityDeviation))
     {
@@ -733,9 +757,12 @@ Foam::lbmFluid::lbmFluid
         lbmProperties_.getOrDefault<scalar>("magic", 3.0/16.0);
     rbcFatal::require
     (
-        lbmProperties_, "magic", magic, magic > 0 && std::isfinite(magic),
-        "> 0 (TRT's magic parameter Lambda = (tau+ - 1/2)(tau- - 1/2); the"
-        " default 3/16 puts the bounce-back walls exactly on the mesh faces)"
+        lbmProperties_, "magic", magic, magic > 0 && magic <= 1,
+        "in (0, 1] (TRT's magic parameter Lambda = (tau+ - 1/2)(tau- - 1/2);"
+        " the default 3/16 puts the bounce-back walls exactly on the mesh"
+        " faces, and above it they slip by (16 Lambda - 3)/(3 H^2) of the"
+        " centre-line speed of a channel H nodes wide: at 1, 48% for H = 3;"
+        " 1e6 had run without a word, its flow far from the channel's)"
     );
     const scalar tau = units_.tau(nu_.value());
     try

@@ -110,6 +110,9 @@ double CellType::maxStiffness(int iterations) const
     for (int it = 0; it < iterations; ++it)
     {
         const double vn = norm(v);
+        // (moduli all zero give K v = 0: no stiffness, where the next
+        // normalisation had divided by zero and returned not-a-number)
+        if (!(vn > 0)) return 0;
         for (std::size_t i = 0; i < n; ++i)
         {
             v[i] /= vn;
