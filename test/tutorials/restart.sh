@@ -156,4 +156,21 @@ sed -i 's/rbc0/rbcA/' constant/cellProperties
 rbcLbmFoam > log.renamed 2>&1 || { tail -20 log.renamed; exit 1; }
 grep -q "cell rbc0 of .*cellState.* is not in .*cellProperties.*: not restored" log.renamed \
     || { echo "a cell of the state missing from cellProperties was dropped silently"; exit 1; }
-echo "restart: continues the run, skips cells that left, refuses another type, takes points a run left in a wall, says what it does without a state"
+# 7. a point faster than the run's stop speed (0.4 lattice spacings per
+# step) is not of a run that went on: refused, naming the state (1e5 m/s
+# had been taken and thrown the point out of the lattice in the first
+# step, the message not naming the state)
+rm -rf "$work/fast"; cp -r "$work/reference" "$work/fast"; cd "$work/fast"
+rm -rf 0.0015 0.002 postProcessing
+foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
+python3 - 0.001/uniform/cellState <<'PY' || exit 1
+import sys
+p = sys.argv[1]
+s = open(p).read()
+i = s.index("velocities")
+j = s.index("(", s.index("(", i) + 1)       # the first velocity
+k = s.index(")", j)
+open(p, "w").write(s[:j] + "(100000 0 0" + s[k:])
+PY
+meshed=1 expect_fatal restart pointTooFast "velocity \\(100000 0 0\\) m/s of point 0 in .*cellState.* lattice spacings per step, above the 0.4"
+echo "restart: continues the run, skips cells that left, refuses another type, takes points a run left in a wall, says what it does without a state, refuses a point too fast"

@@ -509,7 +509,7 @@ void Foam::lbmCells::checkDrivingForce
     const scalar R = std::cbrt(3*V/(4*M_PI));
     const scalar drag = 6*M_PI*fluid_.rho()*fluid_.nu()*R;     // N per m/s
     const scalar u = F/drag/velocityToSI();
-    constexpr scalar stopVelocity = 0.4;
+    const scalar stopVelocity = lbmFluid::stopLatticeVelocity;
     if (!(u <= stopVelocity))
     {
         FatalIOErrorInFunction(d)
@@ -712,6 +712,26 @@ rbc::membrane::Cell& Foam::lbmCells::restoreCell
             << " points restart in a wall, beside a fluid node (the first"
             << " at " << toSI(first) << " m), as the run left them; the"
             << " wall contact, if set, pushes them out" << endl;
+    }
+    // (a point at 1e5 m/s had been taken and thrown out of the lattice in
+    // the first step, the message not naming the state. A run that wrote
+    // the state stops once a point passes 0.4 spacings per step, so a
+    // faster one is not of a run that went on)
+    const scalar stopVelocity = lbmFluid::stopLatticeVelocity;
+    forAll(V, i)
+    {
+        const scalar v = mag(V[i])/velocityToSI();
+        if (!(v <= stopVelocity))
+        {
+            FatalIOErrorInFunction(d)
+                << "cell " << name << ": the velocity " << V[i] << " m/s of"
+                << " point " << i << " in " << restartState_().objectPath()
+                << " is " << v << " lattice spacings per step, above the "
+                << stopVelocity << " at which a run stops as diverged:"
+                << " allowed |velocity| <= " << stopVelocity*velocityToSI()
+                << " m/s. The state is not of a run that went on; restart"
+                << " from an earlier time or from 0" << exit(FatalIOError);
+        }
     }
     mb::Cell& cell = system_->addCell(t, x, mb::Vec3::Zero());
     forAll(V, i)

@@ -956,7 +956,7 @@ void Foam::lbmFluid::checkHealth() const
 {
     const auto h = solver_->checkHealth
     (
-        1 - maxDensityDeviation, 1 + maxDensityDeviation, 0.4
+        1 - maxDensityDeviation, 1 + maxDensityDeviation, stopLatticeVelocity
     );
     if (!h.ok)
     {
@@ -989,7 +989,7 @@ void Foam::lbmFluid::checkHealth() const
             << " compressibility error grows with its square. deltaT < "
             << units_.dt()*maxLatticeVelocity_/h.uMax << " s in"
             << " system/controlDict, a weaker drive or a finer mesh keep"
-            << " it below (the run stops at 0.4)" << endl;
+            << " it below (the run stops at " << stopLatticeVelocity << ")" << endl;
         uWarned_ = h.uMax;
     }
 }

@@ -259,6 +259,9 @@ public:
     //- The largest lattice velocity |u| deltaT/dx allowed
     scalar maxLatticeVelocity() const { return maxLatticeVelocity_; }
 
+    //- The lattice velocity at which the divergence checks stop the run
+    static constexpr scalar stopLatticeVelocity = 0.4;
+
     //- The largest lattice velocity the divergence checks saw
     scalar maxLatticeVelocitySeen() const { return uMaxSeen_; }
 
