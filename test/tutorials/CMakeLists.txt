@@ -118,6 +118,10 @@ rbc_case_test(tutorialGapStudyNucleus tutorial 600 gapStudyNucleus.sh
     ${TUT}/rbcConstriction ${W}/gapStudyNucleus)
 rbc_case_test(gapStudyBadInput badInput 120 gapStudyBadInput.sh
     ${TUT} ${W}/gapStudyBadInput)
+# The tutorials' mesh and analysis scripts on bad arguments: status 1 and a
+# message naming the argument, no traceback
+rbc_case_test(meshScriptsBadInput badInput 120 meshScriptsBadInput.sh
+    ${TUT} ${W}/meshScriptsBadInput)
 
 # rbcGapStudy resumes only the runs made from the same inputs, and a
 # stopped study stops its runs

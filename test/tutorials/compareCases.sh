@@ -41,6 +41,14 @@ st=$?
     || { echo "a missing reference: status $st, expected 1 and 'no such case'"; exit 1; }
 expect1 sameSections "both lie in the cell layer" -sections '(3e-5 3e-5)'
 expect1 atRest "the reference velocity is zero everywhere at time 0" -time 0
+# (found by an audit: -tolDp nan had ended in SIGFPE, -tolU -1 failed
+# every comparison, reversed sections given a negative drop, sections
+# outside the mesh and a time typed as a word no option named)
+expect1 tolNaN "-tolDp nan: must be a positive finite number" -tolDp nan
+expect1 tolNegative "-tolU -1: must be a positive finite number" -tolU -1
+expect1 sectionsReversed "(3e-05 1e-05): two positions (m) along x, upstream first" -sections '(3e-5 1e-5)'
+expect1 sectionsOutside "(1 2): two positions (m) along x, upstream first, within 0 to" -sections '(1 2)'
+expect1 timeWord "-time abc: must be a finite number" -time abc
 # binary fields (writeFormat binary) read as ASCII ones: the slow case
 # written in binary against itself in ASCII (writePrecision 8: the ASCII
 # values are rounded to 5e-9 relative; 1.6e-8 in L2 measured, so 1e-7)

@@ -107,6 +107,16 @@ foamDictionary -entry reportInterval -add 0 negativeValues/system/gapStudyDict >
 check reportIntervalZero "reportInterval in .*gapStudyDict must be > 0 and at most 1e6 (s between progress lines), got 0" \
     rbcGapStudy -case negativeValues
 foamDictionary -entry reportInterval -remove negativeValues/system/gapStudyDict > /dev/null
+# a drive of 0 or below: -5e-3 had run every case with the flow reversed,
+# 0 had ended with status 0 and "no window found"
+foamDictionary -entry drive -set "{ type velocity; value -5e-3; }" negativeValues/system/gapStudyDict > /dev/null
+check driveNegative "drive/value -0.005 in .*gapStudyDict must be > 0 (the velocity along flowDirection" \
+    rbcGapStudy -case negativeValues
+[ -z "$(ls negativeValues/gapStudy/runs 2>/dev/null)" ] || { echo "driveNegative: runs were made"; exit 1; }
+foamDictionary -entry drive -set "{ type flowRate; value 0; }" negativeValues/system/gapStudyDict > /dev/null
+check driveZero "drive/value 0.0 in .*gapStudyDict must be > 0 (the flowRate" \
+    rbcGapStudy -case negativeValues
+foamDictionary -entry drive -set "{ type velocity; value 5e-3; }" negativeValues/system/gapStudyDict > /dev/null
 # parallel -1 had been taken as 0 (one run per core) without a word
 check parallelNegative "-parallel -1 must be >= 0" rbcGapStudy -case negativeValues -parallel -1
 foamDictionary -entry parallel -set -2 negativeValues/system/gapStudyDict > /dev/null

@@ -77,6 +77,12 @@ fails() {   # name, dictionary, entry, value, message regex, utility...
       "measured: the forces must be >= 0 \(N\) and increasing; entry 1" rbcCalibrate
   fails calibrateMisspelt $s residul 1e-2 \
       "unknown entry 'residul' \(did you mean 'residual'\?\)" rbcCalibrate
+  # (an empty list had written a type fitted to nothing; a modulus named
+  # twice two values of it)
+  fails parametersEmpty system/calibrationDict parameters "()" \
+      "parameters \(\): name at least one modulus to fit" rbcCalibrate
+  fails parametersTwice system/calibrationDict parameters "(ks ks)" \
+      "ks is named twice" rbcCalibrate
   fails outputIsInput system/calibrationDict output RBC \
       "output RBC is the cellType fitted" rbcCalibrate
   cp system/calibrationDict calibrationDict.orig
@@ -86,6 +92,14 @@ fails() {   # name, dictionary, entry, value, message regex, utility...
   fails gridRefinements system/calibrationDict grid \
       "{ ks (1e-3 1e-1); kb (1e-5 1e-2); points 2; refinements -1; }" \
       "refinements -1 must be >= 0" rbcCalibrate
+  # (a range from 0 had failed in log10 with an error blaming the cell
+  # type, a reversed one been searched from its wrong end)
+  fails gridRangeZero system/calibrationDict grid \
+      "{ ks (1e-3 1e-1); kb (0 1e-2); points 2; refinements 0; }" \
+      "kb \(0 0.01\): the range \(low high\) of the grid must have 0 < low < high" rbcCalibrate
+  fails gridRangeReversed system/calibrationDict grid \
+      "{ ks (1e-1 1e-3); kb (1e-5 1e-2); points 2; refinements 0; }" \
+      "ks \(0.1 0.001\): the range \(low high\) of the grid must have 0 < low < high" rbcCalibrate
   mv calibrationDict.orig system/calibrationDict
   # -case from elsewhere: the calibrated type goes into the case (3
   # evaluations, the first simplex)
@@ -113,6 +127,11 @@ fails() {   # name, dictionary, entry, value, message regex, utility...
       "90 deg from velocity .* the drag law \(Stokes factor K\) is that of motion along the axis" \
       rbcDragCalibrate
   foamDictionary -entry paperMass -remove $d > /dev/null
+  # (a spheroid 60 um long in the 40 um periodic box had been scanned
+  # without a word)
+  fails radiusLongerThanDomain $d axialRadii "(30)" \
+      "axialRadii .* must be shorter than the domain: 2 a below its largest span, 40 um" \
+      rbcDragCalibrate
   fails checkOneRadius $d axialRadii "(4)" \
       "-check fits m_ib linearly against the volume, which needs at least 2 radii" \
       rbcDragCalibrate -check

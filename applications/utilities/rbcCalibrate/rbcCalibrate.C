@@ -117,6 +117,26 @@ int main(int argc, char *argv[])
 
         const word typeName = cd.get<word>("cellType");
         const wordList params = cd.getOrDefault<wordList>("parameters", wordList({"ks", "kb"}));
+        // (an empty list had written a type "fitted" to nothing, and a
+        // modulus named twice two values of it, the last one kept)
+        if (params.empty())
+        {
+            FatalIOErrorInFunction(cd)
+                << "parameters (): name at least one modulus to fit (the"
+                << " force terms' moduli, e.g. (ks kb))" << exit(FatalIOError);
+        }
+        forAll(params, i)
+        {
+            for (label j = 0; j < i; ++j)
+            {
+                if (params[i] == params[j])
+                {
+                    FatalIOErrorInFunction(cd)
+                        << "parameters " << params << ": " << params[i]
+                        << " is named twice" << exit(FatalIOError);
+                }
+            }
+        }
         const word method = cd.getOrDefault<word>("method", "nelderMead");
         const label maxEval = cd.getOrDefault<label>("maxEvaluations", 80);
         const scalar holdS = cd.getOrDefault<scalar>("holdSurface", 0.02);
@@ -430,6 +450,16 @@ int main(int argc, char *argv[])
                 for (const word& p : params)
                 {
                     const Pair<scalar> r = gd.get<Pair<scalar>>(p);
+                    // (a range from 0 or below had given log10 of it, NaN,
+                    // and an error blaming the cell type; a reversed one
+                    // had been searched from its wrong end without a word)
+                    if (!(r.first() > 0) || !(r.second() > r.first()) || !std::isfinite(r.second()))
+                    {
+                        FatalIOErrorInFunction(gd)
+                            << p << ' ' << r << ": the range (low high) of the"
+                            << " grid must have 0 < low < high (it is searched"
+                            << " in log10)" << exit(FatalIOError);
+                    }
                     lo.push_back(std::log10(r.first()));
                     hi.push_back(std::log10(r.second()));
                 }

@@ -106,11 +106,30 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
 
     // every fatal error ends the run with its message and status 1
-    // (fatalExit.H)
+    // (fatalExit.H); no floating-point traps (-tolDp nan had ended in a
+    // floating-point exception while its value was read)
     rbcFatal::throwing();
+    rbcFatal::untrapFloatingPoint();
     try
     {
         #include "createTime.H"
+
+        // A number given to an option, > 0 where positive (-tolU -1 had
+        // failed every comparison, 'abc' had said "General error parsing")
+        auto number = [&](const word& opt, const bool positive)
+        {
+            scalar v = 0;
+            if (!readScalar(args[opt], v) || !std::isfinite(v) || (positive && !(v > 0)))
+            {
+                FatalErrorInFunction
+                    << '-' << opt << ' ' << args[opt].c_str() << ": must be a "
+                    << (positive ? "positive " : "") << "finite number"
+                    << exit(FatalError);
+            }
+            return v;
+        };
+        const scalar tolU = args.found("tolU") ? number("tolU", true) : 0;
+        const scalar tolDp = args.found("tolDp") ? number("tolDp", true) : 0;
 
         if (!args.found("reference"))
         {
@@ -123,7 +142,7 @@ int main(int argc, char *argv[])
         word timeName = times.last().name();
         if (args.found("time"))
         {
-            timeName = Time::timeName(args.get<scalar>("time"));
+            timeName = Time::timeName(number("time", false));
         }
         runTime.setTime(instant(readScalar(IStringStream(timeName)())), 0);
 
@@ -223,6 +242,19 @@ int main(int argc, char *argv[])
                     << exit(FatalError);
             }
         }
+        // (reversed sections had given a negative drop without a word, and
+        // one outside the mesh "No cells at section", naming no option)
+        if
+        (
+            !(sections[0] <= sections[1])
+         || !(sections[0] >= bb.min()[a]) || !(sections[1] <= bb.max()[a])
+        )
+        {
+            FatalErrorInFunction
+                << "-sections " << sections << ": two positions (m) along "
+                << axisName << ", upstream first, within " << bb.min()[a]
+                << " to " << bb.max()[a] << " m" << exit(FatalError);
+        }
         // Snap to the nearest cell centre layer
         const scalar h = Foam::cbrt(gAverage(mesh.V().field()));
         for (scalar& x : sections)
@@ -272,16 +304,16 @@ int main(int argc, char *argv[])
             << nl;
 
         bool ok = true;
-        if (args.found("tolU") && !(l2U <= args.get<scalar>("tolU")))
+        if (args.found("tolU") && !(l2U <= tolU))
         {
             Info<< "FAILED: U L2 difference " << l2U << " > tolerance "
-                << args.get<scalar>("tolU") << nl;
+                << tolU << nl;
             ok = false;
         }
-        if (args.found("tolDp") && !(dpErr <= args.get<scalar>("tolDp")))
+        if (args.found("tolDp") && !(dpErr <= tolDp))
         {
             Info<< "FAILED: pressure drop difference " << dpErr << " > tolerance "
-                << args.get<scalar>("tolDp") << nl;
+                << tolDp << nl;
             ok = false;
         }
         if (!ok)

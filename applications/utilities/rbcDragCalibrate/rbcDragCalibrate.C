@@ -228,6 +228,19 @@ int main(int argc, char *argv[])
             calib, "transverseRadius", b, b*cu.length >= fluid.units().dx(),
             ("at least a lattice spacing" + spacing).c_str()
         );
+        // (a spheroid 60 um long in a box periodic over 40 um had been
+        // scanned without a word: its periodic images overlapped)
+        {
+            const scalar span = cmptMax(boundBox(fluid.lattice().domain()).span());
+            rbcFatal::require
+            (
+                calib, "axialRadii", radii, 2*max(radii)*cu.length < span,
+                (
+                    "shorter than the domain: 2 a below its largest span, "
+                  + Foam::name(span/cu.length) + " " + cu.lengthName()
+                ).c_str()
+            );
+        }
 
         std::vector<shapeResult> results;
         const auto start = std::chrono::steady_clock::now();
