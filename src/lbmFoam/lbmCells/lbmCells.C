@@ -714,9 +714,10 @@ rbc::membrane::Cell& Foam::lbmCells::restoreCell
             << " wall contact, if set, pushes them out" << endl;
     }
     // (a point at 1e5 m/s had been taken and thrown out of the lattice in
-    // the first step, the message not naming the state. A run that wrote
-    // the state stops once a point passes 0.4 spacings per step, so a
-    // faster one is not of a run that went on)
+    // the first step, the message not naming the state. The points move
+    // with the fluid through their drag, and the divergence checks stop a
+    // run whose fluid passes 0.4 spacings per step: a point faster than
+    // that is not of a run that went on)
     const scalar stopVelocity = lbmFluid::stopLatticeVelocity;
     forAll(V, i)
     {
@@ -727,7 +728,8 @@ rbc::membrane::Cell& Foam::lbmCells::restoreCell
                 << "cell " << name << ": the velocity " << V[i] << " m/s of"
                 << " point " << i << " in " << restartState_().objectPath()
                 << " is " << v << " lattice spacings per step, above the "
-                << stopVelocity << " at which a run stops as diverged:"
+                << stopVelocity << " at which the divergence checks stop a"
+                << " run's fluid:"
                 << " allowed |velocity| <= " << stopVelocity*velocityToSI()
                 << " m/s. The state is not of a run that went on; restart"
                 << " from an earlier time or from 0" << exit(FatalIOError);
