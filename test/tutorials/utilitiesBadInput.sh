@@ -43,6 +43,8 @@ fails() {   # name, dictionary, entry, value, message regex, utility...
   s=system/stretchingDict
   fails negativeForce $s forces "(-67e-12 130e-12)" \
       "forces .* must be a list of pulls >= 0" rbcStretch -mode membrane
+  fails forcesEmpty $s forces "()" \
+      "forces .* must be a list of pulls >= 0, at least one" rbcStretch -mode membrane
   fails residual $s residual -1 "residual -1 must be in \(0, 1\)" rbcStretch -mode membrane
   fails patchRadius $s patch "{ radius 0; }" "radius 0 must be > 0" rbcStretch -mode membrane
   fails patchPoints $s patch "{ radius 1e-9; }" \

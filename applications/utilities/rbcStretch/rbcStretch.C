@@ -175,7 +175,7 @@ int main(int argc, char *argv[])
         (
             sd, "fluidForces", fluidForces,
             !fluidForces.empty() && min(fluidForces) >= 0,
-            "a list of pulls >= 0 (N, on each patch)"
+            "a list of pulls >= 0, at least one (N, on each patch)"
         );
         // (no force in both lists had given "difference 0%", and -check
         // passed; checked before the runs)

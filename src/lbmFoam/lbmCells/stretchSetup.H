@@ -70,7 +70,7 @@ struct stretchSetup
         (
             sd, sd.found("sweep") ? "sweep" : "forces", f,
             !f.empty() && min(f) >= 0,
-            "a list of pulls >= 0 (N, on each patch; 0: the cell at rest)"
+            "a list of pulls >= 0, at least one (N, on each patch; 0: the cell at rest)"
         );
         return f;
     }
