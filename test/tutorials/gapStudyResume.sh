@@ -5,7 +5,9 @@
 # as it is, both runs are resumed; after endTime is changed both are run
 # again (they had been resumed, their controlDict keeping the old endTime)
 # and carry the new endTime; so are they after a change of the template's
-# transportProperties, but not after a change of the study's parallel. Then SIGTERM during the first run of a study
+# transportProperties, but not after a change of the study's parallel, nor
+# after a type file no run uses is added (nor the library's RBC copied
+# unchanged); the run's own type changed runs them again. Then SIGTERM during the first run of a study
 # of two queued runs (-parallel 1): the study stops within seconds with
 # status 1, no solver is left running and the second run is not started
 # (the queued runs had been run to their end, and a killed study had left
@@ -47,6 +49,20 @@ foamDictionary -entry parallel -set 2 $D > /dev/null
 echo "// a comment" >> $D
 study entry
 [ "$(grep -c "(resumed)" log.entry)" = 2 ] || { cat log.entry; echo "parallel and a comment changed: both runs should be resumed"; exit 1; }
+# a type file in the template that no run uses (a nucleus's, say): resumed
+# (every file of constant/cellTypes had counted for every run); the run's
+# own type given by the template, with another bending modulus: run again
+mkdir -p template/constant/cellTypes
+cp "$RBC_PROJECT_DIR/etc/cellTypes/nucleus" template/constant/cellTypes/
+study unusedType
+[ "$(grep -c "(resumed)" log.unusedType)" = 2 ] || { cat log.unusedType; echo "a type no run uses added: both runs should be resumed"; exit 1; }
+cp "$RBC_PROJECT_DIR/etc/cellTypes/RBC" template/constant/cellTypes/
+study sameType
+[ "$(grep -c "(resumed)" log.sameType)" = 2 ] || { cat log.sameType; echo "the library's RBC copied unchanged: both runs should be resumed"; exit 1; }
+foamDictionary -entry forces/bending/kb -set 0.002 template/constant/cellTypes/RBC > /dev/null
+study ownType
+[ "$(grep -c "run again: its inputs had changed" log.ownType)" = 2 ] \
+    || { cat log.ownType; echo "the run's type changed: both runs should be run again"; exit 1; }
 # interrupted: a fresh study (other gaps), SIGTERM once the first solver runs
 foamDictionary -entry gaps -set "(12 13)" $D > /dev/null
 foamDictionary -entry endTime -set 0.01 $D > /dev/null
