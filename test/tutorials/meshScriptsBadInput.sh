@@ -8,7 +8,8 @@
 # given without a depth had been ignored and is now taken; micropost's
 # makeMesh with -cells 0 (a division by zero) or -radius nan (nan
 # vertices); rbcConstriction/analyse with the gap reversed (a negative
-# transit time), one bound only (ignored) or a word (a traceback)
+# transit time), one bound only (ignored), a word (a traceback) or a gap
+# beyond the mesh ("did NOT pass")
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 tut=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"
@@ -33,6 +34,8 @@ fails() {   # name, message, command...
   fails analyseReversed "the gap [30.0, 20.0] um must have 0 <= start < end" ./analyse 30 20
   fails analyseOne "give the gap's start and end along x (um), or nothing for 20 30" ./analyse 25
   fails analyseWord "the gap's start and end must be numbers (um), got ['abc', '30']" ./analyse abc 30
+  blockMesh > log.blockMesh 2>&1 || { cat log.blockMesh; exit 1; }
+  fails analyseBeyond "the gap [50.0, 70.0] um is not within the mesh's x range [0, 60] um" ./analyse 50 70
 ) || exit 1
 ( cp -r "$tut/micropost" "$work/micropost" && cd "$work/micropost" || exit 1
   fails cellsZero "cells and zcells >= 1" ./makeMesh -cells 0
