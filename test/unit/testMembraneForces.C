@@ -605,7 +605,8 @@ TEST(MembraneForces, unknownTermNamesTheValidOnes)
 // (rounding is 1e-16 of it). The batches hold cells of different
 // deformation, one bent past the bending series' range (atan2 in some
 // lanes), and 8, 5 and 3 cells (the lanes past them unused); with the
-// seed's stretching and bending and with their later forms.
+// seed's stretching and bending, with their later forms, and with the
+// Skalak law in place of the springs and area terms (as RBCskalak).
 TEST(MembraneForces, batchedAsOneByOne)
 {
 #if defined(__AVX512F__)
@@ -613,15 +614,27 @@ TEST(MembraneForces, batchedAsOneByOne)
 #else
     constexpr double sameBits = 1e-13;
 #endif
-    for (const bool later : {false, true})
+    for (const int form : {0, 1, 2})
     for (const TriMesh& m : testMeshes())
     {
-        // (later: the later forms of stretching and bending)
+        // (1: the later forms of stretching and bending; 2: skalak with
+        // the later bending and the volume)
+        const bool later = form > 0;
         CellType type("cell", m, 1.0, 1.0);
-        type.addForce(later ? "stretchingTension" : "stretching", {{"ks", 1.0}});
+        if (form == 2)
+        {
+            type.addForce("skalak", {{"Gs", 1.0}, {"C", 40.0}});
+        }
+        else
+        {
+            type.addForce(later ? "stretchingTension" : "stretching", {{"ks", 1.0}});
+        }
         type.addForce(later ? "bendingEnergy" : "bending", {{"kb", 0.3}});
-        type.addForce("localArea", {{"kal", 2.0}});
-        type.addForce("globalArea", {{"kag", 5.0}});
+        if (form < 2)
+        {
+            type.addForce("localArea", {{"kal", 2.0}});
+            type.addForce("globalArea", {{"kag", 5.0}});
+        }
         type.addForce("volume", {{"kv", 7.0}});
         ASSERT_TRUE(type.batches());
 
@@ -660,7 +673,8 @@ TEST(MembraneForces, batchedAsOneByOne)
                 }
             }
             EXPECT_LE(d, sameBits*scale)
-                << m.nPoints() << " points, " << n << " cells" << (later ? ", later forms" : "");
+                << m.nPoints() << " points, " << n << " cells"
+                << (form == 2 ? ", skalak" : later ? ", later forms" : "");
         }
     }
 }

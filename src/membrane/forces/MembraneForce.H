@@ -47,8 +47,9 @@ Description
         wrote them (their net force is tested as such);
       - optionally, addBatch(shapes, F): add() for a batch of cells of the
         type, one per vector lane, to the last bit as add() gives each
-        (tested); the five default terms offer it, the seed's forms do
-        not (their cell types compute their cells one by one).
+        (tested); the five default terms, their later forms and skalak
+        offer it, the seed's forms do not (their cell types compute their
+        cells one by one).
 
     A new term: derive, implement type() and add(), and register
     with RBC_MEMBRANE_REGISTER_FORCE(Class, "name", {parameters}).

@@ -25,7 +25,8 @@ Description
     W1 = -W2), zero net force and torque on any shape (each triangle's
     energy depends only on its shape). The energy is offered (energy()).
 
-    The term is computed cell by cell (no batches of 8 cells).
+    The cells of a type are computed in batches of 8 (addBatch, one cell
+    per lane), to the last bit as one by one.
 
 Usage
     skalak { Gs 5.3e-6; C 10; }   // tension (N/m, or nN/um), ratio
@@ -52,26 +53,64 @@ class skalak : public MembraneForce
     //  area A0
     std::vector<double> a_, b_, c_, A0_;
 
-    //- Triangle t at x: the columns f1 = a e1, f2 = b e1 + c e2 of F
-    //  (e1 = x1 - x0, e2 = x2 - x0) and its metric Cg = [[c11, c12],
-    //  [c12, c22]]
+    //- The metric Cg = F^T F = [[c11, c12], [c12, c22]] of the columns
+    //  f1 = a e1, f2 = b e1 + c e2 of F (e1 = x1 - x0, e2 = x2 - x0)
     struct Metric
     {
-        Vec3 f1, f2;
+        double f1[3], f2[3];
         double c11, c22, c12;
     };
 
-    Metric metric(const std::size_t t, const Points& x) const
+    static inline Metric metric
+    (
+        const double e1[3], const double e2[3],
+        const double a, const double b, const double c
+    )
     {
-        const Triangle& T = mesh_.triangles()[t];
-        const Vec3 e1 = x[T[1]] - x[T[0]], e2 = x[T[2]] - x[T[0]];
         Metric m;
-        m.f1 = a_[t]*e1;
-        m.f2 = b_[t]*e1 + c_[t]*e2;
-        m.c11 = m.f1.squaredNorm();
-        m.c22 = m.f2.squaredNorm();
-        m.c12 = m.f1.dot(m.f2);
+        for (int k = 0; k < 3; ++k)
+        {
+            m.f1[k] = a*e1[k];
+            m.f2[k] = std::fma(b, e1[k], c*e2[k]);
+        }
+        m.c11 = std::fma(m.f1[2], m.f1[2], std::fma(m.f1[1], m.f1[1], m.f1[0]*m.f1[0]));
+        m.c22 = std::fma(m.f2[2], m.f2[2], std::fma(m.f2[1], m.f2[1], m.f2[0]*m.f2[0]));
+        m.c12 = std::fma(m.f1[2], m.f2[2], std::fma(m.f1[1], m.f2[1], m.f1[0]*m.f2[0]));
         return m;
+    }
+
+    //- The forces F1, F2 on vertices 1 and 2 of a triangle of edges e1, e2
+    //  (vertex 0 takes -(F1 + F2)): the one arithmetic of add and of
+    //  addBatch's lanes, so that a cell's forces are the same bits alone or
+    //  in a batch
+    inline void triangleForces
+    (
+        const double e1[3], const double e2[3],
+        const double a, const double b, const double c, const double A0,
+        double F1[3], double F2[3]
+    ) const
+    {
+        // (every multiply-add written as std::fma: where the compiler
+        // contracted a*b + c itself, it did so differently in add's loop
+        // and in addBatch's, 1e-14 of the force apart)
+        const Metric g = metric(e1, e2, a, b, c);
+        const double det = std::fma(g.c11, g.c22, -(g.c12*g.c12));
+        const double I1 = g.c11 + g.c22 - 2, I2 = det - 1;
+        const double W1 = 0.5*Gs_*(I1 + 1);
+        const double W2 = 0.5*Gs_*std::fma(C_, I2, -1.0);
+        // S = 2 (W1 I + W2 det Cg^-1), det Cg^-1 = [[c22, -c12], [-c12, c11]]
+        const double s11 = 2*std::fma(W2, g.c22, W1);
+        const double s22 = 2*std::fma(W2, g.c11, W1);
+        const double s12 = -2*W2*g.c12;
+        // G = F S, columns g1, g2; dE/dx1 = A0 (a g1 + b g2),
+        // dE/dx2 = A0 c g2
+        for (int k = 0; k < 3; ++k)
+        {
+            const double g1 = std::fma(s12, g.f2[k], s11*g.f1[k]);
+            const double g2 = std::fma(s22, g.f2[k], s12*g.f1[k]);
+            F1[k] = -(A0*std::fma(b, g2, a*g1));
+            F2[k] = -(A0*(c*g2));
+        }
     }
 
     double density(const double I1, const double I2) const
@@ -116,45 +155,114 @@ public:
 
     void add(const Shape& s, ForceSum& sum) const override
     {
+        // The triangles' forces in one pass, added to the points in a
+        // second, one 4-wide vector per vertex (x, y, z, 0): in one pass
+        // the compiler may fuse a force's last product into the point's
+        // sum, which addBatch rounds apart
         const Points& x = *s.x;
-        double* F = sum.points();
         const auto& tri = mesh_.triangles();
-        for (std::size_t t = 0; t < tri.size(); ++t)
+        const std::size_t nt = tri.size();
+        thread_local std::vector<double> w;
+        w.resize(8*nt);
+        double* f = w.data();
+        #pragma omp simd
+        for (std::size_t t = 0; t < nt; ++t)
         {
             const Triangle& T = tri[t];
-            const Metric g = metric(t, x);
-            const Vec3& f1 = g.f1;
-            const Vec3& f2 = g.f2;
-            const double c11 = g.c11, c22 = g.c22, c12 = g.c12;
-            const double det = c11*c22 - c12*c12;
-            const double I1 = c11 + c22 - 2, I2 = det - 1;
-            const double W1 = 0.5*Gs_*(I1 + 1);
-            const double W2 = 0.5*Gs_*(C_*I2 - 1);
-            // S = 2 (W1 I + W2 det Cg^-1), det Cg^-1 = [[c22, -c12], [-c12, c11]]
-            const double s11 = 2*(W1 + W2*c22);
-            const double s22 = 2*(W1 + W2*c11);
-            const double s12 = -2*W2*c12;
-            // G = F S, columns g1, g2; dE/dx1 = A0 (a g1 + b g2),
-            // dE/dx2 = A0 c g2
-            const Vec3 g1 = s11*f1 + s12*f2;
-            const Vec3 g2 = s12*f1 + s22*f2;
-            const double A0 = A0_[t];
-            const Vec3 d1 = A0*(a_[t]*g1 + b_[t]*g2);
-            const Vec3 d2 = A0*(c_[t]*g2);
-            const Vec4d F1 = {-d1[0], -d1[1], -d1[2], 0};
-            const Vec4d F2 = {-d2[0], -d2[1], -d2[2], 0};
+            double e1[3], e2[3];
+            for (int k = 0; k < 3; ++k)
+            {
+                e1[k] = x[T[1]][k] - x[T[0]][k];
+                e2[k] = x[T[2]][k] - x[T[0]][k];
+            }
+            triangleForces(e1, e2, a_[t], b_[t], c_[t], A0_[t], f + 8*t, f + 8*t + 4);
+            f[8*t + 3] = 0;
+            f[8*t + 7] = 0;
+        }
+        double* F = sum.points();
+        for (std::size_t t = 0; t < nt; ++t)
+        {
+            const Triangle& T = tri[t];
+            const Vec4d F1 = load4(f + 8*t), F2 = load4(f + 8*t + 4);
             add4(F + 4*T[1], F1);
             add4(F + 4*T[2], F2);
             add4(F + 4*T[0], -(F1 + F2));
         }
     }
 
+    bool batches() const override { return true; }
+
+    RBC_BATCH_VECTORS void addBatch(const ShapeBatch& s, ForceSumBatch& sum) const override
+    {
+        // as add, a cell per lane: the forces stored in one pass, added in
+        // a second, in add's order
+        constexpr int L = batchLanes;
+        const auto& tri = mesh_.triangles();
+        const std::size_t nt = tri.size();
+        thread_local std::vector<Lanes> w;
+        w.resize(6*nt);
+        Lanes* f = w.data();
+        const Lanes* X = s.X.data();
+        for (std::size_t t = 0; t < nt; ++t)
+        {
+            const Triangle& T = tri[t];
+            const Lanes* x0 = X + 3*T[0];
+            const Lanes* x1 = X + 3*T[1];
+            const Lanes* x2 = X + 3*T[2];
+            const double a = a_[t], b = b_[t], c = c_[t], A0 = A0_[t];
+            Lanes* ft = f + 6*t;
+            #pragma omp simd
+            for (int l = 0; l < L; ++l)
+            {
+                double e1[3], e2[3], F1[3], F2[3];
+                for (int k = 0; k < 3; ++k)
+                {
+                    e1[k] = x1[k].v[l] - x0[k].v[l];
+                    e2[k] = x2[k].v[l] - x0[k].v[l];
+                }
+                triangleForces(e1, e2, a, b, c, A0, F1, F2);
+                for (int k = 0; k < 3; ++k)
+                {
+                    ft[k].v[l] = F1[k];
+                    ft[3 + k].v[l] = F2[k];
+                }
+            }
+        }
+        Lanes* F = reinterpret_cast<Lanes*>(sum.points());
+        for (std::size_t t = 0; t < nt; ++t)
+        {
+            const Triangle& T = tri[t];
+            const Lanes* ft = f + 6*t;
+            Lanes* F0 = F + 3*T[0];
+            Lanes* F1 = F + 3*T[1];
+            Lanes* F2 = F + 3*T[2];
+            for (int k = 0; k < 3; ++k)
+            {
+                #pragma omp simd
+                for (int l = 0; l < L; ++l)
+                {
+                    F1[k].v[l] += ft[k].v[l];
+                    F2[k].v[l] += ft[3 + k].v[l];
+                    F0[k].v[l] += -(ft[k].v[l] + ft[3 + k].v[l]);
+                }
+            }
+        }
+    }
+
     double energy(const Points& x) const override
     {
         double E = 0;
+        const auto& tri = mesh_.triangles();
         for (std::size_t t = 0; t < A0_.size(); ++t)
         {
-            const Metric g = metric(t, x);
+            const Triangle& T = tri[t];
+            double e1[3], e2[3];
+            for (int k = 0; k < 3; ++k)
+            {
+                e1[k] = x[T[1]][k] - x[T[0]][k];
+                e2[k] = x[T[2]][k] - x[T[0]][k];
+            }
+            const Metric g = metric(e1, e2, a_[t], b_[t], c_[t]);
             E += A0_[t]*density(g.c11 + g.c22 - 2, g.c11*g.c22 - g.c12*g.c12 - 1);
         }
         return E;
