@@ -57,6 +57,7 @@ Description
 #include "waitPolicy.H"
 #include "lbmFluid.H"
 #include "lbmCells.H"
+#include "membraneVtk.H"
 #include "equilibrium.H"
 #include "stretchSetup.H"
 #include "OSspecific.H"
@@ -264,6 +265,26 @@ int main(int argc, char *argv[])
                    (std::chrono::steady_clock::now() - start).count()
                 << " s" << nl << endl;
             writeTable(dir/"membrane.dat", "membrane", membraneRows);
+            // Each equilibrium for ParaView, a series whose time is the
+            // force in pN (they had been written nowhere)
+            {
+                membraneVtkWriter vtk(dir, -1);
+                fileName last;
+                for (const auto& st : states)
+                {
+                    const scalar pN = 1e12*st.force/fluid.units().forceToLattice(1, rho);
+                    std::deque<mb::Cell> one;
+                    one.emplace_back(0, type, st.x, mb::Vec3::Zero());
+                    last = vtk.write
+                    (
+                        0, pN, word(Foam::name(pN)), one, {std::string(typeName)},
+                        fluid.lattice().origin(), dx, cells.velocityToSI(),
+                        cells.forceToSI()
+                    );
+                }
+                Info<< "Equilibria for ParaView: " << dir/"membranes.pvd"
+                    << " (its time the force in pN)" << nl << endl;
+            }
         }
 
         if (mode != "membrane")
@@ -307,8 +328,10 @@ int main(int argc, char *argv[])
             mb::Cell& cell = cells.addCell(typeName, position, rotation, Zero, sd.name());
             label step = 0;
             scalar fPrev = 0;
+            label forcesLeft = fluidForces.size();
             for (const scalar f : fluidForces)
             {
+                --forcesLeft;
                 const scalar fl = fluid.units().forceToLattice(f, rho);
                 const scalar flPrev = fluid.units().forceToLattice(fPrev, rho);
                 scalar dAxPrev = -1, dTrPrev = -1;
@@ -340,7 +363,16 @@ int main(int argc, char *argv[])
                         }
                         dAxPrev = dAx;
                         dTrPrev = dTr;
-                        fluid.report();
+                        // (the time had stayed 0 and the ETA counted to
+                        // controlDict's endTime, which this mode does not
+                        // use: now the steps to maxTime of this force and
+                        // of those after it, a bound)
+                        runTime.setTime(step*dt, step);
+                        fluid.report
+                        (
+                            false, scalar(maxSteps - s - 1 + forcesLeft*maxSteps),
+                            " at most (each force until at rest, or maxTime)"
+                        );
                     }
                 }
                 fluidRows.push_back
@@ -350,6 +382,11 @@ int main(int argc, char *argv[])
                     made*dt*1e6, converged
                 });
                 runTime.setTime(step*dt, step);
+                // the flow with the membrane, for ParaView (only the
+                // membranes had been written: the case's .foam showed
+                // nothing)
+                fluid.updateFields(true);
+                runTime.writeNow();
                 cells.write();
                 Info<< "fluid: F = " << f*1e12 << " pN: axial "
                     << fluidRows.back().axial*1e6 << " um, transverse "
