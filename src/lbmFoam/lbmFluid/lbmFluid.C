@@ -492,6 +492,11 @@ void Foam::lbmFluid::reset()
         if (B.hasForce()) B.clearForce();
     }
     steps_ = 0;
+    // (the progress line's rate had counted the time before the reset:
+    // rbcStretch's fluid mode after its membrane mode showed 6000 steps/s
+    // where it ran 9000)
+    lastReport_ = std::chrono::steady_clock::now();
+    stepsAtLastReport_ = 0;
 }
 
 
@@ -963,7 +968,7 @@ void Foam::lbmFluid::checkHealth() const
         const Vector<label> g(h.where[0], h.where[1], h.where[2]);
         FatalErrorInFunction
             << "The lattice-Boltzmann run diverged at time "
-            << runTime_.timeName() << " s (step " << steps_ << "): "
+            << runTime_.timeName() << " s (step " << stepIndex() << "): "
             << h.reason.c_str() << nl
             << "    at lattice node " << g << ", position "
             << lmesh_.nodePosition(g) << " m." << nl
@@ -981,7 +986,7 @@ void Foam::lbmFluid::checkHealth() const
     {
         const scalar uSI = h.uMax*units_.dx()/units_.dt();
         WarningInFunction
-            << "time " << runTime_.timeName() << " s (step " << steps_
+            << "time " << runTime_.timeName() << " s (step " << stepIndex()
             << "): the flow reaches lattice velocity " << h.uMax << " (|U| "
             << uSI << " m/s, lattice Mach number "
             << h.uMax/std::sqrt(1.0/3.0) << "), above maxLatticeVelocity "
@@ -1349,7 +1354,7 @@ bool Foam::lbmFluid::functionObjectsActNow() const
 }
 
 
-void Foam::lbmFluid::report(bool force)
+void Foam::lbmFluid::report(bool force, scalar stepsLeft, const char* etaNote)
 {
     // (at the end too: a run stopped by stopAt writeNow, or ending, within
     // checkInterval steps of an edit had not said it)
@@ -1362,9 +1367,10 @@ void Foam::lbmFluid::report(bool force)
 
     const scalar rate = (steps_ - stepsAtLastReport_)/max(since, SMALL);
     const scalar mlups = rate*lmesh_.lattice().nFluid()/1e6;
-    // steps to endTime (0 at the end: the difference of two times rounds)
-    scalar left =
-        std::round((runTime_.endTime().value() - runTime_.value())/units_.dt());
+    // steps to endTime (0 at the end: the difference of two times rounds),
+    // or as the caller counts them
+    scalar left = stepsLeft >= 0 ? stepsLeft
+      : std::round((runTime_.endTime().value() - runTime_.value())/units_.dt());
     if (!(left > 0)) left = 0;
     // ETA in whole seconds, with minutes and hours where it is long
     const long eta = std::lround(rate > 0 ? left/rate : 0);
@@ -1381,10 +1387,10 @@ void Foam::lbmFluid::report(bool force)
     {
         etaStr << eta << " s";
     }
-    Info<< "Time = " << runTime_.timeName() << "  step " << steps_
+    Info<< "Time = " << runTime_.timeName() << "  step " << stepIndex()
         << "  " << label(rate) << " steps/s  "
         << std::round(mlups*100)/100 << " MLUPS  ETA "
-        << etaStr.str().c_str() << endl;
+        << etaStr.str().c_str() << etaNote << endl;
     lastReport_ = now;
     stepsAtLastReport_ = steps_;
 }

@@ -307,9 +307,16 @@ public:
     //  outside timeStart to timeEnd
     bool functionObjectsActNow() const;
 
+    //- The step the logs name: the case's time index (which a restart
+    //  continues, as uniform/time and foamToVTK count), or the steps made
+    //  where the caller does not advance the time (the utilities)
+    label stepIndex() const { return max(label(runTime_.timeIndex()), steps_); }
+
     //- Progress line every reportInterval seconds (force: now, at the end
-    //  of the run, with a last look for edits of the constant files)
-    void report(bool force = false);
+    //  of the run, with a last look for edits of the constant files): the
+    //  time, the step, steps/s, MLUPS and the ETA, of the steps to endTime
+    //  or of stepsLeft where given (>= 0), followed by etaNote
+    void report(bool force = false, scalar stepsLeft = -1, const char* etaNote = "");
 
     //- Force (N) on the 'forces' patches at the last sample
     const vector& force() const { return force_; }
