@@ -1165,8 +1165,11 @@ void Foam::lbmCells::checkOutlet()
         const point c = toSI(cs[i].centroid());
         if ((c & outletDirection_) < outletPosition_) continue;
         const int id = cs[i].id;
-        Info<< "Cell " << id << " (" << cs[i].type->name().c_str()
-            << ") left through the outlet at time " << runTime_.timeName()
+        // (by its name, as the passage monitor names it: "Cell 0" beside
+        // "cell rbc0" had left the reader to match them)
+        Info<< "Cell" << cellLabel(id).substr(4).c_str() << ", "
+            << cs[i].type->name().c_str()
+            << ", left through the outlet at time " << runTime_.timeName()
             << ", centroid " << c << " m" << endl;
         for (const auto& m : passage_)
         {
@@ -1516,7 +1519,18 @@ void Foam::lbmCells::write()
     {
         writeState();
     }
-    if (empty()) return;
+    // Once cells have been written (in this run or in the one restarted
+    // from), every write time gets its file, empty when no cell is left:
+    // the series had ended at the last time with a cell, and ParaView
+    // kept showing a cell removed at the outlet as parked there
+    if
+    (
+        empty() && !writer_
+     && !(system_ && isFile(runTime_.path()/"membranes.pvd"))
+    )
+    {
+        return;
+    }
     if (!writer_)
     {
         writer_.reset(new membraneVtkWriter(runTime_.path(), runTime_.startTime().value()));
