@@ -139,7 +139,7 @@ int main(int argc, char *argv[])
         #ifdef _OPENMP
         Info<< "Threads : " << omp_get_max_threads()
             << " (OpenMP, OMP_NUM_THREADS); "
-            << rbcThreads::waitPolicyDescription().c_str() << nl;
+            << rbcThreads::waitPolicyDescription(omp_get_max_threads()).c_str() << nl;
         #endif
         #include "createTime.H"
         // -dry-run here reads the case's own mesh: OpenFOAM's createMesh.H

@@ -4,7 +4,8 @@
 # executes the program again with GOMP_SPINCOUNT=300: libgomp reads it
 # before main). With libgomp's long spin, one busy process beside a
 # 2-thread run on 2 cores had made it 2-18 times slower. Checked: the log names the policy
-# in force for each way of setting it; the program executed again keeps
+# in force for each way of setting it (and that nothing waits on one
+# thread); the program executed again keeps
 # its arguments (-case from another directory) and writes the same fields
 # as a run under the policy the user gave
 source "$(dirname "$0")/caseCopy.sh" || exit 1
@@ -33,4 +34,11 @@ cmp -s U.default 2e-05/U || { echo "U differs between the wait policies"; exit 1
 run log.spin GOMP_SPINCOUNT=1000
 expect log.spin "waiting threads spin 1000 rounds, then sleep (GOMP_SPINCOUNT"
 cmp -s U.default 2e-05/U || { echo "U differs between the wait policies"; exit 1; }
+# one thread: nothing waits (the log had claimed libgomp's long spin)
+rm -rf "$here"/[0-9]*.[0-9]* "$here"/[1-9]*
+(cd / && env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_NUM_THREADS=1 rbcLbmFoam -case "$here") > log.one 2>&1 \
+    || { tail -20 log.one; exit 1; }
+grep "^Threads" log.one
+expect log.one "^Threads : 1 (OpenMP, OMP_NUM_THREADS); one thread, so no thread waits for another"
+cmp -s U.default 2e-05/U || { echo "U differs between 1 and 2 threads"; exit 1; }
 echo "waitPolicy: a short spin by default, the user's policy kept, the same fields"

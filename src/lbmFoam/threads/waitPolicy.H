@@ -71,9 +71,15 @@ inline void setDefaultWaitPolicy(char* argv[])
     ::unsetenv("GOMP_SPINCOUNT");
 }
 
-//- The policy in force, for the log
-inline std::string waitPolicyDescription()
+//- The policy in force, for the log, with threads the number of threads
+inline std::string waitPolicyDescription(const int threads)
 {
+    // (one thread had been told it spins long, libgomp's default, where
+    // -help says 300 rounds: nothing waits then)
+    if (threads <= 1)
+    {
+        return "one thread, so no thread waits for another";
+    }
     const char* p = std::getenv("OMP_WAIT_POLICY");
     const char* s = std::getenv("GOMP_SPINCOUNT");
     if (s)
