@@ -219,6 +219,25 @@ int main(int argc, char *argv[])
             }
         }
 
+        // Each fitted modulus's unit, in the type's units (the fitted values
+        // had been printed without them)
+        const cellUnits cu = cellUnits::New(typeDict);
+        wordList unitOf(params.size(), word("(ratio)"));
+        forAll(params, i)
+        {
+            for (const mb::ModulusInfo& m : mb::MembraneForce::moduli(terms[i]))
+            {
+                if (m.name != params[i]) continue;
+                using D = mb::ModulusDimension;
+                unitOf[i] =
+                    m.dimension == D::force ? cu.forceName()
+                  : m.dimension == D::pressure ? cu.pressureName()
+                  : m.dimension == D::tension ? cu.tensionName()
+                  : m.dimension == D::energy ? cu.energyName()
+                  : word("(ratio)");
+            }
+        }
+
         // Placement and patches, from the type as read
         const mb::CellType& type0 = cells.type(typeName);
         const stretchSetup setup(sd, cells, typeName);
@@ -295,7 +314,7 @@ int main(int argc, char *argv[])
             e.cost = costOf(e.states);
             ++nEval;
             Info<< "  evaluation " << nEval << ':';
-            forAll(params, i) Info<< ' ' << params[i] << ' ' << k[i];
+            forAll(params, i) Info<< ' ' << params[i] << ' ' << k[i] << ' ' << unitOf[i];
             if (e.cost == GREAT)
             {
                 Info<< "  diverged (the membrane blew up at a measured force)";
@@ -661,7 +680,7 @@ int main(int argc, char *argv[])
         }
 
         Info<< nl << "Fitted";
-        forAll(params, i) Info<< ' ' << params[i] << ' ' << best.k[i];
+        forAll(params, i) Info<< ' ' << params[i] << ' ' << best.k[i] << ' ' << unitOf[i];
         Info<< ": rms diameter error " << rms << " um, largest surface change "
             << 100*dSmax << "%, volume change " << 100*dVmax << "%, "
             << (monotonic ? "" : "NOT ") << "monotonic in force" << nl;

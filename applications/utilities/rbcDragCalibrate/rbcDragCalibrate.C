@@ -402,12 +402,13 @@ int main(int argc, char *argv[])
             Info<< "    fitted m_ib " << r.mass << ' ' << cu.massName();
             if (!paper.empty()) Info<< " (paper " << r.paper << ")";
             Info<< ", relative L2 residual "
-                << r.residual << ", " << r.minima << " minimum on the scan, "
+                << 100*r.residual << "%, " << r.minima << " minimum on the scan, "
                 << (r.convex ? "convex" : "NOT convex") << " on [" << r.convexLow
                 << ", " << r.convexHigh << "]" << nl
                 << "    " << evaluations << " runs, " << elapsed << " s, ETA "
                 << elapsed/(results.size() + 1)*(radii.size() - results.size() - 1)
-                << " s" << endl;
+                << " s (at the mean cost of the shapes done; larger shapes"
+                << " have more nodes)" << endl;
             results.push_back(std::move(r));
         }
 
@@ -482,18 +483,22 @@ int main(int argc, char *argv[])
             }
         }
 
-        Info<< nl << "    a      K      surface  volume  nodes  m_ib      residual"
-            << "  paper m_ib" << nl;
+        // (with its units: the log's table had none, and the residual a
+        // fraction where the README gives percent)
+        const word L = cu.lengthName(), M = cu.massName();
+        Info<< nl << "    a (" << L << ")  K  surface (" << L << "2)  volume ("
+            << L << "3)  nodes  m_ib (" << M << ")  residual (%)  paper m_ib ("
+            << M << ")" << nl;
         for (const auto& r : results)
         {
             Info<< "    " << r.a << "  " << r.K << "  " << r.surface << "  "
                 << r.volume << "  " << r.nodes << "  " << r.mass << "  "
-                << r.residual << "  " << r.paper << nl;
+                << 100*r.residual << "  " << r.paper << nl;
         }
         if (n >= 2)
         {
-            Info<< "m_ib = " << slope << " volume + " << intercept << ", R^2 = "
-                << R2 << nl;
+            Info<< "m_ib = " << slope << " volume + " << intercept << " ("
+                << M << ", volume in " << L << "3), R^2 = " << R2 << nl;
         }
         else
         {
