@@ -18,6 +18,17 @@ awk '!/^#/ { if (n++ && ($2 <= a || $3 >= t)) bad = 1; a = $2; t = $3 }
      END { exit bad }' postProcessing/stretching/membrane.dat \
     || { echo "diameters not monotonic in force"; exit 1; }
 grep -q DataSet membranes.pvd || { echo "no membranes written"; exit 1; }
+# for ParaView: the fluid run's flow (a time directory with U and p) and
+# the membrane-only equilibria as a series over the force (pN): one file
+# per force of membrane.dat, with the cell's points (none had been written)
+t=$(foamListTimes -latestTime | tail -1)
+[ -n "$t" ] && [ -s "$t/U" ] && [ -s "$t/p" ] || { echo "no flow written (time '$t')"; exit 1; }
+for F in $(awk '!/^#/ { print $1 }' postProcessing/stretching/membrane.dat); do
+    v=postProcessing/stretching/membranes/membranes_$F.vtp
+    grep -q "timestep=\"$F\"" postProcessing/stretching/membranes.pvd \
+        || { echo "the equilibria's series has no force $F"; exit 1; }
+    grep -q 'NumberOfPoints="400"' "$v" || { echo "$v: not the 400-point cell"; exit 1; }
+done
 # the finer mesh's run takes its type by option: stretchingDict as shipped
 # (an interrupted Allrun had left it naming a type Allclean removes)
 [ "$(foamDictionary -entry cellType -value system/stretchingDict)" = RBC ] \
