@@ -47,8 +47,11 @@ Description
     Output in postProcessing/stretching/: <mode>.dat (force in pN, axial
     and transverse diameter in um, volume and surface change in %, time
     or iterations), stretching.png (both diameters against force with the
-    measured points); for a type given by -cellType other than the
-    dictionary's, in postProcessing/stretching/<type>/.
+    measured points), membranes.pvd (the membrane-only equilibria for
+    ParaView, its time the force in pN); for a type given by -cellType
+    other than the dictionary's, in postProcessing/stretching/<type>/.
+    The fluid mode writes the flow at the end of each force as a time
+    directory, with the membrane in the case's membranes.pvd.
 
 \*---------------------------------------------------------------------------*/
 
