@@ -122,7 +122,8 @@ check parallelNegative "-parallel -1 must be >= 0" rbcGapStudy -case negativeVal
 foamDictionary -entry parallel -set -2 negativeValues/system/gapStudyDict > /dev/null
 check parallelNegativeEntry "parallel -2 in .*gapStudyDict must be >= 0" rbcGapStudy -case negativeValues
 # every run failing (the mesh command): the report says so and the status
-# is 1, with no design window (runs that failed had counted as blocked)
+# is 1, the design window undecided (runs that failed had counted as
+# blocked, and then it had read "none found", as if no gap worked)
 cp -r negativeValues failingRuns
 foamDictionary -entry gapStep -set 1 failingRuns/system/gapStudyDict > /dev/null
 foamDictionary -entry meshCommand -set '"./noSuchScript $gap"' failingRuns/system/gapStudyDict > /dev/null
@@ -130,7 +131,7 @@ rbcGapStudy -case failingRuns -parallel 1 > log.failingRuns 2>&1
 status=$?
 cat log.failingRuns
 [ $status -eq 1 ] || { echo "failingRuns: exit status $status, expected 1"; exit 1; }
-grep -q "design window: none found" log.failingRuns || { echo "failingRuns: a design window"; exit 1; }
+grep -q "design window: undecided: the critical gaps of RBC (failed at the largest gap 14 um: .*) and CTC (failed at .*) are not bracketed" log.failingRuns || { echo "failingRuns: a design window"; exit 1; }
 grep -q "4 run(s) failed" log.failingRuns || { echo "failingRuns: the failed runs not reported"; exit 1; }
 # the mesh command's own words in the reason (they had been in its log only)
 grep -q "failed (status 127; see .*log.meshCommand): .*noSuchScript" log.failingRuns \

@@ -132,4 +132,36 @@ DICT
     grep -q "design window: not confirmed: bead passes at 6 um but is failed at 7 um, where big are blocked" \
         gapStudy/gapStudy.summary || { echo "unconfirmed: the window not reported as unconfirmed"; exit 1; }
 )
+# a type to block whose run fails (big2, a copy of big, its mesh command
+# failing at 6 um) leaves its critical gap open: the window is undecided,
+# not "none found" (which tells a designer that no gap works), and the
+# other types' window is given, its lower edge marked as the end of the
+# range studied (bead passes already at 6 um)
+mkdir undecided && cp -r 0 constant system makeMesh undecided/
+(
+    cd undecided
+    mkdir -p constant/cellTypes
+    sed 's/object bead;/object big;/; s/^\( *radius *\)3;.*/\14;/; s/^mass .*/mass 40;/' \
+        "$RBC_PROJECT_DIR/etc/cellTypes/bead" > constant/cellTypes/big
+    sed 's/object big;/object big2;/' constant/cellTypes/big > constant/cellTypes/big2
+    cat > system/gapStudyDict <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; object gapStudyDict; }
+meshCommand   "[ $(basename $PWD) != big2_6 ] && ./makeMesh $gap";
+gapStep       1;
+types         (bead big big2);
+gaps          (6 8);
+resolution    1;
+position      (9e-6 6e-6 5e-6);
+passage       { gap (20e-6 30e-6); blockedSpeed 1e-4; blockedTime 5e-4; }
+contact       { walls { bead { strength 1e-12; cutoff 0.5e-6; exponent 2; }
+                        big { strength 1e-12; cutoff 0.5e-6; exponent 2; }
+                        big2 { strength 1e-12; cutoff 0.5e-6; exponent 2; } } }
+endTime       0.006;
+parallel      1;
+DICT
+    study_with_a_failed_run undecided
+    grep -q "design window: undecided: the critical gap of big2 (failed at 6 um: .*) is not bracketed; of the others, gaps from 6 to 7 um pass bead and block big (bead passes already at the smallest gap studied, 6 um: the window may reach lower)" \
+        gapStudy/gapStudy.summary || { echo "undecided: the window not reported as undecided"; exit 1; }
+    ! grep -q "none found" gapStudy/gapStudy.summary || { echo "undecided: reported as none found"; exit 1; }
+)
 echo "gapStudyBead: critical gap between $b and $p um (diameter 6 um); resumed $r runs; repeated run identical ($again)"

@@ -49,6 +49,14 @@ foamDictionary -entry parallel -set 2 $D > /dev/null
 echo "// a comment" >> $D
 study entry
 [ "$(grep -c "(resumed)" log.entry)" = 2 ] || { cat log.entry; echo "parallel and a comment changed: both runs should be resumed"; exit 1; }
+# a walls entry for a type no run holds: resumed (the whole contact entry
+# had counted for every run, so adding a type to a study ran all the
+# others again)
+foamDictionary -entry contact/walls/bead -set "{ strength 1e-12; cutoff 5e-07; exponent 2; }" $D > /dev/null
+study otherContact
+[ "$(grep -c "(resumed)" log.otherContact)" = 2 ] || { cat log.otherContact; echo "another type's contact added: both runs should be resumed"; exit 1; }
+! grep -q "walls/CTC" template/gapStudy/runs/RBC_10/log.rbcLbmFoam \
+    || { echo "the run's contact lists the CTC it does not hold"; exit 1; }
 # a type file in the template that no run uses (a nucleus's, say): resumed
 # (every file of constant/cellTypes had counted for every run); the run's
 # own type given by the template, with another bending modulus: run again
