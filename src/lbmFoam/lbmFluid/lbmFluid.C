@@ -1390,7 +1390,8 @@ void Foam::lbmFluid::report(bool force, scalar stepsLeft, const char* etaNote)
     Info<< "Time = " << runTime_.timeName() << "  step " << stepIndex()
         << "  " << label(rate) << " steps/s  "
         << std::round(mlups*100)/100 << " MLUPS  ETA "
-        << etaStr.str().c_str() << etaNote << endl;
+        << etaStr.str().c_str() << (stepsLeft >= 0 ? "" : " to endTime")
+        << etaNote << endl;
     lastReport_ = now;
     stepsAtLastReport_ = steps_;
 }
