@@ -119,6 +119,13 @@ public:
 
     bool empty() const { return wall_.empty() && pair_.empty(); }
 
+    //- The wall repulsion's cutoff of a type (0: the type has none)
+    double wallCutoff(const std::string& type) const
+    {
+        const auto it = wall_.find(type);
+        return it == wall_.end() ? 0 : it->second.cutoff;
+    }
+
     //- A repulsion is set between types a and b
     bool hasPair(const std::string& a, const std::string& b) const
     {

@@ -188,6 +188,12 @@ rbc_case_test(tutorialPostRow tutorial 900 postRow.sh ${TUT} ${W}/postRow)
 # of it with no point in a wall; two red cells pushed together by 300 pN
 # stay apart (no point inside the other, checked every 50 steps) and
 # separate when released
+# The passage monitor where a cell is held by its wall contact at an
+# obstacle's face, one cutoff short of the gap it guards: blocked (it had
+# been inconclusive), the red cells beside it passed
+rbc_case_test(passageAtObstacle tutorial 300 passageAtObstacle.sh
+    ${TUT}/channel ${W}/passageAtObstacle)
+
 rbc_case_test(tutorialBeadBlocked tutorial 600 beadBlocked.sh
     ${TUT}/rbcConstriction ${W}/beadBlocked)
 # The forces on patches count the cells' own: a bead pushed onto a wall

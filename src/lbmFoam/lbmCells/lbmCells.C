@@ -329,6 +329,10 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
     }
     if (dict.found("passage")) readPassage(dict.subDict("passage"), placed);
     if (dict.found("contact")) readContact(dict.subDict("contact"));
+    for (auto& m : passage_)
+    {
+        m->setReach(contact_.wallCutoff(m->typeName())*fluid_.lattice().dx());
+    }
     if (!walls_ && system_ && !system_->cells().empty())
     {
         // a domain with walls (an axis that is not periodic, or solid
@@ -1274,11 +1278,34 @@ void Foam::lbmCells::advance()
     {
         if (crossing)
         {
+            // (a cell carried against the end of the domain, with no
+            // outlet entry to remove it, had been told to raise its wall
+            // contact)
+            std::string where = " (raise the wall strength or cutoff)";
+            if (!outletActive_ && mag(flowDirection_) > SMALL)
+            {
+                const vector d = flowDirection_/mag(flowDirection_);
+                scalar lo, hi, front = -GREAT;
+                fluid_.lattice().extentAlong(d, lo, hi);
+                for (const mb::Cell& c : system_->cells())
+                {
+                    if (c.id != contact_.crossingCell()) continue;
+                    for (const mb::Vec3& x : c.x) front = max(front, toSI(x) & d);
+                }
+                if (front > hi - 2*fluid_.lattice().dx())
+                {
+                    where =
+                        ": the cell has reached the downstream end of the"
+                        " domain, where without an outlet entry in"
+                        " constant/cellProperties (outlet { direction;"
+                        " position; }) it is not removed and stays against"
+                        " the boundary";
+                }
+            }
             WarningInFunction
                 << "time " << runTime_.timeName() << ": " << crossing
                 << " point(s) inside walls, first in cell "
-                << contact_.crossingCell()
-                << " (raise the wall strength or cutoff)" << endl;
+                << contact_.crossingCell() << where.c_str() << endl;
         }
         else
         {

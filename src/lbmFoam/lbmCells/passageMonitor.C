@@ -116,6 +116,7 @@ void Foam::passageMonitor::sample
     const scalar v = velocity & dir_;
     const scalar t = runTime_.value();
     lastS_ = s;
+    lastHi_ = hi;
     lastSpeed_ = v;
     tSample_ = t;
     sampled_ = true;
@@ -137,8 +138,9 @@ void Foam::passageMonitor::sample
         return;
     }
     // In front of or in the gap: slow for blockedTime once the leading
-    // point has reached the entrance
-    if (hi >= gapStart_ && mag(v) < blockedSpeed_)
+    // point has reached the entrance, or come within the wall contact's
+    // reach of it
+    if (hi >= gapStart_ - reach_ && mag(v) < blockedSpeed_)
     {
         if (tSlow_ < 0) tSlow_ = t;
         if (t - tSlow_ >= blockedTime_ - 0.5*runTime_.deltaTValue())
@@ -149,7 +151,8 @@ void Foam::passageMonitor::sample
                 "the centroid stayed at " + Foam::name(s) + " m, slower than "
               + Foam::name(blockedSpeed_) + " m/s for "
               + Foam::name(t - tSlow_) + " s (leading point at "
-              + Foam::name(hi) + " m)"
+              + Foam::name(hi) + " m, the gap's entrance at "
+              + Foam::name(gapStart_) + " m)"
             );
         }
     }
@@ -208,7 +211,15 @@ void Foam::passageMonitor::finish()
     (
         Outcome::inconclusive,
         "the run ended undecided with the centroid at " + Foam::name(lastS_)
-      + " m moving at " + Foam::name(lastSpeed_) + " m/s"
+      + " m moving at " + Foam::name(lastSpeed_) + " m/s, its leading point"
+        " at " + Foam::name(lastHi_) + " m"
+      + (
+            lastHi_ < gapStart_ - reach_
+          ? " short of the gap's entrance at " + Foam::name(gapStart_)
+          + " m (a cell is blocked only once its front is within "
+          + Foam::name(reach_) + " m of it, its wall contact's cutoff)"
+          : std::string()
+        )
     );
     OFstream os(outDir_/"outcome");
     os.precision(8);

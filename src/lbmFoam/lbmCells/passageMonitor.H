@@ -72,6 +72,12 @@ private:
     word cellName_;
     int cellId_;
     word typeName_;
+
+    //- See setReach (0 by default)
+    scalar reach_ = 0;
+
+    //- The leading point along the flow at the last sample
+    scalar lastHi_ = 0;
     vector dir_;
     scalar gapStart_, gapEnd_;
     scalar blockedSpeed_, blockedTime_;
@@ -122,6 +128,12 @@ public:
     scalar gapEnd() const { return gapEnd_; }
 
     //- Set once the followed cell is placed
+    //- The distance (m) short of the gap's entrance at which the cell's
+    //  front counts as having reached it: its wall contact's cutoff, at
+    //  which the walls of an obstacle at the entrance hold it (a cell held
+    //  so had never been called blocked)
+    void setReach(const scalar d) { reach_ = d; }
+
     void setCell(const int id, const word& type)
     {
         cellId_ = id;
