@@ -7,6 +7,7 @@
 # run with its fatal error, as the run would. A dry run over a finished
 # run leaves its files as they were: it had emptied the statistics files
 # of postProcessing (cellStatistics.dat, passage.dat), opening them anew.
+# U typed in mm/s and p in Pa are warned about with their units.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 source "$(dirname "$0")/expectFatal.sh" || exit 1
 case_copy "$1" "$2"
@@ -32,6 +33,21 @@ sleep 1
 rbcLbmFoam -dry-run > log.dry2 2>&1 || { tail -20 log.dry2; echo "dry run failed"; exit 1; }
 outputs > after.txt
 diff before.txt after.txt || { echo "the dry run changed the run's files"; exit 1; }
+# values a user types in other units, which pass the lattice's checks at a
+# small deltaT: warned about with the unit (they had shown only as advice
+# about deltaT or the cells): U in mm/s, p in Pa
+cp 0/U U.orig; cp 0/p p.orig; cp system/controlDict controlDict.orig
+foamDictionary -entry deltaT -set 1e-9 system/controlDict > /dev/null || exit 1
+foamDictionary -entry boundaryField/inlet/value -set "uniform (5 0 0)" 0/U > /dev/null || exit 1
+rbcLbmFoam -dry-run > log.dryUnits 2>&1 || { tail -20 log.dryUnits; echo "dry run (U in mm/s) failed"; exit 1; }
+grep -q "|U| = 5 m/s (patch inlet) is fast for a microfluidic device: U is in m/s" log.dryUnits \
+    || { grep -A3 Warning log.dryUnits; echo "no warning of U in mm/s"; exit 1; }
+cp U.orig 0/U
+foamDictionary -entry boundaryField/outlet -set "{ type fixedValue; value uniform 51; }" 0/p > /dev/null || exit 1
+rbcLbmFoam -dry-run > log.dryUnits2 2>&1 || { tail -20 log.dryUnits2; echo "dry run (p in Pa) failed"; exit 1; }
+grep -q "|p| = 51 m2/s2 (patch outlet) is 52275 Pa at rho 1025 kg/m3: p is the kinematic pressure" log.dryUnits2 \
+    || { grep -A3 Warning log.dryUnits2; echo "no warning of p in Pa"; exit 1; }
+cp p.orig 0/p; cp controlDict.orig system/controlDict
 foamDictionary -entry cells/rbc0/position -set "(10e-6 1e-6 5e-6)" \
     constant/cellProperties > /dev/null || exit 1
 meshed=1 solverArgs=-dry-run expect_fatal dryRun cellOutside "points outside the fluid"

@@ -556,6 +556,14 @@ void Foam::lbmFluid::checkInitialFields() const
     }
     Info<< "    max |U| " << uMax << " m/s, lattice velocity " << uLb
         << " (limit " << maxLatticeVelocity_ << ")" << nl;
+    // (U typed in mm/s, which a small deltaT lets through, had shown only
+    // as advice about deltaT, then as cells thrown out)
+    if (uMax >= 1)
+    {
+        WarningInFunction
+            << "|U| = " << uMax << " m/s (" << where << ") is fast for a"
+            << " microfluidic device: U is in m/s (5 mm/s is 5e-3)" << endl;
+    }
 
     // The pressure: p is the lattice's density, rho = 1 + 3 p dt^2/dx^2,
     // which the divergence checks hold within [0.5, 1.5] (a value typed in
@@ -594,6 +602,17 @@ void Foam::lbmFluid::checkInitialFields() const
     {
         Info<< "    max |p| " << pMax << " m2/s2, lattice density within 1 +- "
             << dRho << nl;
+    }
+    // (a pressure typed in Pa passes the density check where deltaT is
+    // small, and the run had then failed with advice about the cells)
+    if (pMax > 10)
+    {
+        WarningInFunction
+            << "|p| = " << pMax << " m2/s2 (" << where << ") is "
+            << pMax*rho_.value() << " Pa at rho " << rho_.value()
+            << " kg/m3: p is the kinematic pressure, Pa divided by rho"
+            << " (as for pimpleFoam); if it was typed in Pa, divide it by"
+            << " rho" << endl;
     }
 }
 
