@@ -32,7 +32,7 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch cyclicAMIPatch closedInflo
         pressureInPascal pressureValueInPascal writeIntervalZero viscosityDimensions tauTooLarge
         latticeSpacingTooFine latticeSpacingTooCoarse emptyPatch turbulenceModel laminarModel
         misspelledForcesEntry transportModel magicTooLarge minTauBelowHalf
-        maxTauBelowMinTau totalPressureTooHigh)
+        maxTauBelowMinTau totalPressureTooHigh missingFvSchemes)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
         ${kind} ${TUT}/channel ${W}/bad_${kind})
 endforeach()

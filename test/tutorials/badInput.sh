@@ -184,6 +184,11 @@ pressureValueInPascal)  # 100 Pa typed as p (kinematic, m2/s2): lattice
         0/p > /dev/null || exit 1
     expect="\\|p\\| = 100 m2/s2 \\(patch outlet\\) is a lattice density .* allowed \\|p\\| < "
     ;;
+missingFvSchemes)  # a case written from scratch without the schemes:
+                   # OpenFOAM had said only "cannot find file"
+    rm system/fvSchemes
+    expect="system/fvSchemes is missing in .*: rbcLbmFoam reads the case as pimpleFoam does"
+    ;;
 pressureInPascal)  # p is kinematic (m2/s2), as for pimpleFoam
     set_entry 0/p dimensions "[1 -1 -2 0 0 0 0]"
     expect="must be those of the kinematic pressure p/rho"

@@ -60,6 +60,21 @@ void Foam::lbmFluid::checkControlDict(const fileName& caseDir)
     const fileName f = caseDir/"system"/"controlDict";
     IFstream is(f);
     if (!is.good()) return;     // Time names the missing file itself
+    // (without them OpenFOAM said only "cannot find file": the case is a
+    // pimpleFoam case, whose schemes the adapter's fields are made with)
+    for (const word n : {"fvSchemes", "fvSolution"})
+    {
+        if (!isFile(caseDir/"system"/n))
+        {
+            FatalErrorInFunction
+                << "system/" << n << " is missing in " << caseDir << ":"
+                << " rbcLbmFoam reads the case as pimpleFoam does (its fields"
+                << " and function objects use the case's fvSchemes and"
+                << " fvSolution). Copy them from a tutorial, e.g."
+                << " $RBC_PROJECT_DIR/tutorials/channel/system/" << n
+                << exit(FatalError);
+        }
+    }
     const dictionary d(is);
     scalar w = 0;
     if (d.readIfPresent("writeInterval", w) && !(w > 0))
