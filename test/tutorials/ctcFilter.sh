@@ -68,4 +68,12 @@ done
 grep -q "^RBC $2 passed " template/gapStudy/gapStudy.dat \
     || { echo "RBC not run, or not passed, at the window's upper edge $2 um"; exit 1; }
 echo " $bounds " | grep -q "/CTC_$1 " && { echo "CTC_$1 listed as bounding the window"; exit 1; }
+# the posts case without the nucleus's walls entry: the log notes that
+# the nucleus would feel no walls out of its cell (it had passed silently,
+# where the study asks for the entry)
+cp -r posts-case posts-noNucleusWalls
+foamDictionary -entry contact/walls/nucleus -remove posts-noNucleusWalls/constant/cellProperties > /dev/null
+(cd posts-noNucleusWalls && rbcLbmFoam -dry-run > log.dry 2>&1) || { tail posts-noNucleusWalls/log.dry; exit 1; }
+grep -q "Contact: walls: no entry for nucleus, which is inside other cells" posts-noNucleusWalls/log.dry \
+    || { echo "no note of the nucleus without wall contact"; exit 1; }
 echo "ctcFilter: window $w um (RBC passes, CTC blocked up to $b um)"

@@ -1061,6 +1061,18 @@ void Foam::lbmCells::readContact(const dictionary& cd)
                     << " repulsion." << endl;
             }
         }
+        // (objects inside a cell had passed without a word, where
+        // rbcGapStudy asks for their entry)
+        for (const std::string& t : used)
+        {
+            if (!free.count(t) && !cd.subDict("walls").found(word(t)))
+            {
+                Info<< "Contact: walls: no entry for " << t.c_str() << ","
+                    << " which is inside other cells: should it be pressed"
+                    << " out through their membrane it feels no walls"
+                    << " (rbcGapStudy asks for an entry)" << nl;
+            }
+        }
     }
     if (cd.found("cells"))
     {
