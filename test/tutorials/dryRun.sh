@@ -7,7 +7,8 @@
 # run with its fatal error, as the run would. A dry run over a finished
 # run leaves its files as they were: it had emptied the statistics files
 # of postProcessing (cellStatistics.dat, passage.dat), opening them anew.
-# U typed in mm/s and p in Pa are warned about with their units.
+# U typed in mm/s and p in Pa are warned about with their units, and a
+# cell placed within its wall cutoff of a wall is noted.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 source "$(dirname "$0")/expectFatal.sh" || exit 1
 case_copy "$1" "$2"
@@ -48,6 +49,14 @@ rbcLbmFoam -dry-run > log.dryUnits2 2>&1 || { tail -20 log.dryUnits2; echo "dry 
 grep -q "|p| = 51 m2/s2 (patch outlet) is 52275 Pa at rho 1025 kg/m3: p is the kinematic pressure" log.dryUnits2 \
     || { grep -A3 Warning log.dryUnits2; echo "no warning of p in Pa"; exit 1; }
 cp p.orig 0/p; cp controlDict.orig system/controlDict
+# a cell placed within its wall cutoff of a wall: noted (it had not been)
+cp constant/cellProperties cellProperties.orig
+foamDictionary -entry cells/rbc0/position -set "(10e-6 1.5e-6 5e-6)" constant/cellProperties > /dev/null || exit 1
+rbcLbmFoam -dry-run > log.dryNear 2>&1 || { tail -20 log.dryNear; echo "dry run (near a wall) failed"; exit 1; }
+grep -q "Contact: cell rbc0 (id 0), of type RBC, starts with [0-9]* point(s) within its wall cutoff 5e-07 m of a wall" log.dryNear \
+    || { grep Contact log.dryNear; echo "no note of the cell placed near a wall"; exit 1; }
+! grep -q "starts with" log.dry || { echo "the tutorial's cell noted as near a wall"; exit 1; }
+cp cellProperties.orig constant/cellProperties
 foamDictionary -entry cells/rbc0/position -set "(10e-6 1e-6 5e-6)" \
     constant/cellProperties > /dev/null || exit 1
 meshed=1 solverArgs=-dry-run expect_fatal dryRun cellOutside "points outside the fluid"

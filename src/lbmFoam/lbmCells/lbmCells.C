@@ -1040,6 +1040,28 @@ void Foam::lbmCells::readContact(const dictionary& cd)
         {
             used.insert(c.type->name());
             if (!hostOf_.count(c.id)) free.insert(c.type->name());
+            // a cell placed within its wall cutoff of a wall starts with a
+            // push (it had not been said; a restart's cells are where the
+            // run left them)
+            const scalar cut = contact_.wallCutoff(c.type->name());
+            if (restartState_.valid() || hostOf_.count(c.id) || !(cut > 0)) continue;
+            label n = 0;
+            scalar dMin = GREAT;
+            for (const mb::Vec3& x : c.x)
+            {
+                mb::Vec3 g;
+                const scalar d = walls_->at(x, g);
+                if (d < cut) ++n;
+                dMin = min(dMin, d);
+            }
+            if (n)
+            {
+                Info<< "Contact: " << cellLabel(c.id).c_str() << ", of type "
+                    << c.type->name().c_str() << ", starts with " << n
+                    << " point(s) within its wall cutoff " << cut*dx
+                    << " m of a wall (the nearest " << dMin*dx << " m): the"
+                    << " contact pushes them off in the first steps" << nl;
+            }
         }
         for (const entry& e : cd.subDict("walls"))
         {
