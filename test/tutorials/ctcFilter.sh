@@ -59,7 +59,7 @@ awk -v w="$w" 'BEGIN { split(w, a, " "); exit !(a[1] <= 8 && a[2] >= 8) }' \
 # been listed for its gap alone)
 set -- $w
 p=$(sed -n 's/.*critical gap CTC: between [0-9.]* um (blocked) and \([0-9.]*\) um.*/\1/p' $s)
-bounds=$(sed -n 's/^runs that bound the window (membranes.pvd): //p' $s)
+bounds=$(sed -n 's/^runs that bound the window (in gapStudy\/; each with its .foam and membranes.pvd): //p' $s)
 for r in "RBC_$1" "RBC_$2" "CTC_$2" "CTC_$p"; do
     echo " $bounds " | grep -q "/$r " || { echo "bounding run $r not listed: $bounds"; exit 1; }
 done
