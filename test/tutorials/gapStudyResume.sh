@@ -71,6 +71,13 @@ foamDictionary -entry forces/bending/kb -set 0.002 template/constant/cellTypes/R
 study ownType
 [ "$(grep -c "run again: its inputs had changed" log.ownType)" = 2 ] \
     || { cat log.ownType; echo "the run's type changed: both runs should be run again"; exit 1; }
+# a study of gaps 9 and 10: the 11 um run stays in runs/, and
+# the summary says it is not of this study (it had not been mentioned)
+foamDictionary -entry gaps -set "(9 10)" $D > /dev/null
+study oneGap || true
+grep -q "note: runs/ also holds 1 run(s) not of this study (other gaps or types, kept for a later study): RBC_11" \
+    template/gapStudy/gapStudy.summary || { cat template/gapStudy/gapStudy.summary; echo "the earlier run not noted"; exit 1; }
+foamDictionary -entry gaps -set "(10 11)" $D > /dev/null
 # interrupted: a fresh study (other gaps), SIGTERM once the first solver runs
 foamDictionary -entry gaps -set "(12 13)" $D > /dev/null
 foamDictionary -entry endTime -set 0.01 $D > /dev/null
