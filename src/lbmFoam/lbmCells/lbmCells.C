@@ -1205,7 +1205,7 @@ void Foam::lbmCells::checkOutlet()
         const int id = cs[i].id;
         // (by its name, as the passage monitor names it: "Cell 0" beside
         // "cell rbc0" had left the reader to match them)
-        Info<< "Cell" << cellLabel(id).substr(4).c_str() << ", "
+        Info<< "Outlet: " << cellLabel(id).c_str() << ", "
             << cs[i].type->name().c_str()
             << ", left through the outlet at time " << runTime_.timeName()
             << ", centroid " << c << " m" << endl;
