@@ -35,6 +35,11 @@ p=$(echo "$line" | sed -n 's/.*between \([0-9.]*\) um (blocked) and \([0-9.]*\) 
 awk -v b="$b" -v p="$p" 'BEGIN { exit !(p >= 5 && p <= 7 && p - b == 1) }' \
     || { echo "bead critical gap $b..$p um, expected its 6 um diameter within 1 um"; exit 1; }
 [ -f gapStudy/gapStudy.dat ] && [ -f gapStudy/gapStudy.plot.dat ] || { echo "no study table"; exit 1; }
+# the blocked run's reason in um, as the study's gaps (the solver's outcome
+# file gives SI metres: "the centroid stayed at 1.4e-05 m ...")
+grep "^bead $b blocked" gapStudy/gapStudy.dat | grep -q "stayed at [0-9.]* um, slower than 100 um/s" \
+    || { echo "the blocked run's reason is not in um"; grep "^bead $b " gapStudy/gapStudy.dat; exit 1; }
+! grep -q "[0-9] m[,) ]" gapStudy/gapStudy.dat || { echo "a reason in m"; cat gapStudy/gapStudy.dat; exit 1; }
 
 # again in place: every run resumed, the same answer
 cp gapStudy/gapStudy.summary log.summary.first

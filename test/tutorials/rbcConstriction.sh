@@ -9,8 +9,8 @@ src=$1; work=$2
 case_copy "$src" "$work"
 ./Allclean > /dev/null
 ./Allrun
-grep -q "^passed 1" postProcessing/passage.summary || { echo "the cell did not pass"; exit 1; }
-awk '$1 == "dV" { exit !($2 < 0.02) }' postProcessing/passage.summary \
+grep -q "^passed 1" postProcessing/transit.summary || { echo "the cell did not pass"; exit 1; }
+awk '$1 == "dV" { exit !($2 < 0.02) }' postProcessing/transit.summary \
     || { echo "volume changed by more than 2%"; exit 1; }
 if grep -q "inside walls" log.rbcLbmFoam; then echo "points entered a wall"; exit 1; fi
 grep -q "left through the outlet" log.rbcLbmFoam || { echo "no outlet removal logged"; exit 1; }
@@ -20,7 +20,7 @@ outcome=postProcessing/passage/0/outcome
 [ "$(foamDictionary -entry outcome -value $outcome)" = passed ] \
     || { echo "passage monitor: not passed"; cat $outcome; exit 1; }
 tm=$(foamDictionary -entry transitTime -value $outcome)
-ta=$(awk '$1 == "transit" { print $2 }' postProcessing/passage.summary)
+ta=$(awk '$1 == "transit" { print $2 }' postProcessing/transit.summary)
 awk -v a="$tm" -v b="$ta" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 1e-5) }' \
     || { echo "passage monitor transit $tm s, analyse $ta s"; exit 1; }
 echo "passage monitor: passed, transit $tm s (analyse $ta s)"

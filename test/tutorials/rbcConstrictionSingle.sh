@@ -28,7 +28,7 @@ do
 done
 grep -q "single storage, single arithmetic" "$work/single/log.rbcLbmFoam" \
     || { echo "the single run's log does not say single storage and arithmetic"; exit 1; }
-value() { awk -v k="$2" '$1 == k { print $2 }' "$work/$1/postProcessing/passage.summary"; }
+value() { awk -v k="$2" '$1 == k { print $2 }' "$work/$1/postProcessing/transit.summary"; }
 for v in double single
 do
     [ "$(value $v passed)" = 1 ] || { echo "$v: the cell did not pass"; exit 1; }
