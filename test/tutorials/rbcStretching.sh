@@ -39,7 +39,7 @@ grep -q "^Stretching RBCcalibrated1000: 1000 points" log.rbcStretch.fine \
 # Mesh dependence (README): the later forms (stretchingTension,
 # bendingEnergy) with the moduli of RBClaterForms give the same axial
 # diameter at 193 pN on 400 and 2000 points (measured 16.41 and 16.35 um,
-# 0.4%; asserted 2%), where the seed's forms of RBC lose 16% from 400 to
+# 0.4%; asserted 2%), where RBC's default forms lose 16% from 400 to
 # 1000 points (16.49 to 13.92 um; asserted: more than 8%). On 400 points
 # the later forms are Table 3's moduli: within 1% of RBC (16.41 against
 # 16.49). Each table in its type's folder, the dictionary's type's left

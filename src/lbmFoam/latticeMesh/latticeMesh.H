@@ -19,7 +19,9 @@ Description
     lattice resolution); lbmFluid writes each cell interpolated from the
     nodes around it. A gap of the mesh narrower than the spacing is fatal:
     either no fluid node lies near its cells (the lattice closes it) or
-    it is one node wide while the mesh is thinner (the lattice widens it).
+    it is one node wide while the mesh is thinner (the lattice widens it);
+    nodes in the wedge of a corner of two walls are only counted in the
+    log.
 
     Cyclic patch pairs on opposite faces of the bounding box make that
     direction periodic.

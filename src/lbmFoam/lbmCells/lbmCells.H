@@ -29,8 +29,9 @@ Description
     checked; a cell missing from the state (it left through the outlet)
     is not placed. Their forces are recomputed from the restored fluid
     (lbmFluid: equilibrium of the written U and p), so a restart
-    continues the run closely, not bit for bit. Passage monitors start
-    again at the restart time (postProcessing/passage/<startTime>).
+    continues the run closely, not bit for bit. Passage monitors continue
+    from their state in uniform/cellState (outcome, entry and slow times,
+    largest elongation); their files go to postProcessing/passage/<startTime>.
 
     Without constant/cellProperties the case has no cells and this class
     does nothing.

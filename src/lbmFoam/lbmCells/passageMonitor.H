@@ -9,7 +9,8 @@ Description
     the primitive of a gap study (lbmCells holds one per followed cell):
     - passed: the centroid leaves the gap region (beyond its far end along
       the flow direction) within the run;
-    - blocked: the cell's leading point has reached the gap entrance and
+    - blocked: the cell's leading point has come within its wall
+      contact's cutoff of the gap entrance (setReach) and
       the centroid moves slower than blockedSpeed (along the flow) for
       blockedTime without the centroid leaving the gap region;
     - inconclusive: the run ends first (the reason says where the cell is

@@ -50,6 +50,9 @@ Usage
     | reportInterval | no       | 5       | s      |
     | maxLatticeVelocity | no   | 0.1     |        |
     | minTau         | no       | 0.501   |        |
+    | maxTau         | no       | 10      |        |
+    | latticeSpacing | no       | the mesh's cells | m (a voxelised mesh) |
+    | writePhi       | no       | no      | write phi with U and p |
     | forces         | no       |         |        |
 
     The forces go to postProcessing/forces/<startTime>/force.dat: time (s),
@@ -116,7 +119,8 @@ class lbmFluid
 
     //- Volumetric face flux of U (m3/s), kept with the written U for the
     //  open-boundary conditions that read it (inletOutlet,
-    //  pressureInletOutletVelocity, totalPressure); not written
+    //  pressureInletOutletVelocity, totalPressure); written only with
+    //  writePhi yes
     surfaceScalarField phi_;
 
     //- Whether a patch condition reads phi (setBoundaries)
