@@ -32,7 +32,8 @@ foreach(kind tauTooSmall machTooHigh unsupportedPatch cyclicAMIPatch closedInflo
         pressureInPascal pressureValueInPascal writeIntervalZero viscosityDimensions tauTooLarge
         latticeSpacingTooFine latticeSpacingTooCoarse emptyPatch turbulenceModel laminarModel
         misspelledForcesEntry transportModel magicTooLarge minTauBelowHalf
-        maxTauBelowMinTau totalPressureTooHigh missingFvSchemes)
+        maxTauBelowMinTau totalPressureTooHigh missingFvSchemes rotationalCyclic
+        partialCyclic)
     rbc_case_test(badInput_${kind} badInput 300 badInput.sh
         ${kind} ${TUT}/channel ${W}/bad_${kind})
 endforeach()
@@ -145,7 +146,8 @@ foreach(kind unknownCellType cellOutside cellTooLarge openMesh inwardMesh nonMan
         outletUpstream outletOutside passageGapBehind passageGapOutside
         bothNodeCounts wallCutoffInMicrons pairCutoffInMetres
         scaleToVolumeNegative tooManyNodes pointForcesEmpty forceTooStrong
-        rotationHuge contactStrengthNegative contactUnknownType)
+        rotationHuge contactStrengthNegative contactUnknownType pointForceTearsOff
+        cellTooSmall contactExponentHuge)
     rbc_case_test(badCellInput_${kind} badInput 300 badCellInput.sh
         ${kind} ${TUT}/sphereDrag ${W}/badCell_${kind})
 endforeach()

@@ -241,6 +241,28 @@ pointForcesEmpty)   # an empty list had been skipped without a word
         "{ left { points (); force (-1e-10 0 0); } }"
     expect="points \\(\\): no point to apply the force \\(-1e-10 0 0\\) N to"
     ;;
+pointForceTearsOff)   # 10 nN on one point, far within the cell's Stokes
+                  # limit: the point was torn off and left the lattice, and
+                  # the stop's message had not named the point force
+    set_entry constant/cellProperties cells/sphere/pointForces \
+        "{ pull { points (0); force (0 1e-8 0); } }"
+    foamDictionary -entry endTime -set 2e-6 system/controlDict > /dev/null
+    expect="Cell 0 carries pointForces \\(constant/cellProperties\\), up to 1e-08 N on a point"
+    ;;
+cellTooSmall)     # radii typed in m in a type of units micro: a cell of 8e-12 m
+                  # had been refused only as a drag instability
+    foamDictionary -entry mesh -set \
+        "{ shape spheroid; axialRadius 4e-6; transverseRadius 4e-6; nodes 400; }" \
+        $type > /dev/null || exit 1
+    expect="cell type ellipsoid: its mesh spans only .* lattice spacings .*: the lattice does not resolve it"
+    ;;
+contactExponentHuge)   # 400 had been refused as unstable for a strength
+                  # "below 3.7e-252 N", the exponent not named
+    foamDictionary -entry contact -set \
+        "{ walls { ellipsoid { strength 1e-12; cutoff 0.5e-6; exponent 400; } } }" \
+        constant/cellProperties > /dev/null || exit 1
+    expect="exponent 400 must be in \\(0, 12\\]"
+    ;;
 forceTooStrong)   # 1 N had thrown a point 1e6 spacings out in the first step
     set_entry constant/cellProperties cells/sphere/force "(1 0 0)"
     expect="force of 1 N on a cell of type ellipsoid would drive it at about .* lattice spacings per step"

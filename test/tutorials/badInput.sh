@@ -75,6 +75,55 @@ cyclicAMIPatch)   # inlet and outlet a cyclicAMI pair (had been told it was
     done
     expect="patch 'inlet' is coupled with U 'cyclicAMI', which rbcLbmFoam does not support. Supported coupled patches: cyclic"
     ;;
+rotationalCyclic) # a rotational cyclic pair (x = 0 onto y = 0 of a cube): it had
+                  # run as periodic in x and y, the walls of x = 16 and
+                  # y = 16 um ignored
+    cat > system/blockMeshDict <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
+scale   1e-6;
+vertices ( (0 0 0) (16 0 0) (16 16 0) (0 16 0) (0 0 16) (16 0 16) (16 16 16) (0 16 16) );
+blocks ( hex (0 1 2 3 4 5 6 7) (8 8 8) simpleGrading (1 1 1) );
+boundary
+(
+    inlet  { type cyclic; neighbourPatch outlet; transform rotational; rotationAxis (0 0 1);
+             rotationCentre (0 0 0); rotationAngle 90; faces ((0 4 7 3)); }
+    outlet { type cyclic; neighbourPatch inlet; transform rotational; rotationAxis (0 0 1);
+             rotationCentre (0 0 0); rotationAngle -90; faces ((0 1 5 4)); }
+    walls  { type wall; faces ((1 2 6 5) (3 7 6 2) (0 3 2 1) (4 5 6 7)); }
+);
+DICT
+    for f in U p
+    do
+        set_entry 0/$f boundaryField/inlet "{ type cyclic; }"
+        set_entry 0/$f boundaryField/outlet "{ type cyclic; }"
+    done
+    expect="Cyclic patch 'inlet' of .*constant/polyMesh/boundary\" is rotational: the lattice is periodic by translation only"
+    ;;
+partialCyclic)    # a cyclic pair on the lower half of x = 0 and x = 48 um, walls
+                  # on the upper half: the whole face had been periodic (the
+                  # upper block's flow that of an open channel)
+    cat > system/blockMeshDict <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
+scale   1e-6;
+vertices ( (0 0 0) (48 0 0) (48 8 0) (0 8 0) (0 0 16) (48 0 16) (48 8 16) (0 8 16)
+           (48 16 0) (0 16 0) (48 16 16) (0 16 16) );
+blocks ( hex (0 1 2 3 4 5 6 7) (24 4 8) simpleGrading (1 1 1)
+         hex (3 2 8 9 7 6 10 11) (24 4 8) simpleGrading (1 1 1) );
+boundary
+(
+    inlet  { type cyclic; neighbourPatch outlet; faces ((0 4 7 3)); }
+    outlet { type cyclic; neighbourPatch inlet; faces ((1 2 6 5)); }
+    walls  { type wall; faces ((0 1 5 4) (9 11 10 8) (0 3 2 1) (3 9 8 2) (4 5 6 7)
+                              (7 6 10 11) (3 7 11 9) (2 8 10 6)); }
+);
+DICT
+    for f in U p
+    do
+        set_entry 0/$f boundaryField/inlet "{ type cyclic; }"
+        set_entry 0/$f boundaryField/outlet "{ type cyclic; }"
+    done
+    expect="Patch 'walls' of .* has face [0-9]+ \\(centre .*\\) on the x = 0 m face of the mesh's bounding box, along which the cyclic patches make the lattice periodic"
+    ;;
 closedInflow)     # the outlet a wall: 2.56e-12 m3/s in, nothing out (pimpleFoam
                   # refuses it; the lattice had filled until it diverged)
     set_entry 0/U boundaryField/outlet "{ type fixedValue; value uniform (0 0 0); }"
@@ -83,7 +132,7 @@ closedInflow)     # the outlet a wall: 2.56e-12 m3/s in, nothing out (pimpleFoam
     ;;
 nonUniformMesh)
     sed -i 's/simpleGrading (1 1 1)/simpleGrading (2 1 1)/' system/blockMeshDict
-    expect="not a uniform hex mesh"
+    expect="not a uniform hex mesh: cell 0 is not an axis-aligned cube of side .* its bounding box spans \\(.*\\) m"
     ;;
 missingEntry)
     foamDictionary -entry nu -remove constant/transportProperties > /dev/null

@@ -7,8 +7,9 @@
 # run with its fatal error, as the run would. A dry run over a finished
 # run leaves its files as they were: it had emptied the statistics files
 # of postProcessing (cellStatistics.dat, passage.dat), opening them anew.
-# U typed in mm/s and p in Pa are warned about with their units, and a
-# cell placed within its wall cutoff of a wall is noted.
+# U typed in mm/s and p in Pa are warned about with their units, so is
+# adjustTimeStep, and a cell placed within its wall cutoff of a wall is
+# noted.
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 source "$(dirname "$0")/expectFatal.sh" || exit 1
 case_copy "$1" "$2"
@@ -49,6 +50,14 @@ rbcLbmFoam -dry-run > log.dryUnits2 2>&1 || { tail -20 log.dryUnits2; echo "dry 
 grep -q "|p| = 51 m2/s2 (patch outlet) is 52275 Pa at rho 1025 kg/m3: p is the kinematic pressure" log.dryUnits2 \
     || { grep -A3 Warning log.dryUnits2; echo "no warning of p in Pa"; exit 1; }
 cp p.orig 0/p; cp controlDict.orig system/controlDict
+# pimpleFoam's adjustTimeStep, which the lattice cannot follow: warned
+# about (it had been ignored without a word); the density's source shown
+foamDictionary -entry adjustTimeStep -add yes system/controlDict > /dev/null || exit 1
+rbcLbmFoam -dry-run > log.dryAdjust 2>&1 || { tail -20 log.dryAdjust; echo "dry run (adjustTimeStep) failed"; exit 1; }
+grep -q "adjustTimeStep yes in .*system/controlDict\" is ignored: the lattice steps with the fixed deltaT" log.dryAdjust \
+    || { grep -A3 Warning log.dryAdjust; echo "no warning of adjustTimeStep"; exit 1; }
+grep -q "^    rho 1025 kg/m3, nu 1.5e-06 m2/s$" log.dryAdjust || { echo "rho and nu not shown"; exit 1; }
+cp controlDict.orig system/controlDict
 # a cell placed within its wall cutoff of a wall: noted (it had not been)
 cp constant/cellProperties cellProperties.orig
 foamDictionary -entry cells/rbc0/position -set "(10e-6 1.5e-6 5e-6)" constant/cellProperties > /dev/null || exit 1

@@ -57,6 +57,21 @@ rbcGapStudy > log.rbcGapStudy.3 2>&1 || { cat log.rbcGapStudy.3; exit 1; }
 again="$(foamDictionary -entry outcome -value $o) $(foamDictionary -entry transitTime -value $o)"
 [ "$first" = "$again" ] || { echo "repeated run: '$first' then '$again'"; exit 1; }
 
+# runs too short to decide (endTime 20 us): every run inconclusive, the
+# critical gap not bracketed, and the study ends with status 2 (it had
+# ended with 0, as one with its answer)
+mkdir short && cp -r 0 constant system makeMesh short/
+(
+    cd short
+    sed -i 's/^gaps .*/gaps          (7 8);/; s/^endTime .*/endTime       2e-5;/' system/gapStudyDict
+    status=0
+    rbcGapStudy > log.rbcGapStudy 2>&1 || status=$?
+    cat gapStudy/gapStudy.summary
+    [ $status -eq 2 ] || { cat log.rbcGapStudy; echo "short: status $status, expected 2"; exit 1; }
+    grep -q "critical gap bead: not bracketed (inconclusive at the largest gap 8 um: the run ended undecided" \
+        gapStudy/gapStudy.summary || { echo "short: not reported as not bracketed"; exit 1; }
+)
+
 # driven by a flow rate: 6e-13 m3/s through the 12 x 10 um inlet is 5 mm/s
 # (the inlet area from the mesh), the bead passes 7 and 8 um
 mkdir flow && cp -r 0 constant system makeMesh flow/

@@ -37,9 +37,18 @@ bool Foam::latticeMesh::checkUniform(word& why)
          || mag(mesh_.V()[celli] - pow3(dx_)) > 1e-4*pow3(dx_)
         )
         {
+            // (the side alone had read as the cell's size: a rotated
+            // mesh's cell is a cube whose box is wider)
+            const scalar V = mesh_.V()[celli];
+            const bool boxed = mag(V - s.x()*s.y()*s.z()) <= 1e-4*V;
             why =
                 "cell " + Foam::name(celli) + " is not an axis-aligned cube"
-                " of side " + Foam::name(dx_);
+                " of side " + Foam::name(dx_) + " m (the x extent of cell 0):"
+                " its bounding box spans (" + Foam::name(s.x()) + ' '
+              + Foam::name(s.y()) + ' ' + Foam::name(s.z()) + ") m and its"
+                " volume is " + Foam::name(V) + " m3"
+              + (boxed ? "" : " (its box's is larger: a cell rotated or"
+                " skewed against the axes)");
             return false;
         }
     }
@@ -157,10 +166,110 @@ std::array<bool, 3> Foam::latticeMesh::periodicDirections
                     << " a coordinate axis (normal " << nf << ")."
                     << exit(FatalIOError);
             }
+            checkCyclic(refCast<const cyclicPolyPatch>(pp), a);
             periodic[a] = true;
         }
     }
+    checkPeriodicFaces(periodic);
     return periodic;
+}
+
+
+void Foam::latticeMesh::checkCyclic
+(
+    const cyclicPolyPatch& pp,
+    const direction a
+) const
+{
+    // The lattice is periodic by translation across the whole bounding box
+    // along a: a rotational pair, or one between other planes than the
+    // box's two faces, would be read as that (walls between ignored)
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const boundBox bb(mesh_.points(), false);
+    const scalar tol = 1e-6*bb.mag();
+    const char* axis[] = {"x", "y", "z"};
+    if (pp.transform() == coupledPolyPatch::ROTATIONAL || !pp.parallel())
+    {
+        FatalErrorInFunction
+            << "Cyclic patch '" << pp.name() << "' of " << pbm.objectPath()
+            << " is rotational: the lattice is periodic by translation"
+            << " only, between the opposite faces of the mesh's bounding box."
+            << nl << "    Use a translational cyclic pair on two opposite"
+            << " faces (transform translational, or none)."
+            << exit(FatalError);
+    }
+    const vectorField Sf(pp.faceAreas());
+    const vectorField Cf(pp.faceCentres());
+    forAll(Cf, facei)
+    {
+        const vector nf = Sf[facei]/mag(Sf[facei]);
+        const scalar d = min(mag(Cf[facei][a] - bb.min()[a]), mag(Cf[facei][a] - bb.max()[a]));
+        if (mag(nf[a]) < 1 - 1e-6 || d > 1e-6*bb.span()[a])
+        {
+            FatalErrorInFunction
+                << "Cyclic patch '" << pp.name() << "' of " << pbm.objectPath()
+                << ": face " << facei << " (centre " << Cf[facei]
+                << ", normal " << nf << ") is not on the " << axis[a]
+                << " = " << bb.min()[a] << " or " << axis[a] << " = "
+                << bb.max()[a] << " m face of the mesh's bounding box."
+                << nl << "    The lattice is periodic between those two"
+                << " faces only: a cyclic pair must lie on them."
+                << exit(FatalError);
+        }
+    }
+    for (const vector& sep : pp.separation())
+    {
+        if (mag(mag(sep[a]) - bb.span()[a]) > tol || mag(sep) - mag(sep[a]) > tol)
+        {
+            FatalErrorInFunction
+                << "Cyclic patch '" << pp.name() << "' of " << pbm.objectPath()
+                << " is separated from its neighbour by " << sep
+                << " m, not by the mesh's span " << bb.span()[a]
+                << " m along " << axis[a] << ": the lattice is periodic by"
+                << " that span only." << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::latticeMesh::checkPeriodicFaces
+(
+    const std::array<bool, 3>& periodic
+) const
+{
+    // A periodic axis wraps the whole face of the bounding box: a wall (or
+    // any other patch) on that face would be ignored
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const boundBox bb(mesh_.points(), false);
+    const char* axis[] = {"x", "y", "z"};
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        if (isA<cyclicPolyPatch>(pp) || pp.empty()) continue;
+        const vectorField Sf(pp.faceAreas());
+        const vectorField Cf(pp.faceCentres());
+        forAll(Cf, facei)
+        {
+            const vector nf = Sf[facei]/mag(Sf[facei]);
+            for (direction a = 0; a < 3; ++a)
+            {
+                if (!periodic[a] || mag(nf[a]) < 1 - 1e-6) continue;
+                const scalar d = min(mag(Cf[facei][a] - bb.min()[a]), mag(Cf[facei][a] - bb.max()[a]));
+                if (d > 1e-6*bb.span()[a]) continue;
+                FatalErrorInFunction
+                    << "Patch '" << pp.name() << "' of " << pbm.objectPath()
+                    << " has face " << facei << " (centre " << Cf[facei]
+                    << ") on the " << axis[a] << " = "
+                    << (mag(Cf[facei][a] - bb.min()[a]) <= d ? bb.min()[a] : bb.max()[a])
+                    << " m face of the mesh's bounding box, along which the"
+                    << " cyclic patches make the lattice periodic." << nl
+                    << "    The lattice is periodic across that whole face:"
+                    << " make all of it cyclic, or none (a cyclic pair that"
+                    << " covers part of a face is not supported)."
+                    << exit(FatalError);
+            }
+        }
+    }
 }
 
 

@@ -47,6 +47,8 @@ SourceFiles
 namespace Foam
 {
 
+class cyclicPolyPatch;
+
 class latticeMesh
 {
     const fvMesh& mesh_;
@@ -95,6 +97,14 @@ class latticeMesh
 
     //- Periodic directions from cyclic patches
     std::array<bool, 3> periodicDirections(const dictionary& dict) const;
+
+    //- A cyclic patch normal to axis a: translational, on the bounding
+    //  box's faces, separated by its span (fatal otherwise)
+    void checkCyclic(const cyclicPolyPatch& pp, const direction a) const;
+
+    //- No other patch on a face of the bounding box that a periodic axis
+    //  wraps (fatal otherwise)
+    void checkPeriodicFaces(const std::array<bool, 3>& periodic) const;
 
     //- Uniform hex mesh: cells are nodes, faces lie halfway
     void buildFromCells(const dictionary& dict);

@@ -308,6 +308,33 @@ std::unique_ptr<rbc::membrane::CellType> Foam::buildCellType
             << " (lattice)" << nl;
     }
 
+    // A cell within about one lattice spacing is not resolved: a file
+    // mesh in um with units micro and scale 1e-6 as well (1e-12 m) had been
+    // refused only as a drag instability, with a deltaT of 7e-18 s advised
+    if (coupled)
+    {
+        mb::Vec3 lo = mesh.points()[0], hi = lo;
+        for (const mb::Vec3& p : mesh.points())
+        {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        const scalar span = (hi - lo).maxCoeff();     // lattice spacings
+        if (!(span >= 1))
+        {
+            FatalIOErrorInFunction(dict)
+                << "cell type " << name << ": its mesh spans only "
+                << span*units.dx() << " m, " << span << " lattice spacings"
+                << " (latticeSpacing " << units.dx() << " m): the lattice"
+                << " does not resolve it." << nl
+                << "    Allowed: a cell spanning at least one spacing (a red"
+                << " cell spans about 8 at 1 um). Check the mesh's size and"
+                << " units: with 'units micro' lengths are in um already, and"
+                << " a mesh file's 'scale' multiplies them again"
+                << exit(FatalIOError);
+        }
+    }
+
     // Immersed-boundary points further apart than about a lattice spacing
     // let the fluid through the membrane between them
     {

@@ -309,6 +309,27 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
                 (
                     pts, mb::Vec3(f.x(), f.y(), f.z())/forceToSI()
                 );
+                // Each loaded point against its own drag: a force on one
+                // point well within the cell's Stokes limit had torn it
+                // off in four steps ("outside the lattice")
+                const scalar slip =
+                    mag(f)/forceToSI()/pts.size()/cell.type->friction();
+                if (slip > fluid_.maxLatticeVelocity())
+                {
+                    WarningInFunction
+                        << d.name() << ": force " << mag(f) << " N shared by "
+                        << pts.size() << " point(s) pulls each with "
+                        << mag(f)/pts.size() << " N, which against the point's"
+                        << " friction alone is a slip of " << slip
+                        << " lattice spacings per step through the fluid"
+                        << " (above maxLatticeVelocity "
+                        << fluid_.maxLatticeVelocity() << "): unless the"
+                        << " membrane holds them, the loaded points are torn"
+                        << " off. Share the force over more points (each"
+                        << " below " << fluid_.maxLatticeVelocity()
+                        *cell.type->friction()*forceToSI()
+                        << " N) or lower it" << endl;
+                }
             }
         }
     }
@@ -621,7 +642,8 @@ rbc::membrane::Cell& Foam::lbmCells::addCell
             const scalar size = (hi[a] - lo[a])*fluid_.units().dx();
             if (size > domain.span()[a])
             {
-                wider << ' ' << vector::componentNames[a] << ' ' << size
+                wider << (wider.str().empty() ? " " : "; ")
+                    << vector::componentNames[a] << ' ' << size
                     << " m against " << domain.span()[a] << " m";
             }
         }
@@ -969,7 +991,14 @@ void Foam::lbmCells::readContact(const dictionary& cd)
             d, "cutoff", d.get<scalar>("cutoff"), s.cutoff > 0,
             "> 0 (m: the distance within which the repulsion acts)"
         );
-        rbcFatal::require(d, "exponent", s.exponent, s.exponent > 0, "> 0");
+        // (400 had been refused as unstable for a strength "below
+        // 3.7e-252 N", with no word of the exponent)
+        rbcFatal::require
+        (
+            d, "exponent", s.exponent, s.exponent > 0 && s.exponent <= 12,
+            "in (0, 12] (the power of (cutoff/d)^exponent - 1; 2 in the"
+            " tutorials, 12 a Lennard-Jones wall)"
+        );
         if (!(s.floor > 0) || !(s.floor < 1))
         {
             FatalIOErrorInFunction(d)
@@ -1013,7 +1042,9 @@ void Foam::lbmCells::readContact(const dictionary& cd)
                 << fluid_.units().dt() << " s: deltaT sqrt(k/m_ib) = " << w
                 << " at a quarter of the cutoff (must be below 2)."
                 << " Lower strength below " << d.get<scalar>("strength")*3.2/(w*w)
-                << " N or deltaT." << exit(FatalIOError);
+                << " N, the exponent " << s.exponent << " (the stiffness"
+                << " grows as exponent 4^exponent) or deltaT."
+                << exit(FatalIOError);
         }
     };
     if (cd.found("walls"))
@@ -1284,6 +1315,22 @@ void Foam::lbmCells::advance()
                 << " study), then its strength or cutoff; see the README on"
                 << " the pore study.";
         }
+        // Loads on few points tear them off sooner than the moduli fail
+        OStringStream loads;
+        for (const mb::Cell& c : system_->cells())
+        {
+            if (c.pointForce.empty()) continue;
+            scalar top = 0;
+            for (const mb::Vec3& f : c.pointForce) top = max(top, f.norm());
+            if (!(top > 0)) continue;
+            loads
+                << nl << "    Cell " << c.id << " carries pointForces"
+                << " (constant/cellProperties), up to " << top*forceToSI()
+                << " N on a point, a slip of " << top/c.type->friction()
+                << " lattice spacings per step against its friction alone:"
+                << " a force on few points can tear them off; share it over"
+                << " more points.";
+        }
         FatalErrorInFunction
             << "at time " << runTime_.timeName() << ": " << e.what() << nl
             << "    (cells by id:" << names.str().c_str() << ")" << nl
@@ -1296,7 +1343,7 @@ void Foam::lbmCells::advance()
             << " carried it out of the"
             << " domain (a cell leaving through the outlet needs the"
             << " outlet entry of constant/cellProperties)."
-            << walls.str().c_str()
+            << walls.str().c_str() << loads.str().c_str()
             << exit(FatalError);
     }
     ++steps_;

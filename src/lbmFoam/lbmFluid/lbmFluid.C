@@ -852,10 +852,25 @@ Foam::lbmFluid::lbmFluid
         << " arithmetic, "
         << (lmesh_.lattice().scheme() == rbc::lbm::Scheme::AA ? "AA" : "AB")
         << " propagation" << nl;
+    // (rho is used only for forces and pressures in Pa; a missing one
+    // had fallen back to 1000 without a word)
+    Info<< "    rho " << rho_.value() << " kg/m3"
+        << (lbmProperties_.found("rho") ? "" : " (default: no rho in constant/lbmProperties)")
+        << ", nu " << nu_.value() << " m2/s" << nl;
     if (mag(g) > 0)
     {
         Info<< "    body force " << bodyForce_.value() << " m/s2 = " << g
             << " (lattice)" << nl;
+    }
+    // (adjustTimeStep had been ignored without a word: the same case
+    // runs with pimpleFoam, which reads it)
+    if (runTime_.controlDict().getOrDefault<bool>("adjustTimeStep", false))
+    {
+        WarningInFunction
+            << "adjustTimeStep yes in " << runTime_.controlDict().name()
+            << " is ignored: the lattice steps with the fixed deltaT "
+            << units_.dt() << " s (maxCo and maxDeltaT are pimpleFoam's)"
+            << endl;
     }
 
     setBoundaries();
