@@ -186,6 +186,13 @@ public:
         const Vec3& v0
     );
 
+    //- The id the next cell added gets (the last added's + 1)
+    int nextId() const { return nextId_; }
+
+    //- Ids from id on for the cells added from now (a restart: the ids the
+    //  run before gave, so that no id is given twice)
+    void setNextId(const int id) { nextId_ = id; }
+
     //- Add the contact forces of a model (walls, cells) from now on
     void setContact(ContactModel& m) { contact_ = &m; }
 

@@ -70,7 +70,7 @@ cellOutside)      # centroid 2 um from a wall: the sphere (r = 4 um) cuts it
 cellTooLarge)     # a spheroid 30 um across in the 25 um box: no position
                   # fits it (it had been told to move)
     set_entry $type mesh "{ shape spheroid; axialRadius 4; transverseRadius 15; nodes 2000; }"
-    expect="The cell is larger than the domain \\(along y 2\\.99[0-9e.-]* m against 2\\.5e-05 m z 2\\.99[0-9e.-]* m against 2\\.5e-05 m\\): no position fits it"
+    expect="The cell is larger than the domain \\(along y 2\\.99[0-9e.-]* m against 2\\.5e-05 m; z 2\\.99[0-9e.-]* m against 2\\.5e-05 m\\): no position fits it"
     ;;
 openMesh)         # a tetrahedron without its fourth face
     tet "0 2 1" "0 1 3" "1 2 3" > constant/open.stl

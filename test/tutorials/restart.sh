@@ -79,6 +79,17 @@ done
         'BEGIN { d = (a - b)/a; if (d < 0) d = -d; exit !(d <= 1e-4) }' \
     || { echo "the restarted passage monitor does not continue the reference's"; exit 1; }
 
+# 2c. the start time's membrane file is the run before's, as written (the
+# restart had rewritten it with the forces recomputed from the restored
+# fluid: its largest point force 16 times the run's)
+cmp "$work/reference/membranes/membranes_0.001.vtp" membranes/membranes_0.001.vtp \
+    || { echo "the restart rewrote the start time's membrane file"; exit 1; }
+# every time of the series is its time directory's (the series had given
+# 6 digits, below the directory's time where timePrecision is higher)
+pvd_times() { sed -n 's/.*timestep="\([^"]*\)".*file="membranes\/membranes_\([^"]*\)\.vtp".*/\1 \2/p' "$1"; }
+pvd_times membranes.pvd | awk '{ if ($1 + 0 != $2 + 0) { print "series time " $1 " for " $2; bad = 1 } n++ }
+    END { exit !(!bad && n >= 5) }' || { cat membranes.pvd; echo "series times not the directories'"; exit 1; }
+
 # 3. the cell has left: nothing placed, nothing followed
 case_copy "$src" "$work/left"
 ./Allclean > /dev/null
@@ -173,4 +184,65 @@ k = s.index(")", j)
 open(p, "w").write(s[:j] + "(100000 0 0" + s[k:])
 PY
 meshed=1 expect_fatal restart pointTooFast "velocity \\(100000 0 0\\) m/s of point 0 in .*cellState.* lattice spacings per step, above the 0.4"
-echo "restart: continues the run, skips cells that left, refuses another type, takes points a run left in a wall, says what it does without a state, refuses a point too fast"
+# 8. the series at a time precision above 6 (deltaT 1.2345678e-7 s,
+# timePrecision 8): each time in membranes.pvd is its directory's
+# (0.00024691356 had been listed as 0.000246914, and ParaView had shown
+# the next write's membrane beside the flow); then a restart from the
+# first write to the second keeps the third's entry, whose directory and
+# file remain (it had been dropped: ParaView showed the later flow beside
+# a frozen membrane)
+rm -rf "$work/precision"; cp -r "$work/reference" "$work/precision"; cd "$work/precision"
+rm -rf 0.* postProcessing membranes membranes.pvd
+foamDictionary -entry writeControl -set timeStep system/controlDict > /dev/null
+foamDictionary -entry writeInterval -set 1000 system/controlDict > /dev/null
+foamDictionary -entry timePrecision -set 8 system/controlDict > /dev/null
+# (by sed, after foamDictionary, which writes every number to 6 digits)
+sed -i 's/^deltaT .*/deltaT 1.2345678e-07;/; s/^endTime .*/endTime 0.00037037034;/' system/controlDict
+rbcLbmFoam > log.rbcLbmFoam 2>&1 || { tail -20 log.rbcLbmFoam; exit 1; }
+times=$(foamListTimes 2>/dev/null | tr '\n' ' ')
+echo "precision: times $times"
+[ "$(echo $times | wc -w)" = 3 ] && echo "$times" | grep -q "^0.00012345678 " \
+    || { echo "expected 3 written times, the first 0.00012345678"; exit 1; }
+pvd_times membranes.pvd | awk '{ if ($1 != $2) { print "series time " $1 " for " $2; bad = 1 } n++ }
+    END { exit !(!bad && n == 4) }' || { cat membranes.pvd; echo "series times not the directories' names"; exit 1; }
+first=$(echo $times | awk '{ print $1 }'); second=$(echo $times | awk '{ print $2 }'); third=$(echo $times | awk '{ print $3 }')
+sed -i "s/^startFrom .*/startFrom startTime;/; s/^startTime .*/startTime $first;/; s/^endTime .*/endTime $second;/" \
+    system/controlDict
+grep -q "^deltaT 1.2345678e-07;" system/controlDict || { echo "deltaT changed"; exit 1; }
+rbcLbmFoam > log.restart 2>&1 || { tail -20 log.restart; exit 1; }
+grep -q "timestep=\"$third\".*membranes_$third.vtp" membranes.pvd \
+    || { cat membranes.pvd; echo "the later time's entry dropped by a restart from an earlier time"; exit 1; }
+[ "$(pvd_times membranes.pvd | wc -l)" = 4 ] || { cat membranes.pvd; echo "the series is not 0 and the three times"; exit 1; }
+
+# 9. ids kept over a restart: of two cells, the first (a) gone from the
+# state (as one that left through the outlet), the other (rbc0) stays
+# cell 1 (it had become cell 0 in the files after the restart, a
+# ParaView threshold on cellId losing it), and the statistics name the ids
+rm -rf "$work/ids"; cp -r "$work/reference" "$work/ids"; cd "$work/ids"
+rm -rf 0.* postProcessing membranes membranes.pvd
+python3 - constant/cellProperties <<'PY' || exit 1
+import sys
+p = sys.argv[1]
+s = open(p).read()
+i = s.index("rbc0")
+s = s[:i] + "a { type RBC; position (40e-6 6e-6 5e-6); rotation (90 0 0); }\n    " + s[i:]
+open(p, "w").write(s)
+PY
+foamDictionary -entry contact/cells -add "{ rr { types (RBC RBC); strength 1e-12; cutoff 0.8e-6; } }" \
+    constant/cellProperties > /dev/null
+foamDictionary -entry endTime -set 0.0005 system/controlDict > /dev/null
+rbcLbmFoam > log.rbcLbmFoam 2>&1 || { tail -20 log.rbcLbmFoam; exit 1; }
+grep -q "^# cells (id = cellProperties name): 0 = a 1 = rbc0$" postProcessing/cells/0/cellStatistics.dat \
+    || { head -2 postProcessing/cells/0/cellStatistics.dat; echo "the ids not named"; exit 1; }
+foamDictionary -entry cells/a -remove 0.0005/uniform/cellState > /dev/null
+foamDictionary -entry startFrom -set latestTime system/controlDict > /dev/null
+foamDictionary -entry endTime -set 0.001 system/controlDict > /dev/null
+rbcLbmFoam > log.restart 2>&1 || { tail -20 log.restart; exit 1; }
+grep -q "^# cells (id = cellProperties name): 1 = rbc0$" postProcessing/cells/0.0005/cellStatistics.dat \
+    || { head -2 postProcessing/cells/0.0005/cellStatistics.dat; echo "rbc0's id changed at the restart"; exit 1; }
+awk '!/^#/ && $2 != 1 { bad = 1 } END { exit bad }' postProcessing/cells/0.0005/cellStatistics.dat \
+    || { echo "a statistics line of another id than 1"; exit 1; }
+[ "$(foamDictionary -entry cells/rbc0/id -value 0.001/uniform/cellState)" = 1 ] \
+    && [ "$(foamDictionary -entry nextId -value 0.001/uniform/cellState)" = 2 ] \
+    || { echo "the state's ids not kept"; exit 1; }
+echo "restart: continues the run, skips cells that left, refuses another type, takes points a run left in a wall, says what it does without a state, refuses a point too fast, keeps the start time's membranes, the series' times and later entries, and the cells' ids"

@@ -280,7 +280,7 @@ int main(int argc, char *argv[])
                     one.emplace_back(0, type, st.x, mb::Vec3::Zero());
                     last = vtk.write
                     (
-                        0, pN, word(Foam::name(pN)), one, {std::string(typeName)},
+                        0, false, word(Foam::name(pN)), one, {std::string(typeName)},
                         fluid.lattice().origin(), dx, cells.velocityToSI(),
                         cells.forceToSI()
                     );

@@ -337,6 +337,10 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
     // without a word)
     if (restartState_.valid())
     {
+        system_->setNextId
+        (
+            max(system_->nextId(), int(restartState_().getOrDefault<label>("nextId", 0)))
+        );
         for (const entry& e : restartState_().subDict("cells"))
         {
             if (!cd.found(e.keyword()))
@@ -412,7 +416,14 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
         mkDir(dir);
         statistics_.reset(new OFstream(dir/"cellStatistics.dat"));
         statistics_().precision(10);
-        statistics_()
+        // (the ids had been named nowhere but in the log's removals)
+        statistics_() << "# cells (id = cellProperties name):";
+        for (const mb::Cell& c : system_->cells())
+        {
+            const auto it = nameOf_.find(c.id);
+            if (it != nameOf_.end()) statistics_() << ' ' << c.id << " = " << it->second;
+        }
+        statistics_() << nl
             << "# time cell type cx cy cz vx vy vz volume surface"
             << " dAlong dAcross1 dAcross2   (SI: s, m, m/s, m3, m2)" << nl;
         writeStatistics();
@@ -767,6 +778,20 @@ rbc::membrane::Cell& Foam::lbmCells::restoreCell
         const vector v = V[i]/velocityToSI();
         cell.v[i] = mb::Vec3(v.x(), v.y(), v.z());
     }
+    // the id the run before gave it (a cell listed before it that left
+    // through the outlet had shifted it by one in the files after a
+    // restart); a state without ids numbers the cells as placed
+    const label id = d.getOrDefault<label>("id", cell.id);
+    if (id < 0 || std::any_of(system_->cells().begin(), system_->cells().end() - 1,
+                              [id](const mb::Cell& o) { return o.id == id; }))
+    {
+        FatalIOErrorInFunction(d)
+            << "cell " << name << ": id " << id << " in "
+            << restartState_().objectPath() << " is negative or another"
+            << " cell's" << exit(FatalIOError);
+    }
+    cell.id = int(id);
+    system_->setNextId(max(system_->nextId(), cell.id + 1));
     if (host >= 0) hostOf_[cell.id] = host;
     return cell;
 }
@@ -782,6 +807,9 @@ void Foam::lbmCells::writeState() const
     io.writeHeader(os, "dictionary");
     os  << "// The cells at time " << runTime_.timeName() << " s (SI): a run"
         << " started from this time continues from them" << nl << nl;
+    // the next id a cell added would get: ids of cells that have left are
+    // not given again
+    os.writeEntry("nextId", system_->nextId());
     os.beginBlock("cells");
     for (const mb::Cell& c : system_->cells())
     {
@@ -795,6 +823,7 @@ void Foam::lbmCells::writeState() const
             V[label(j)] = u*vector(c.v[j][0], c.v[j][1], c.v[j][2]);
         }
         os.beginBlock(it->second);
+        os.writeEntry("id", c.id);
         os.writeEntry("type", word(c.type->name()));
         os.writeEntry("points", P);
         os.writeEntry("velocities", V);
@@ -1653,10 +1682,16 @@ void Foam::lbmCells::write()
             if (t.equal(runTime_.value())) timeName = t.name();
         }
     }
+    // (a restart had rewritten its start time's file, with the forces
+    // recomputed from the restored fluid where the run before had written
+    // those of its own step; OpenFOAM leaves that time's directory alone)
+    const bool restartStart =
+        restartState_.valid()
+     && runTime_.timeIndex() == runTime_.startTimeIndex();
     const fileName f = writer_->write
     (
         runTime_.controlDict().getOrDefault<label>("purgeWrite", 0),
-        runTime_.value(), timeName, system_->cells(), typeNames_,
+        restartStart, timeName, system_->cells(), typeNames_,
         fluid_.lattice().origin(), fluid_.lattice().dx(),
         velocityToSI(), forceToSI()
     );

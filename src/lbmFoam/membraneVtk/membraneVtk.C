@@ -78,8 +78,12 @@ Foam::membraneVtkWriter::membraneVtkWriter
     dir_(casePath/"membranes")
 {
     mkDir(dir_);
-    // Keep the entries of an earlier run up to the start time
-    std::ifstream in(pvd_.c_str());
+    // Keep the entries of an earlier run whose files are there: those
+    // after the start time too (a restart from an earlier time had dropped
+    // them while their files and time directories stayed, and ParaView
+    // showed the flow of later times beside a frozen membrane)
+    // (a negative start time: a new series, as rbcStretch's equilibria)
+    std::ifstream in(startTime < 0 ? "" : pvd_.c_str());
     const std::regex re("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
     std::string line;
     while (std::getline(in, line))
@@ -87,15 +91,56 @@ Foam::membraneVtkWriter::membraneVtkWriter
         std::smatch m;
         if (std::regex_search(line, m, re))
         {
-            const scalar t = std::stod(m[1]);
-            if (t < startTime - 1e-12*std::abs(startTime))
-            {
-                entries_.push_back({t, fileName(m[2].str())});
-            }
+            const fileName f(m[2].str());
+            if (isFile(pvd_.path()/f)) add({std::stod(m[1]), f, false});
         }
     }
     startTime_ = startTime;
 }
+
+
+void Foam::membraneVtkWriter::add(const Entry& e)
+{
+    for (Entry& x : entries_)
+    {
+        if (x.file == e.file)
+        {
+            x = e;
+            return;
+        }
+    }
+    auto at = std::find_if
+    (
+        entries_.begin(), entries_.end(),
+        [&e](const Entry& x) { return x.time > e.time; }
+    );
+    entries_.insert(at, e);
+}
+
+
+namespace
+{
+
+// The shortest decimal that reads back as t: the series' times equal the
+// time directories' values (6 digits had put 0.00037037034 at 0.00037037,
+// below its directory's time, and ParaView had shown the next write's
+// membrane beside its flow)
+std::string shortest(const double t)
+{
+    for (int p = 6; p < 17; ++p)
+    {
+        std::ostringstream os;
+        os.precision(p);
+        os << t;
+        if (std::stod(os.str()) == t) return os.str();
+    }
+    std::ostringstream os;
+    os.precision(17);
+    os << t;
+    return os.str();
+}
+
+} // End anonymous namespace
 
 
 void Foam::membraneVtkWriter::writeSeries() const
@@ -105,8 +150,8 @@ void Foam::membraneVtkWriter::writeSeries() const
         << "<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
     for (const auto& e : entries_)
     {
-        os  << "  <DataSet timestep=\"" << e.first
-            << "\" group=\"\" part=\"0\" file=\"" << e.second << "\"/>\n";
+        os  << "  <DataSet timestep=\"" << shortest(e.time)
+            << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
     }
     os  << "</Collection>\n</VTKFile>\n";
 }
@@ -115,7 +160,7 @@ void Foam::membraneVtkWriter::writeSeries() const
 Foam::fileName Foam::membraneVtkWriter::write
 (
     const label keep,
-    const scalar time,
+    const bool keepExisting,
     const word& timeName,
     const std::deque<rbc::membrane::Cell>& cells,
     const std::vector<std::string>& typeNames,
@@ -125,7 +170,21 @@ Foam::fileName Foam::membraneVtkWriter::write
     const scalar forceToSI
 )
 {
+    std::ostringstream name;
+    name << "membranes_" << timeName.c_str() << ".vtp";
+    const fileName file = dir_/name.str();
+    const fileName entry = fileName("membranes")/name.str();
+    const scalar time = std::stod(timeName);
+    if (keepExisting && isFile(file))
+    {
+        add({time, entry, false});
+        writeSeries();
+        return file;
+    }
+
     auto points = vtkSmartPointer<vtkPoints>::New();
+    // (in double, as velocity and force: float had rounded them to 6e-8)
+    points->SetDataTypeToDouble();
     auto polys = vtkSmartPointer<vtkCellArray>::New();
     auto vel = vtkSmartPointer<vtkDoubleArray>::New();
     vel->SetName("velocity");
@@ -179,33 +238,27 @@ Foam::fileName Foam::membraneVtkWriter::write
     pd->GetCellData()->AddArray(triCell);
     pd->GetCellData()->AddArray(triType);
 
-    std::ostringstream name;
-    name << "membranes_" << timeName.c_str() << ".vtp";
-    const fileName file = dir_/name.str();
     auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
     writer->SetFileName(file.c_str());
     writer->SetInputData(pd);
     writer->SetDataModeToBinary();
     writer->Write();
 
-    // the same time written again (a run that ends on a write time):
-    // one entry, or a purge would count it twice
-    const fileName entry = fileName("membranes")/name.str();
-    if (!entries_.empty() && entries_.back().second == entry)
-    {
-        entries_.back().first = time;
-    }
-    else
-    {
-        entries_.push_back({time, entry});
-    }
+    // the same time written again (a run that ends on a write time, or
+    // an earlier run's time): one entry, or a purge would count it twice
+    add({time, entry, true});
     if (keep > 0)
     {
+        // this run's files after its start, as OpenFOAM purges only the
+        // times it wrote
         const scalar after = startTime_ + 1e-12*std::abs(startTime_);
         std::vector<std::size_t> purgeable;
         for (std::size_t i = 0; i < entries_.size(); ++i)
         {
-            if (entries_[i].first > after) purgeable.push_back(i);
+            if (entries_[i].thisRun && entries_[i].time > after)
+            {
+                purgeable.push_back(i);
+            }
         }
         if (purgeable.size() > std::size_t(keep))
         {
@@ -213,7 +266,7 @@ Foam::fileName Foam::membraneVtkWriter::write
             for (std::size_t j = n; j-- > 0; )
             {
                 const std::size_t i = purgeable[j];
-                Foam::rm(pvd_.path()/entries_[i].second);
+                Foam::rm(pvd_.path()/entries_[i].file);
                 entries_.erase(entries_.begin() + i);
             }
         }

@@ -42,8 +42,19 @@ class membraneVtkWriter
     //- Directory of the .vtp files
     fileName dir_;
 
-    //- (time, file relative to the .pvd) written so far
-    std::vector<std::pair<scalar, fileName>> entries_;
+    //- A file of the series: its time (the value of its time directory's
+    //  name, as ParaView's .foam reader takes it), the file relative to the
+    //  .pvd, and whether this run wrote it
+    struct Entry
+    {
+        scalar time;
+        fileName file;
+        bool thisRun;
+    };
+
+    //- The series in time order: this run's files and an earlier run's
+    //  that are still there (as OpenFOAM leaves their time directories)
+    std::vector<Entry> entries_;
 
     //- The start time of this run: its entries after it are the ones
     //  purgeWrite may remove (as OpenFOAM keeps the start time's directory
@@ -52,10 +63,16 @@ class membraneVtkWriter
 
     void writeSeries() const;
 
+    //- Add e in time order, or replace the entry of its file
+    void add(const Entry& e);
+
 public:
 
     //- Series <casePath>/membranes.pvd, files in <casePath>/membranes/;
-    //  entries of earlier runs at times before startTime are kept
+    //  an earlier run's entries whose files are there are kept (also
+    //  those after startTime, until this run writes their times again:
+    //  their time directories stay as well); a negative startTime starts
+    //  a new series
     membraneVtkWriter(const fileName& casePath, const scalar startTime);
 
     //- Write all cells at a time. toSI: position of lattice point x is
@@ -63,11 +80,14 @@ public:
     //  > 0 (controlDict's purgeWrite) only the last keep files after the
     //  start time stay, as OpenFOAM keeps only the last keep time
     //  directories. The file is named for the time as its time directory
-    //  is (timeName: timeFormat and timePrecision of controlDict)
+    //  is (timeName: timeFormat and timePrecision of controlDict), and its
+    //  time in the series is that name's value. With keepExisting an
+    //  existing file of that time is left as it is (a restart's start
+    //  time: the run before wrote it, with the forces of its own step)
     fileName write
     (
         const label keep,
-        const scalar time,
+        const bool keepExisting,
         const word& timeName,
         const std::deque<rbc::membrane::Cell>& cells,
         const std::vector<std::string>& typeNames,
