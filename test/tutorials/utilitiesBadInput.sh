@@ -59,6 +59,10 @@ fails() {   # name, dictionary, entry, value, message regex, utility...
       "under F = 67 N diverged .* forces are in N" rbcStretch -mode membrane
   fails patchesShare $s patch "{ radius 20e-6; }" \
       "the contact patches .* share 400 points" rbcStretch -mode membrane
+  # (0.5 had passed the tool's check and terminated it with the membrane
+  # library's exception)
+  fails patchFractionHalf $s patch "{ fraction 0.5; }" \
+      "fraction 0.5 must be in \(0, 0.5\)" rbcStretch -mode membrane
   fails patchBoth $s patch "{ radius 1e-6; fraction 0.2; }" \
       "both radius and fraction are given" rbcStretch -mode membrane
   fails sweepAndForces $s sweep "{ from 0; to 2e-10; steps 2; }" \

@@ -153,8 +153,11 @@ struct stretchSetup
         const scalar radius = pd.getOrDefault<scalar>("radius", 1e-6);
         rbcFatal::require
         (
-            pd, "fraction", fraction, fraction > 0 && fraction <= 0.5,
-            "in (0, 0.5] (the share of the points in each patch)"
+            // (0.5 had been allowed here and refused by the membrane
+            // library's exception, uncaught: the tool terminated)
+            pd, "fraction", fraction, fraction > 0 && fraction < 0.5,
+            "in (0, 0.5) (the share of the points in each patch; the two"
+            " patches must not meet)"
         );
         rbcFatal::require
         (
