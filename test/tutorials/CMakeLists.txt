@@ -213,6 +213,10 @@ rbc_case_test(tutorialGapWindow tutorial 600 gapWindow.sh
 # repeatability
 rbc_case_test(tutorialGapStudyBead tutorial 600 gapStudyBead.sh
     ${TUT}/rbcConstriction ${W}/gapStudyBead)
+# A post-spacing study: the gap study over the spacing of a row of posts
+# (makeMesh -posts 2 -centre), the bead blocked at 4 and passed at 8 um
+rbc_case_test(gapStudyPosts tutorial 300 gapStudyPosts.sh
+    ${TUT}/rbcConstriction ${W}/gapStudyPosts)
 # The ctcFilter tutorial's study: RBC and CTC, the design window
 rbc_case_test(tutorialCtcFilter tutorial 600 ctcFilter.sh
     ${TUT} ${W}/ctcFilter)
