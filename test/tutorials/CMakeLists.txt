@@ -220,6 +220,9 @@ rbc_case_test(gapStudyPosts tutorial 300 gapStudyPosts.sh
 # The ctcFilter tutorial's study: RBC and CTC, the design window
 rbc_case_test(tutorialCtcFilter tutorial 600 ctcFilter.sh
     ${TUT} ${W}/ctcFilter)
+# Its post-spacing study (./Allrun -postStudy): the window of the spacing
+rbc_case_test(tutorialPostStudy tutorial 600 postStudy.sh
+    ${TUT} ${W}/postStudy)
 
 # The red cell through 2 and 4 um square pores on a 0.5 um lattice: two
 # runs of 1 and 3 minutes side by side (longer while other tests share

@@ -1,0 +1,25 @@
+#!/bin/bash
+# postStudy.sh <tutorials dir> <work dir>: ctcFilter's post-spacing study
+# (./Allrun -postStudy: two 6 um posts across an 18 um deep channel, RBC
+# and CTC of the library, spacings 2-14 um). Asserted, as for the
+# constriction (ctcFilter.sh): the red cell passes spacings well below its
+# 7.8 um diameter (edge-on it passes the smallest, 2 um); the 15 um CTC,
+# stiff, is blocked at spacings up to at least 8 um (8 um pore filters
+# retain CTCs) and passes the largest, 14 um; the design window is
+# reported, starts at 2 um and contains 8 um; the study ends with status 0.
+# Measured: the CTC blocked at 11, passed at 12 um (window 2-11 um).
+source "$(dirname "$0")/caseCopy.sh" || exit 1
+set -e
+tutorials_copy "$1" "$2" ctcFilter rbcConstriction
+./Allrun -postStudy > log.Allrun 2>&1 || { cat log.Allrun; exit 1; }
+cat log.rbcGapStudy-posts
+s=template-posts/gapStudy/gapStudy.summary
+grep -q "critical gap RBC: not bracketed (passes already at the smallest gap 2 um)" $s \
+    || { echo "the red cell does not pass the 2 um spacing"; cat $s; exit 1; }
+b=$(sed -n 's/.*critical gap CTC: between \([0-9.]*\) um (blocked) and \([0-9.]*\) um (passed).*/\1/p' $s)
+[ -n "$b" ] || { echo "CTC critical spacing not bracketed"; cat $s; exit 1; }
+awk -v b="$b" 'BEGIN { exit !(b >= 8 && b < 14) }' || { echo "CTC blocked up to $b um, expected 8 to 13"; exit 1; }
+grep -q "design window: gaps from 2 to $b um pass RBC and block CTC" $s \
+    || { echo "no design window 2-$b um"; cat $s; exit 1; }
+[ -f template-posts/gapStudy/gapStudy.png ] || { echo "no plot"; exit 1; }
+echo "postStudy: the posts' spacing window 2 to $b um"
