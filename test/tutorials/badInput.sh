@@ -9,6 +9,14 @@ source "$(dirname "$0")/expectFatal.sh"
 case_copy "$src" "$work"
 rm -rf [0-9]*.[0-9]* pimpleFoam log.*
 set_entry() { foamDictionary -entry "$2" -set "$3" "$1" > /dev/null || exit 1; }
+# inlet and outlet of U and p as a coupled pair of the given type
+coupled_fields() {
+    for f in U p
+    do
+        set_entry 0/$f boundaryField/inlet "{ type $1; }"
+        set_entry 0/$f boundaryField/outlet "{ type $1; }"
+    done
+}
 
 case "$kind" in
 emptyPatch)       # a 2-D case's empty patch: the message had named lbmProperties
@@ -68,11 +76,7 @@ unsupportedPatch)
 cyclicAMIPatch)   # inlet and outlet a cyclicAMI pair (had been told it was
                   # cyclic for U but cyclicAMI for p)
     sed -i 's/inlet  { type patch;/inlet  { type cyclicAMI; neighbourPatch outlet; transform translational; separationVector (48e-6 0 0);/; s/outlet { type patch;/outlet { type cyclicAMI; neighbourPatch inlet; transform translational; separationVector (-48e-6 0 0);/' system/blockMeshDict
-    for f in U p
-    do
-        set_entry 0/$f boundaryField/inlet "{ type cyclicAMI; }"
-        set_entry 0/$f boundaryField/outlet "{ type cyclicAMI; }"
-    done
+    coupled_fields cyclicAMI
     expect="patch 'inlet' is coupled with U 'cyclicAMI', which rbcLbmFoam does not support. Supported coupled patches: cyclic"
     ;;
 rotationalCyclic) # a rotational cyclic pair (x = 0 onto y = 0 of a cube): it had
@@ -92,11 +96,7 @@ boundary
     walls  { type wall; faces ((1 2 6 5) (3 7 6 2) (0 3 2 1) (4 5 6 7)); }
 );
 DICT
-    for f in U p
-    do
-        set_entry 0/$f boundaryField/inlet "{ type cyclic; }"
-        set_entry 0/$f boundaryField/outlet "{ type cyclic; }"
-    done
+    coupled_fields cyclic
     expect="Cyclic patch 'inlet' of .*constant/polyMesh/boundary\" is rotational: the lattice is periodic by translation only"
     ;;
 partialCyclic)    # a cyclic pair on the lower half of x = 0 and x = 48 um, walls
@@ -117,11 +117,7 @@ boundary
                               (7 6 10 11) (3 7 11 9) (2 8 10 6)); }
 );
 DICT
-    for f in U p
-    do
-        set_entry 0/$f boundaryField/inlet "{ type cyclic; }"
-        set_entry 0/$f boundaryField/outlet "{ type cyclic; }"
-    done
+    coupled_fields cyclic
     expect="Patch 'walls' of .* has face [0-9]+ \\(centre .*\\) on the x = 0 m face of the mesh's bounding box, along which the cyclic patches make the lattice periodic"
     ;;
 closedInflow)     # the outlet a wall: 2.56e-12 m3/s in, nothing out (pimpleFoam
