@@ -101,6 +101,20 @@ int main(int argc, char *argv[])
         const std::string arg(argv[i]);
         if (arg == "-postProcess")
         {
+            // (-dry-run beside it had been answered by pimpleFoam's
+            // "Invalid option", with pimpleFoam's usage)
+            for (int j = 1; j < argc; ++j)
+            {
+                if (std::string(argv[j]) == "-dry-run")
+                {
+                    return early
+                    (
+                        "-dry-run and -postProcess together: -postProcess"
+                        " runs pimpleFoam -postProcess on the written times,"
+                        " which has no dry run; give one of the two"
+                    );
+                }
+            }
             std::cout
                 << "rbcLbmFoam -postProcess: the function objects run by"
                 << " pimpleFoam -postProcess on the written U and p"

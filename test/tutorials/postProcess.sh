@@ -44,6 +44,11 @@ foamDictionary -remove -entry functions system/controlDict > /dev/null
 rbcLbmFoam -postProcess -func wallShearStress -latestTime > log.postProcess 2>&1 \
     || { tail -20 log.postProcess; echo "rbcLbmFoam -postProcess failed"; exit 1; }
 grep -q "pimpleFoam -postProcess" log.postProcess || { echo "not pimpleFoam's"; exit 1; }
+# -dry-run beside it: refused by rbcLbmFoam, with the reason (pimpleFoam
+# had answered "Invalid option" with its own usage)
+st=0; rbcLbmFoam -postProcess -dry-run > log.dryPost 2>&1 || st=$?
+[ $st -eq 1 ] && grep -q "dry-run and -postProcess together" log.dryPost \
+    || { cat log.dryPost; echo "-postProcess -dry-run: status $st"; exit 1; }
 f=0.0006/wallShearStress
 [ -f "$f" ] || { echo "no $f"; exit 1; }
 grep "min/max(walls)" log.postProcess
