@@ -20,6 +20,9 @@ rm -rf constant/cellTypes
 grep -q "y from -12 to 12" log.makeMesh || { cat log.makeMesh; echo "not centred on y = 0"; exit 1; }
 grep -q "// 2 posts leave 3 gaps of 4 um (y from -12 to -8, -2 to 2, 8 to 12)" system/blockMeshDict \
     || { grep '^//' system/blockMeshDict; echo "the middle gap is not on y = 0"; exit 1; }
+# an odd number of posts puts a post on y = 0: said
+./makeMesh -posts 3 -centre 4 6 10 | grep -q "warning: -centre with 3 post(s), an odd number: the middle post, not a gap, lies on y = 0" \
+    || { echo "no warning of a post on the centre line"; exit 1; }
 cat > system/gapStudyDict <<'DICT'
 FoamFile { version 2.0; format ascii; class dictionary; object gapStudyDict; }
 meshCommand   "./makeMesh -posts 2 -centre $gap 6 10";
