@@ -47,4 +47,19 @@ foamDictionary -entry reason -value $o
 awk '!/^#/ { y = $5; if (y < 0) y = -y; if (y > m) m = y } END { printf "largest |cy| %.3g m\n", m; exit !(m < 1e-7) }' \
     gapStudy/runs/bead_8/postProcessing/cells/0/cellStatistics.dat \
     || { echo "the bead left the centre line at 8 um"; exit 1; }
-echo "gapStudyPosts: a post-spacing study, the bead blocked at 4 um and passed at 8 um"
+# a study set up wrong: three posts (a post on the centre line) made 10 um
+# long, the passage region left at 30-36 um. The summary says both (the
+# mesh command's warning and the solver's had stood in the runs' logs
+# only, and the summary read as a physical result)
+mkdir misset && cp -r 0 constant system makeMesh misset/
+(
+    cd misset
+    sed -i 's|^meshCommand .*|meshCommand   "./makeMesh -posts 3 -centre $gap 10 10";|' system/gapStudyDict
+    st=0; rbcGapStudy > log.rbcGapStudy 2>&1 || st=$?
+    cat gapStudy/gapStudy.summary
+    grep -q "^warning (bead 4, bead 8 um): makeMesh: warning: -centre with 3 post(s), an odd number: the middle post, not a gap, lies on y = 0" \
+        gapStudy/gapStudy.summary || { echo "misset: the mesh command's warning not in the summary"; exit 1; }
+    grep -q "^warning (bead 4, bead 8 um): passage gap region of cell c0, 30 to 36 um, ends inside the narrowest section of the flow (the fewest fluid nodes across it), 30 to 40 um along x" \
+        gapStudy/gapStudy.summary || { echo "misset: the passage region's warning not in the summary"; exit 1; }
+)
+echo "gapStudyPosts: a post-spacing study, the bead blocked at 4 um and passed at 8 um; a wrong set-up's warnings in the summary"

@@ -1562,6 +1562,7 @@ void Foam::lbmCells::checkPassageGap
             << ": allowed within (" << lo << ' ' << hi << ") m"
             << exit(FatalIOError);
     }
+    checkPassageNarrowest(m, n);
     if (restartState_.valid()) return;
     for (const mb::Cell& c : system_->cells())
     {
@@ -1576,6 +1577,83 @@ void Foam::lbmCells::checkPassageGap
                 << " gap that ends beyond " << s << " m"
                 << exit(FatalIOError);
         }
+    }
+}
+
+
+void Foam::lbmCells::checkPassageNarrowest
+(
+    const passageMonitor& m,
+    const vector& n
+) const
+{
+    // The gap region against the lattice: the layers across the flow with
+    // the fewest fluid nodes are the narrowest section. A region that ends
+    // inside it (posts made 10 um long where the region stayed 6) had
+    // declared cells passed while still squeezed between the posts, with
+    // transit times of 6 of the 10 um; one that misses it entirely
+    // follows the wrong place. Axis-aligned flows only
+    const direction a = findMax(cmptMag(n));
+    if (mag(n[a]) < 1 - 1e-9) return;
+    const rbc::lbm::Lattice& L = fluid_.lattice().lattice();
+    const std::array<int, 3>& N = L.n();
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    std::vector<label> A(N[a], 0);
+    int g[3];
+    for (g[a] = 0; g[a] < N[a]; ++g[a])
+    {
+        for (g[b] = 0; g[b] < N[b]; ++g[b])
+        {
+            for (g[c] = 0; g[c] < N[c]; ++g[c])
+            {
+                if (L.flag(g[0], g[1], g[2]) == rbc::lbm::FLUID) ++A[g[a]];
+            }
+        }
+    }
+    label lo = labelMax, hi = 0;
+    for (const label x : A)
+    {
+        if (x > 0) lo = min(lo, x);
+        hi = max(hi, x);
+    }
+    if (!(lo < hi)) return;     // no narrowing: nothing to compare
+    const scalar dx = fluid_.lattice().dx();
+    const scalar o = fluid_.lattice().origin()[a];
+    // the region along +a (a flow along -a reverses it)
+    const scalar s0 = n[a] > 0 ? m.gapStart() : -m.gapEnd();
+    const scalar s1 = n[a] > 0 ? m.gapEnd() : -m.gapStart();
+    bool inside = false;
+    for (int i = 0; i < N[a]; )
+    {
+        if (A[i] != lo) { ++i; continue; }
+        int j = i;
+        while (j + 1 < N[a] && A[j + 1] == lo) ++j;
+        // the run's faces, half a spacing beyond its first and last nodes
+        const scalar r0 = o + (i - 0.5)*dx, r1 = o + (j + 0.5)*dx;
+        i = j + 1;
+        if (r1 <= s0 + 0.5*dx || r0 >= s1 - 0.5*dx) continue;    // apart
+        inside = true;
+        if (r0 < s0 - 0.5*dx || r1 > s1 + 0.5*dx)
+        {
+            WarningInFunction
+                << "passage gap region of cell " << m.cellName().c_str()
+                << ", " << m.gapStart() << " to " << m.gapEnd() << " m, ends"
+                << " inside the narrowest section of the flow (the fewest"
+                << " fluid nodes across it), " << r0
+                << " to " << r1 << " m along " << vector::componentNames[a]
+                << ": a cell counts as passed once its"
+                << " centroid leaves the region, still in the section. Set"
+                << " the passage entry's gap to the section" << endl;
+        }
+    }
+    if (!inside)
+    {
+        WarningInFunction
+            << "passage gap region of cell " << m.cellName().c_str() << ", "
+            << m.gapStart() << " to " << m.gapEnd() << " m, holds none of the"
+            << " narrowest section of the flow (the fewest fluid nodes across"
+            << " it): the monitor follows another place than the narrowest"
+            << endl;
     }
 }
 

@@ -210,6 +210,11 @@ class lbmCells
     //  start (pd: the passage dictionary, for the message)
     void checkPassageGap(const dictionary& pd, const passageMonitor& m) const;
 
+    //- Warn where the gap of m ends inside the flow's narrowest section
+    //  (the layers across flow direction n with the fewest fluid nodes),
+    //  or holds none of it
+    void checkPassageNarrowest(const passageMonitor& m, const vector& n) const;
+
     //- Sample the cells the passage monitors follow (unsampledOnly: those
     //  not sampled at this time yet)
     void samplePassage(bool unsampledOnly = false);
