@@ -47,6 +47,20 @@ foamDictionary -entry reason -value $o
 awk '!/^#/ { y = $5; if (y < 0) y = -y; if (y > m) m = y } END { printf "largest |cy| %.3g m\n", m; exit !(m < 1e-7) }' \
     gapStudy/runs/bead_8/postProcessing/cells/0/cellStatistics.dat \
     || { echo "the bead left the centre line at 8 um"; exit 1; }
+# a longer endTime: both runs, decided at about 2.5 ms, stand (they had
+# been run again; their outcome cannot change); an endTime before the
+# 4 um run's decision (2.49 ms) but after the 8 um one's (2.45): the 4 um
+# run again, the 8 um run stands
+foamDictionary -entry endTime -set 0.01 system/gapStudyDict > /dev/null
+rbcGapStudy > log.longer 2>&1 || { cat log.longer; exit 1; }
+[ "$(grep -c "(resumed)" log.longer)" = 2 ] || { cat log.longer; echo "longer endTime: both decided runs should stand"; exit 1; }
+foamDictionary -entry endTime -set 0.00247 system/gapStudyDict > /dev/null
+rbcGapStudy > log.shorter 2>&1 || true
+grep -q "run [0-9]: bead at gap 8 um: passed.*(resumed)" log.shorter \
+    && grep -q "bead at gap 4 um: .*run again: its inputs had changed" log.shorter \
+    || { cat log.shorter; echo "shorter endTime: the 4 um run should run again, the 8 um run stand"; exit 1; }
+foamDictionary -entry endTime -set 0.008 system/gapStudyDict > /dev/null
+
 # a study set up wrong: three posts (a post on the centre line) made 10 um
 # long, the passage region left at 30-36 um. The summary says both (the
 # mesh command's warning and the solver's had stood in the runs' logs
