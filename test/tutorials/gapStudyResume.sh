@@ -67,6 +67,9 @@ study unusedType
 cp "$RBC_PROJECT_DIR/etc/cellTypes/RBC" template/constant/cellTypes/
 study sameType
 [ "$(grep -c "(resumed)" log.sameType)" = 2 ] || { cat log.sameType; echo "the library's RBC copied unchanged: both runs should be resumed"; exit 1; }
+# the summary says which file each type came from
+grep -q "^cell types: RBC (template constant/cellTypes/RBC)$" template/gapStudy/gapStudy.summary \
+    || { cat template/gapStudy/gapStudy.summary; echo "the type's file not named"; exit 1; }
 foamDictionary -entry forces/bending/kb -set 0.002 template/constant/cellTypes/RBC > /dev/null
 study ownType
 [ "$(grep -c "run again: its inputs had changed" log.ownType)" = 2 ] \
