@@ -22,4 +22,14 @@ awk -v b="$b" 'BEGIN { exit !(b >= 8 && b < 14) }' || { echo "CTC blocked up to 
 grep -q "design window: gaps from 2 to $b um pass RBC and block CTC" $s \
     || { echo "no design window 2-$b um"; cat $s; exit 1; }
 [ -f template-posts/gapStudy/gapStudy.png ] || { echo "no plot"; exit 1; }
+# a cell type of the tutorial's cellTypes/ goes into the template (an edit
+# in the template's own constant/cellTypes had gone with ./Allclean): the
+# library's CTC copied unchanged, every run resumed, the summary naming it
+mkdir -p cellTypes && cp "$RBC_PROJECT_DIR/etc/cellTypes/CTC" cellTypes/
+./Allrun -postStudy > log.Allrun2 2>&1 || { cat log.Allrun2; exit 1; }
+n=$(grep -c "^rbcGapStudy: run " log.Allrun2 || true)
+r=$(grep -c "(resumed)" log.Allrun2 || true)
+[ "$n" = "$r" ] && [ "$r" -gt 0 ] || { cat log.Allrun2; echo "resumed $r of $n runs"; exit 1; }
+grep -q "^cell types: RBC (library .*), CTC (template constant/cellTypes/CTC)$" $s \
+    || { grep "cell types" $s; echo "the tutorial's CTC not taken"; exit 1; }
 echo "postStudy: the posts' spacing window 2 to $b um"
