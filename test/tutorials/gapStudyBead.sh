@@ -72,6 +72,21 @@ mkdir short && cp -r 0 constant system makeMesh short/
         gapStudy/gapStudy.summary || { echo "short: not reported as not bracketed"; exit 1; }
 )
 
+# a largest gap wider than the 12 um channel: said before the runs (it
+# had shown only once the smaller gaps' runs were done)
+mkdir wide && cp -r 0 constant system makeMesh wide/
+(
+    cd wide
+    sed -i 's/^gaps .*/gaps          (7 14);/; s/^endTime .*/endTime       2e-5;/' system/gapStudyDict
+    status=0
+    rbcGapStudy > log.rbcGapStudy 2>&1 || status=$?
+    grep -n "warning: the mesh command fails\|run 1:" log.rbcGapStudy
+    w=$(grep -n "^rbcGapStudy: warning: the mesh command fails at the largest gap 14 um (makeMesh: gap 14 um must be at most 12 um" log.rbcGapStudy | cut -d: -f1)
+    r=$(grep -n "^rbcGapStudy: run 1:" log.rbcGapStudy | cut -d: -f1)
+    [ -n "$w" ] && [ -n "$r" ] && [ "$w" -lt "$r" ] || { cat log.rbcGapStudy; echo "wide: no warning before the runs"; exit 1; }
+    [ $status -eq 1 ] || { echo "wide: status $status, expected 1 (a failed run)"; exit 1; }
+)
+
 # driven by a flow rate: 6e-13 m3/s through the 12 x 10 um inlet is 5 mm/s
 # (the inlet area from the mesh), the bead passes 7 and 8 um
 mkdir flow && cp -r 0 constant system makeMesh flow/
