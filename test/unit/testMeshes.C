@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -183,6 +184,42 @@ TEST(Meshes, Sphere)
     EXPECT_LT(std::abs(m.volume()/V - 1), 0.01);
     EXPECT_GE(m.quality().minAngle, 20);
     EXPECT_LT(m.centroid(m.points()).norm(), 0.01*r);   // evenly spread
+}
+
+
+TEST(Meshes, LargestAreaRatio)
+{
+    // The rest mesh: every triangle at its rest area (ratio 1 to
+    // rounding); scaled by 2 about the origin: every area 4 times; one
+    // point moved outward to 3 r: the triangles around it, and only they,
+    // grow, by the analytic factor of the one largest
+    const double r = 4;
+    const TriMesh m = sphere(r, 400);
+    int t = -2;
+    EXPECT_NEAR(m.largestAreaRatio(m.points(), t), 1, 1e-14);
+    EXPECT_GE(t, 0);
+    Points x = m.points();
+    for (Vec3& p : x) p *= 2;
+    EXPECT_NEAR(m.largestAreaRatio(x, t), 4, 1e-12);
+    x = m.points();
+    const int k = 17;
+    x[k] *= 3;
+    const double top = m.largestAreaRatio(x, t);
+    const Triangle& T = m.triangles()[t];
+    EXPECT_TRUE(T[0] == k || T[1] == k || T[2] == k) << "the stretched triangle touches point " << k;
+    double expect = 0;
+    for (const Triangle& U : m.triangles())
+    {
+        if (U[0] != k && U[1] != k && U[2] != k) continue;
+        const auto area = [&](const Points& y)
+        {
+            return (y[U[1]] - y[U[0]]).cross(y[U[2]] - y[U[0]]).norm();
+        };
+        expect = std::max(expect, area(x)/area(m.points()));
+    }
+    EXPECT_NEAR(top, expect, 1e-12*expect);
+    EXPECT_GT(top, 2);      // a blister: the total surface barely grows
+    EXPECT_LT(m.surface(x)/m.surface(), 1.1);
 }
 
 

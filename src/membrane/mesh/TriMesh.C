@@ -142,6 +142,27 @@ double TriMesh::surface(const Points& x) const
 }
 
 
+double TriMesh::largestAreaRatio(const Points& x, int& triangle) const
+{
+    double top = 0;
+    triangle = -1;
+    for (std::size_t t = 0; t < triangles_.size(); ++t)
+    {
+        const Triangle& T = triangles_[t];
+        const double a = (x[T[1]] - x[T[0]]).cross(x[T[2]] - x[T[0]]).norm();
+        const double a0 =
+            (points_[T[1]] - points_[T[0]]).cross(points_[T[2]] - points_[T[0]]).norm();
+        // (a0 > 0: the constructor refuses degenerate triangles)
+        if (a > top*a0)
+        {
+            top = a/a0;
+            triangle = int(t);
+        }
+    }
+    return top;
+}
+
+
 double TriMesh::volume(const Points& x) const
 {
     double V = 0;

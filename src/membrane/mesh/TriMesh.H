@@ -102,6 +102,12 @@ public:
 
         MeshQuality quality(const Points& x) const;
 
+        //- The largest ratio of a triangle's area in x to its rest area,
+        //  and that triangle (index into triangles()): a membrane
+        //  stretched locally, as a blister, shows here long before its
+        //  total surface does
+        double largestAreaRatio(const Points& x, int& triangle) const;
+
         //- Generalised winding number of point p about the surface x:
         //  1 inside, 0 outside (solid angles summed over the triangles,
         //  van Oosterom and Strackee 1983)
