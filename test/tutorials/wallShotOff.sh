@@ -6,7 +6,11 @@
 # fluid and leaves the lattice at 2.3 ms; the fatal error had blamed the
 # moduli or the outlet only. It must name the wall contact, the steps
 # with points in walls, and the floor; with floor 0.1, as the message
-# advises, the same cell passes the slit.
+# advises, the same cell passes the slit. In both the membrane is pinched
+# at the slit's corner: a triangle at 3 times its rest area at 1.96 ms,
+# inside the wall, 60 to 100 times later (the same at 0.5 um cells: 3
+# times at 1.235 ms, 61 times in the pass). The stop must name it, at the
+# wall (the pass's log gives its largest stretch).
 source "$(dirname "$0")/caseCopy.sh" || exit 1
 source "$(dirname "$0")/expectFatal.sh" || exit 1
 src=$1; work=$2
@@ -30,9 +34,12 @@ cells ""
 expect_fatal wallShotOff defaultFloor "Points of the cells had entered walls in [0-9]+ step\(s\) of this run.*Raise the floor of contact/walls"
 grep -q "is outside the lattice" log.rbcLbmFoam || { echo "not the point off the lattice"; exit 1; }
 grep -A1 "had entered walls" log.rbcLbmFoam | head -2 | cut -c1-200
+grep -Eq "had a membrane triangle at [0-9.]+ times its rest area .*, inside a wall\): the membrane tore locally before it diverged\. At a wall: the wall contact held points" log.rbcLbmFoam \
+    || { echo "the stop does not name the pinch at the wall"; exit 1; }
 rm -rf [0-9]*.[0-9]* [1-9]* postProcessing
 cells "floor 0.1;"
 rbcLbmFoam > log.floor 2>&1 || { tail -20 log.floor; echo "floor 0.1: the run failed"; exit 1; }
 got=$(foamDictionary -entry outcome -value postProcessing/passage/0/outcome)
 [ "$got" = passed ] || { echo "floor 0.1: $got, expected passed"; exit 1; }
-echo "wallShotOff: the fatal error names the wall contact; with floor 0.1 the cell passes"
+grep "^Largest membrane stretch" log.floor
+echo "wallShotOff: the fatal error names the wall contact and the pinch; with floor 0.1 the cell passes"

@@ -27,6 +27,13 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
     lastCrossings_(0),
     crossingSteps_(0),
     maxCrossings_(0),
+    maxStretch_(0),
+    stretchCell_(-1),
+    stretchTime_(0),
+    stretchFirstTime_(-1),
+    stretchFirstStep_(0),
+    stretchAtWall_(false),
+    firstCrossingTime_(-1),
     severalPassage_(false)
 {
     IOobject io
@@ -1328,8 +1335,66 @@ void Foam::lbmCells::advance()
         }
         // Points that had entered walls before: the likeliest cause is the
         // wall contact, not the moduli
+        // A membrane torn locally before (a blister, a pinch at a wall):
+        // named, and walls entered only after a blister away from them as
+        // its consequence (a WBC squeezed between posts, whose rear had
+        // inflated far from any wall, had been told to raise its wall
+        // contact)
+        OStringStream stretch;
+        // (a stretch that came with the divergence itself, a few steps
+        // before it, is its symptom: a drag instability had been called a
+        // blister)
+        const bool slow =
+            stretchFirstTime_ >= 0 && steps_ - stretchFirstStep_ >= stretchSlowSteps;
+        if (stretchFirstTime_ >= 0 && !slow)
+        {
+            stretch
+                << nl << "    Cell " << stretchCell_ << " had a membrane"
+                << " triangle at " << maxStretch_ << " times its rest area"
+                << " at time " << stretchTime_ << " s, above "
+                << stretchTorn << " times only from "
+                << steps_ - stretchFirstStep_ << " step(s) before the stop:"
+                << " the divergence's own stretch, not its cause.";
+        }
+        else if (slow)
+        {
+            stretch
+                << nl << "    Cell " << stretchCell_ << " had a membrane"
+                << " triangle at " << maxStretch_ << " times its rest area"
+                << " at time " << stretchTime_ << " s (above " << stretchTorn
+                << " times from time " << stretchFirstTime_ << " s, at "
+                << stretchFirstWhere_.c_str() << "): the membrane tore"
+                << " locally before it diverged. "
+                << (
+                       stretchAtWall_
+                     ? "At a wall: the wall contact held points while the"
+                       " flow drew their neighbours on (past a corner, into"
+                       " a slit; see the wall contact below). "
+                     : ""
+                   )
+                << "Its local terms, stretching (ks) and localArea (kal),"
+                << " held its triangles too weakly for the forces on them (a"
+                << " red cell's membrane tears at a few per cent more area):"
+                << " raise kal, or take a law that keeps the area"
+                << " (RBCskalak's skalak); where the type holds its volume"
+                << " and total area firmly (kv, kag) as it is squeezed,"
+                << " lowering those relieves the pressure on them.";
+        }
         OStringStream walls;
-        if (maxCrossings_ > 0)
+        if
+        (
+            maxCrossings_ > 0 && slow && !stretchAtWall_
+         && firstCrossingTime_ >= stretchFirstTime_
+        )
+        {
+            walls
+                << nl << "    Points of the cells entered walls only after"
+                << " that stretch, from time " << firstCrossingTime_
+                << " s, in " << crossingSteps_ << " step(s) (up to "
+                << maxCrossings_ << " at once): the torn membrane's points,"
+                << " likely its consequence, not its cause.";
+        }
+        else if (maxCrossings_ > 0)
         {
             walls
                 << nl << "    Points of the cells had entered walls in "
@@ -1372,7 +1437,8 @@ void Foam::lbmCells::advance()
             << " carried it out of the"
             << " domain (a cell leaving through the outlet needs the"
             << " outlet entry of constant/cellProperties)."
-            << walls.str().c_str() << loads.str().c_str()
+            << stretch.str().c_str() << walls.str().c_str()
+            << loads.str().c_str()
             << exit(FatalError);
     }
     ++steps_;
@@ -1381,6 +1447,7 @@ void Foam::lbmCells::advance()
     const label crossing = contact_.wallCrossings();
     if (crossing)
     {
+        if (!crossingSteps_) firstCrossingTime_ = runTime_.value();
         ++crossingSteps_;
         maxCrossings_ = max(maxCrossings_, crossing);
     }
@@ -1444,6 +1511,7 @@ void Foam::lbmCells::advance()
     if (steps_ % statisticsInterval_ == 0)
     {
         const label inside = checkPenetration();
+        checkStretch();
         if (statistics_.valid()) writeStatistics();
         if (!passage_.empty()) samplePassage();
         if (system_->cells().size() > 1)
@@ -1681,12 +1749,76 @@ void Foam::lbmCells::samplePassage(const bool unsampledOnly)
 }
 
 
+void Foam::lbmCells::checkStretch()
+{
+    for (const mb::Cell& c : system_->cells())
+    {
+        int t = -1;
+        const scalar r = c.type->mesh().largestAreaRatio(c.x, t);
+        if (t < 0 || !(r > maxStretch_)) continue;
+        maxStretch_ = r;
+        stretchCell_ = c.id;
+        stretchTime_ = runTime_.value();
+        if (!(r > stretchTorn) || stretchFirstTime_ >= 0) continue;
+        // The first tear: where on the cell, along the flow, and how far
+        // from the walls: a blister away from them (the rear of a WBC
+        // squeezed between posts, kag too firm), or a pinch at one (a red
+        // cell drawn into a slit of two lattice spacings past its corner)
+        const mb::Triangle& T = c.type->mesh().triangles()[t];
+        const mb::Vec3 X = (c.x[T[0]] + c.x[T[1]] + c.x[T[2]])/3;
+        const point at = toSI(X);
+        const scalar dx = fluid_.lattice().dx();
+        OStringStream where;
+        where << at << " m";
+        if (mag(flowDirection_) > SMALL)
+        {
+            const scalar s =
+                (at - toSI(c.centroid())) & (flowDirection_/mag(flowDirection_));
+            where
+                << ", " << mag(s) << " m " << (s < 0 ? "behind" : "ahead of")
+                << " its centroid along the flow";
+        }
+        bool atWall = false;
+        if (walls_)
+        {
+            mb::Vec3 g;
+            const scalar d = walls_->at(X, g);
+            atWall = d < 1;
+            if (!(d > 0))
+            {
+                where << ", inside a wall";
+            }
+            else if (d < walls_->range())
+            {
+                where << ", " << d*dx << " m from a wall";
+            }
+            else
+            {
+                where
+                    << ", more than " << walls_->range()*dx
+                    << " m from any wall";
+            }
+        }
+        stretchFirstTime_ = runTime_.value();
+        stretchFirstStep_ = steps_;
+        stretchFirstWhere_ = where.str();
+        stretchAtWall_ = atWall;
+    }
+}
+
+
 void Foam::lbmCells::finish()
 {
     if (crossingSteps_)
     {
         Info<< "Points inside walls in " << crossingSteps_ << " of " << steps_
             << " steps, at most " << maxCrossings_ << " at once" << endl;
+    }
+    if (maxStretch_ > 0)
+    {
+        Info<< "Largest membrane stretch: a triangle at " << maxStretch_
+            << " times its rest area (cell " << stretchCell_ << ", time "
+            << stretchTime_ << " s)" << endl;
     }
     // the final state sampled too where the run ended between samples (or
     // before the first): the outcome and its reason are the end's

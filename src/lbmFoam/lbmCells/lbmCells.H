@@ -181,6 +181,21 @@ class lbmCells
         //- Points inside walls: at the last warning, steps with any, most
         label lastCrossings_, crossingSteps_, maxCrossings_;
 
+        //- Local stretch of the membranes (checkStretch): the largest
+        //  ratio of a triangle's area to its rest area seen, with its cell
+        //  and time; the time and step it first exceeded stretchTorn (-1:
+        //  never), where (place, side of the centroid, wall distance) and
+        //  whether at a wall; the first time a point was inside a wall
+        //  (-1: none)
+        scalar maxStretch_;
+        label stretchCell_;
+        scalar stretchTime_;
+        scalar stretchFirstTime_;
+        label stretchFirstStep_;
+        std::string stretchFirstWhere_;
+        bool stretchAtWall_;
+        scalar firstCrossingTime_;
+
         //- Nuclei: cell id -> id of the cell it lies in
         std::map<int, int> hostOf_;
 
@@ -199,6 +214,25 @@ class lbmCells
     //  pairs whose bounding boxes overlap; reported with time and cells.
     //  Returns the number of such points.
     label checkPenetration();
+
+    //- The largest stretch of a membrane triangle over its rest area
+    //  (every statisticsInterval steps), for the stop message of a
+    //  diverged run and the log's end
+    void checkStretch();
+
+    //- A triangle at this many times its rest area: the membrane torn
+    //  locally, in the stop message of a diverged run. Not warned about
+    //  while the run goes on: healthy passages reach it for a moment at
+    //  their rear (the rbcConstriction tutorial's red cell 4.3 times, the
+    //  pore study's at 4 um 22 times, both passing), a diverging blister
+    //  passes 3 at once on its way to 68
+    static constexpr scalar stretchTorn = 3;
+
+    //- A stretch first above stretchTorn fewer steps than this before a
+    //  divergence belongs to the divergence (measured: a drag instability
+    //  stretched a red cell's triangle 3 times 4 steps before its stop; a
+    //  blister grew for 430 steps, a pinch at a wall for 1750)
+    static constexpr label stretchSlowSteps = 100;
 
     void readContact(const dictionary& dict);
     void readOutlet(const dictionary& dict);
