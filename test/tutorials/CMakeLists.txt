@@ -221,6 +221,9 @@ rbc_case_test(tutorialGapStudyBead tutorial 600 gapStudyBead.sh
 # (makeMesh -posts 2 -centre), the bead blocked at 4 and passed at 8 um
 rbc_case_test(gapStudyPosts tutorial 300 gapStudyPosts.sh
     ${TUT}/rbcConstriction ${W}/gapStudyPosts)
+# A window that must pass two types (pass (RBC WBC)) and block the CTC
+rbc_case_test(gapStudyPass tutorial 300 gapStudyPass.sh
+    ${TUT}/rbcConstriction ${W}/gapStudyPass)
 # The ctcFilter tutorial's study: RBC and CTC, the design window
 rbc_case_test(tutorialCtcFilter tutorial 600 ctcFilter.sh
     ${TUT} ${W}/ctcFilter)
