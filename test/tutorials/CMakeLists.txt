@@ -57,8 +57,9 @@ rbc_case_test(flowAboveVelocityGuard badInput 300 velocityGuard.sh
 # contact and its floor, and the floor it advises lets the cell pass
 rbc_case_test(wallContactShotOff badInput 300 wallShotOff.sh
     ${TUT}/rbcConstriction ${W}/wallShotOff)
-# A membrane stretched locally (a blister of a WBC squeezed between posts):
-# warned about, named in the stop; the library's WBC passes
+# A membrane torn locally (a blister of a WBC squeezed between posts):
+# named in the stop and in rbcGapStudy's reason, a fast divergence's
+# stretch not; the library's WBC passes
 rbc_case_test(membraneBlister badInput 300 membraneBlister.sh
     ${TUT}/rbcConstriction ${W}/membraneBlister)
 

@@ -51,10 +51,11 @@ summary() {   # summary <line expected>
 study "pass (RBC WBC);"
 rbcGapStudy > log.pass 2>&1 || { cat log.pass; exit 1; }
 cat log.pass
+grep -q "rbcGapStudy: types RBC WBC CTC (to pass: RBC WBC)" log.pass || { echo "the types to pass not said"; exit 1; }
 summary "critical gap WBC: between 4 um (blocked) and 8 um (passed)"
 summary "critical gap CTC: between 8 um (blocked) and 12 um (passed)"
 summary "design window: gaps from 8 to 8 um pass RBC WBC and block CTC"
-summary "runs/WBC_4 runs/WBC_8"
+summary "runs that bound the window (in gapStudy/; each with its .foam and membranes.pvd): runs/RBC_4 runs/RBC_8 runs/WBC_4 runs/WBC_8 runs/CTC_8 runs/CTC_12"
 # without pass: the WBC to be blocked, the same runs
 study ""
 rbcGapStudy > log.first 2>&1 || { cat log.first; exit 1; }

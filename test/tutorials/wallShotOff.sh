@@ -34,7 +34,7 @@ cells ""
 expect_fatal wallShotOff defaultFloor "Points of the cells had entered walls in [0-9]+ step\(s\) of this run.*Raise the floor of contact/walls"
 grep -q "is outside the lattice" log.rbcLbmFoam || { echo "not the point off the lattice"; exit 1; }
 grep -A1 "had entered walls" log.rbcLbmFoam | head -2 | cut -c1-200
-grep -Eq "had a membrane triangle at [0-9.]+ times its rest area .*, inside a wall\): the membrane tore locally before it diverged\. At a wall: the wall contact held points" log.rbcLbmFoam \
+grep -Eq "had a membrane triangle at [0-9.]+ times its rest area .*, inside a wall\): the membrane tore locally before it diverged\. At a wall, a pinch: the wall contact held points .*; see the wall contact below\." log.rbcLbmFoam \
     || { echo "the stop does not name the pinch at the wall"; exit 1; }
 rm -rf [0-9]*.[0-9]* [1-9]* postProcessing
 cells "floor 0.1;"

@@ -220,6 +220,24 @@ TEST(Meshes, LargestAreaRatio)
     EXPECT_NEAR(top, expect, 1e-12*expect);
     EXPECT_GT(top, 2);      // a blister: the total surface barely grows
     EXPECT_LT(m.surface(x)/m.surface(), 1.1);
+
+    // By hand: the unit tetrahedron with its apex (0 0 1) raised to
+    // (0 0 2). Its faces x = 0 and y = 0, right triangles of legs 1 and z,
+    // double (1/2 -> 1); the slanted face, 0.5 sqrt(2 z^2 + 1), grows by
+    // 3/sqrt(3) = sqrt(3); the base stays
+    const TriMesh tet
+    (
+        {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)},
+        {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}
+    );
+    Points y = tet.points();
+    y[3] = Vec3(0, 0, 2);
+    EXPECT_NEAR(tet.largestAreaRatio(y, t), 2, 1e-15);
+    EXPECT_TRUE(t == 1 || t == 2) << "a face with the apex and two axes, got " << t;
+    y[3] = Vec3(0, 0, 1);
+    y[1] = Vec3(0.5, 0, 0);     // now every face but the slanted one shrinks
+    EXPECT_NEAR(tet.largestAreaRatio(y, t), 1, 1e-15);   // the face x = 0
+    EXPECT_EQ(t, 2);
 }
 
 

@@ -30,9 +30,6 @@ Foam::lbmCells::lbmCells(lbmFluid& fluid, const Time& runTime, bool readCase)
     maxStretch_(0),
     stretchCell_(-1),
     stretchTime_(0),
-    stretchFirstTime_(-1),
-    stretchFirstStep_(0),
-    stretchAtWall_(false),
     firstCrossingTime_(-1),
     severalPassage_(false)
 {
@@ -348,6 +345,24 @@ void Foam::lbmCells::readCells(const IOdictionary& dict)
         (
             max(system_->nextId(), int(restartState_().getOrDefault<label>("nextId", 0)))
         );
+        if (restartState_().isDict("stretch"))
+        {
+            const dictionary& sd = restartState_().subDict("stretch");
+            maxStretch_ = sd.get<scalar>("largest");
+            stretchTime_ = sd.get<scalar>("time");
+            stretchCell_ = sd.get<label>("cell");
+            if (sd.isDict("tear"))
+            {
+                const dictionary& td = sd.subDict("tear");
+                tear_.since = td.get<scalar>("since");
+                tear_.step = -td.get<label>("steps");
+                tear_.cell = td.get<label>("cell");
+                tear_.where = td.get<string>("where");
+                tear_.atWall = td.get<Switch>("atWall");
+                tear_.ratio = td.get<scalar>("ratio");
+                tear_.time = td.get<scalar>("time");
+            }
+        }
         for (const entry& e : restartState_().subDict("cells"))
         {
             if (!cd.found(e.keyword()))
@@ -834,6 +849,26 @@ void Foam::lbmCells::writeState() const
         os.writeEntry("type", word(c.type->name()));
         os.writeEntry("points", P);
         os.writeEntry("velocities", V);
+        os.endBlock();
+    }
+    os.endBlock();
+    // the membranes' largest stretch and a tear going on (a blister that
+    // began before a restart and diverged soon after it had been called
+    // the divergence's own stretch)
+    os.beginBlock("stretch");
+    os.writeEntry("largest", maxStretch_);
+    os.writeEntry("time", stretchTime_);
+    os.writeEntry("cell", stretchCell_);
+    if (tear_.since >= 0)
+    {
+        os.beginBlock("tear");
+        os.writeEntry("since", tear_.since);
+        os.writeEntry("steps", steps_ - tear_.step);
+        os.writeEntry("cell", tear_.cell);
+        os.writeEntry("where", string(tear_.where));
+        os.writeEntry("atWall", Switch(tear_.atWall));
+        os.writeEntry("ratio", tear_.ratio);
+        os.writeEntry("time", tear_.time);
         os.endBlock();
     }
     os.endBlock();
@@ -1343,48 +1378,57 @@ void Foam::lbmCells::advance()
         OStringStream stretch;
         // (a stretch that came with the divergence itself, a few steps
         // before it, is its symptom: a drag instability had been called a
-        // blister)
-        const bool slow =
-            stretchFirstTime_ >= 0 && steps_ - stretchFirstStep_ >= stretchSlowSteps;
-        if (stretchFirstTime_ >= 0 && !slow)
+        // blister; the failing step is steps_ + 1)
+        const bool torn = tear_.since >= 0;
+        const label tornSteps = steps_ + 1 - tear_.step;
+        const bool slow = torn && tornSteps >= stretchSlowSteps;
+        if (torn && !slow)
         {
             stretch
-                << nl << "    Cell " << stretchCell_ << " had a membrane"
-                << " triangle at " << maxStretch_ << " times its rest area"
-                << " at time " << stretchTime_ << " s, above "
-                << stretchTorn << " times only from "
-                << steps_ - stretchFirstStep_ << " step(s) before the stop:"
-                << " the divergence's own stretch, not its cause.";
+                << nl << "    " << cellLabel(tear_.cell).c_str() << " had a"
+                << " membrane triangle at " << tear_.ratio << " times its rest"
+                << " area at time " << tear_.time << " s, above "
+                << stretchTorn << " times only from " << tornSteps
+                << " step(s) before the stop (checked every "
+                << statisticsInterval_ << "): the divergence's own stretch,"
+                << " not its cause.";
         }
         else if (slow)
         {
             stretch
-                << nl << "    Cell " << stretchCell_ << " had a membrane"
-                << " triangle at " << maxStretch_ << " times its rest area"
-                << " at time " << stretchTime_ << " s (above " << stretchTorn
-                << " times from time " << stretchFirstTime_ << " s, at "
-                << stretchFirstWhere_.c_str() << "): the membrane tore"
-                << " locally before it diverged. "
-                << (
-                       stretchAtWall_
-                     ? "At a wall: the wall contact held points while the"
-                       " flow drew their neighbours on (past a corner, into"
-                       " a slit; see the wall contact below). "
-                     : ""
-                   )
-                << "Its local terms, stretching (ks) and localArea (kal),"
-                << " held its triangles too weakly for the forces on them (a"
-                << " red cell's membrane tears at a few per cent more area):"
-                << " raise kal, or take a law that keeps the area"
-                << " (RBCskalak's skalak); where the type holds its volume"
-                << " and total area firmly (kv, kag) as it is squeezed,"
-                << " lowering those relieves the pressure on them.";
+                << nl << "    " << cellLabel(tear_.cell).c_str() << " had a"
+                << " membrane triangle at " << tear_.ratio << " times its rest"
+                << " area at time " << tear_.time << " s (above "
+                << stretchTorn << " times at every check from time "
+                << tear_.since << " s, " << tornSteps << " steps before the"
+                << " stop, first at " << tear_.where.c_str() << "): the"
+                << " membrane tore locally before it diverged. ";
+            if (tear_.atWall)
+            {
+                stretch
+                    << "At a wall, a pinch: the wall contact held points"
+                    << " while the flow drew their neighbours on (past a"
+                    << " corner, into a slit)"
+                    << (maxCrossings_ > 0 ? "; see the wall contact below." : ".");
+            }
+            else
+            {
+                stretch
+                    << "Its local terms, stretching (ks) and localArea"
+                    << " (kal), held its triangles too weakly for the forces"
+                    << " on them (a red cell's membrane tears at a few per"
+                    << " cent more area): raise kal, or take a law that keeps"
+                    << " the area (RBCskalak's skalak); where the type holds"
+                    << " its volume and total area firmly (kv, kag) as it is"
+                    << " squeezed, lowering those relieves the pressure on"
+                    << " them.";
+            }
         }
         OStringStream walls;
         if
         (
-            maxCrossings_ > 0 && slow && !stretchAtWall_
-         && firstCrossingTime_ >= stretchFirstTime_
+            maxCrossings_ > 0 && slow && !tear_.atWall
+         && firstCrossingTime_ >= tear_.since
         )
         {
             walls
@@ -1751,59 +1795,81 @@ void Foam::lbmCells::samplePassage(const bool unsampledOnly)
 
 void Foam::lbmCells::checkStretch()
 {
+    // the cells' largest stretch now
+    scalar top = 0;
+    const mb::Cell* worst = nullptr;
+    int worstTriangle = -1;
     for (const mb::Cell& c : system_->cells())
     {
         int t = -1;
         const scalar r = c.type->mesh().largestAreaRatio(c.x, t);
-        if (t < 0 || !(r > maxStretch_)) continue;
-        maxStretch_ = r;
-        stretchCell_ = c.id;
-        stretchTime_ = runTime_.value();
-        if (!(r > stretchTorn) || stretchFirstTime_ >= 0) continue;
-        // The first tear: where on the cell, along the flow, and how far
-        // from the walls: a blister away from them (the rear of a WBC
-        // squeezed between posts, kag too firm), or a pinch at one (a red
-        // cell drawn into a slit of two lattice spacings past its corner)
-        const mb::Triangle& T = c.type->mesh().triangles()[t];
-        const mb::Vec3 X = (c.x[T[0]] + c.x[T[1]] + c.x[T[2]])/3;
-        const point at = toSI(X);
-        const scalar dx = fluid_.lattice().dx();
-        OStringStream where;
-        where << at << " m";
-        if (mag(flowDirection_) > SMALL)
+        if (t >= 0 && r > top)
         {
-            const scalar s =
-                (at - toSI(c.centroid())) & (flowDirection_/mag(flowDirection_));
-            where
-                << ", " << mag(s) << " m " << (s < 0 ? "behind" : "ahead of")
-                << " its centroid along the flow";
+            top = r;
+            worst = &c;
+            worstTriangle = t;
         }
-        bool atWall = false;
-        if (walls_)
-        {
-            mb::Vec3 g;
-            const scalar d = walls_->at(X, g);
-            atWall = d < 1;
-            if (!(d > 0))
-            {
-                where << ", inside a wall";
-            }
-            else if (d < walls_->range())
-            {
-                where << ", " << d*dx << " m from a wall";
-            }
-            else
-            {
-                where
-                    << ", more than " << walls_->range()*dx
-                    << " m from any wall";
-            }
-        }
-        stretchFirstTime_ = runTime_.value();
-        stretchFirstStep_ = steps_;
-        stretchFirstWhere_ = where.str();
-        stretchAtWall_ = atWall;
     }
+    if (worst && top > maxStretch_)
+    {
+        maxStretch_ = top;
+        stretchCell_ = worst->id;
+        stretchTime_ = runTime_.value();
+    }
+    if (!(top > stretchTorn))
+    {
+        tear_ = tearState();
+        return;
+    }
+    if (top > tear_.ratio)
+    {
+        tear_.ratio = top;
+        tear_.time = runTime_.value();
+    }
+    if (tear_.since >= 0) return;
+    // A tear begins: where on the cell, along the flow, and how far from
+    // the walls: a blister away from them (the rear of a WBC squeezed
+    // between posts, kag too firm), or a pinch at one (a red cell drawn
+    // into a slit of two lattice spacings past its corner)
+    const mb::Cell& c = *worst;
+    const mb::Triangle& T = c.type->mesh().triangles()[worstTriangle];
+    const mb::Vec3 X = (c.x[T[0]] + c.x[T[1]] + c.x[T[2]])/3;
+    const point at = toSI(X);
+    const scalar dx = fluid_.lattice().dx();
+    OStringStream where;
+    where << at << " m";
+    if (mag(flowDirection_) > SMALL)
+    {
+        const scalar s =
+            (at - toSI(c.centroid())) & (flowDirection_/mag(flowDirection_));
+        where
+            << ", " << mag(s) << " m " << (s < 0 ? "behind" : "ahead of")
+            << " its centroid along the flow";
+    }
+    bool atWall = false;
+    if (walls_)
+    {
+        mb::Vec3 g;
+        const scalar d = walls_->at(X, g);
+        atWall = d < 1;
+        if (!(d > 0))
+        {
+            where << ", inside a wall";
+        }
+        else if (d < walls_->range())
+        {
+            where << ", " << d*dx << " m from a wall";
+        }
+        else
+        {
+            where << ", more than " << walls_->range()*dx << " m from any wall";
+        }
+    }
+    tear_.since = runTime_.value();
+    tear_.step = steps_;
+    tear_.cell = c.id;
+    tear_.where = where.str();
+    tear_.atWall = atWall;
 }
 
 
@@ -1817,8 +1883,8 @@ void Foam::lbmCells::finish()
     if (maxStretch_ > 0)
     {
         Info<< "Largest membrane stretch: a triangle at " << maxStretch_
-            << " times its rest area (cell " << stretchCell_ << ", time "
-            << stretchTime_ << " s)" << endl;
+            << " times its rest area (" << cellLabel(stretchCell_).c_str()
+            << ", time " << stretchTime_ << " s)" << endl;
     }
     // the final state sampled too where the run ended between samples (or
     // before the first): the outcome and its reason are the end's

@@ -183,17 +183,31 @@ class lbmCells
 
         //- Local stretch of the membranes (checkStretch): the largest
         //  ratio of a triangle's area to its rest area seen, with its cell
-        //  and time; the time and step it first exceeded stretchTorn (-1:
-        //  never), where (place, side of the centroid, wall distance) and
-        //  whether at a wall; the first time a point was inside a wall
-        //  (-1: none)
+        //  and time (for the log's end; kept over a restart)
         scalar maxStretch_;
         label stretchCell_;
         scalar stretchTime_;
-        scalar stretchFirstTime_;
-        label stretchFirstStep_;
-        std::string stretchFirstWhere_;
-        bool stretchAtWall_;
+
+        //- A tear going on: the cells' largest ratio above stretchTorn at
+        //  every check since time 'since' (-1: none), step 'step' of this
+        //  run (negative: before a restart), in cell 'cell', where (place,
+        //  side of the centroid, wall distance) and whether at a wall; its
+        //  largest ratio so far and when. Cleared when the ratio falls
+        //  back (a healthy passage's moment at 4 times is no tear at a
+        //  later divergence); kept over a restart
+        struct tearState
+        {
+            scalar since = -1;
+            label step = 0;
+            label cell = -1;
+            std::string where;
+            bool atWall = false;
+            scalar ratio = 0;
+            scalar time = 0;
+        };
+        tearState tear_;
+
+        //- The first time a point was inside a wall in this run (-1: none)
         scalar firstCrossingTime_;
 
         //- Nuclei: cell id -> id of the cell it lies in
@@ -220,8 +234,9 @@ class lbmCells
     //  diverged run and the log's end
     void checkStretch();
 
-    //- A triangle at this many times its rest area: the membrane torn
-    //  locally, in the stop message of a diverged run. Not warned about
+    //- A triangle at this many times its rest area, still at the last
+    //  check before a divergence: the membrane torn locally, in the stop
+    //  message. Not warned about
     //  while the run goes on: healthy passages reach it for a moment at
     //  their rear (the rbcConstriction tutorial's red cell 4.3 times, the
     //  pore study's at 4 um 22 times, both passing), a diverging blister
