@@ -66,16 +66,14 @@ study "pass (RBC WBC CTC);"
 rbcGapStudy > log.all 2>&1 || { cat log.all; exit 1; }
 summary "design window: none (pass lists every type, RBC WBC CTC: a window needs one or more types to block)"
 # bad entries: fatal before any run
-study "pass (RBC BWC);"
-set +e
-rbcGapStudy > log.bad 2>&1; status=$?
-set -e
-[ $status = 1 ] && grep -q "pass in .*gapStudyDict: BWC is not one of the types (RBC WBC CTC); did you mean 'WBC'?" log.bad \
-    || { cat log.bad; echo "a misspelt pass type not refused"; exit 1; }
-study "pass ();"
-set +e
-rbcGapStudy > log.empty 2>&1; status=$?
-set -e
-[ $status = 1 ] && grep -q "pass in .*gapStudyDict is empty" log.empty \
-    || { cat log.empty; echo "an empty pass not refused"; exit 1; }
+refused() {   # refused <pass entry> <log> <message regex>
+    study "$1"
+    local status=0
+    rbcGapStudy > "$2" 2>&1 || status=$?
+    [ $status = 1 ] && grep -q "$3" "$2" \
+        || { cat "$2"; echo "'$1' not refused (status $status)"; exit 1; }
+}
+refused "pass (RBC BWC);" log.bad "pass in .*gapStudyDict: BWC is not one of the types (RBC WBC CTC); did you mean 'WBC'?"
+refused "pass ();" log.empty "pass in .*gapStudyDict is empty"
+grep -q "^rbcGapStudy: run " log.bad log.empty && { echo "a run before the fatal error"; exit 1; }
 echo "gapStudyPass: window 8 um passing RBC and WBC, blocking CTC; 4 um with the WBC to block"
