@@ -1368,8 +1368,6 @@ void Foam::lbmCells::advance()
         {
             names << ' ' << kv.first << " = " << kv.second.c_str();
         }
-        // Points that had entered walls before: the likeliest cause is the
-        // wall contact, not the moduli
         // A membrane torn locally before (a blister, a pinch at a wall):
         // named, and walls entered only after a blister away from them as
         // its consequence (a WBC squeezed between posts, whose rear had
@@ -1424,6 +1422,9 @@ void Foam::lbmCells::advance()
                     << " them.";
             }
         }
+        // Points that had entered walls before: the likeliest cause is the
+        // wall contact, not the moduli (unless they entered only after a
+        // tear away from the walls)
         OStringStream walls;
         if
         (
