@@ -65,11 +65,23 @@ do
     awk -v n="$n" -v m="$m" -v k="$k" 'BEGIN { exit !(k <= 8 && n < 0.02*m) }' \
         || { echo "the membrane crossed the walls at $g um"; exit 1; }
     # the study's table and summary say it (they had not)
-    grep -q "^RBC $g .* $n \"" template-pore/gapStudy/gapStudy.dat \
+    grep -q "^RBC $g .* $n [0-9.e+-]* \"" template-pore/gapStudy/gapStudy.dat \
         || { echo "gapStudy.dat lacks the $n steps with points in walls at $g um"; exit 1; }
     grep -q "warning: RBC at $g um [a-z]* with points inside walls in $n steps, at most $k at once" \
         template-pore/gapStudy/gapStudy.summary \
         || { echo "the summary does not warn of the points in walls at $g um"; exit 1; }
 done
 [ -s template-pore/gapStudy/gapStudy.dat ] || { echo "no table"; exit 1; }
+# each decided run's largest membrane stretch in the table, and a note in
+# the summary for each above 3 times its rest area (the 4 um pass: 22)
+while read -r t g o st
+do
+    echo "$t at $g um $o: largest membrane stretch $st"
+    awk -v x="$st" 'BEGIN { exit !(x >= 1) }' || { echo "no stretch in the table for $t at $g um"; exit 1; }
+    if awk -v x="$st" 'BEGIN { exit !(x > 3) }'
+    then
+        grep -q "^note: $t at $g um $o with a membrane triangle at [0-9.]* times its rest area: the membrane tore locally" \
+            template-pore/gapStudy/gapStudy.summary || { echo "no note of the tear at $g um"; exit 1; }
+    fi
+done < <(awk '!/^#/ && ($3 == "passed" || $3 == "blocked") { print $1, $2, $3, $10 }' template-pore/gapStudy/gapStudy.dat)
 echo "rbcPore: critical gap in (2, 4] um, front of the blocked cell at $front m"
